@@ -1,0 +1,10 @@
+# Keyframed channels: scalar and quaternion curves, interpolation, handles, extrapolation.
+add_library(nereid_animation STATIC
+    channel.cpp
+    channel.h
+    key.cpp
+    key.h
+    quatchannel.cpp
+    quatchannel.h
+)
+target_link_libraries(nereid_animation PUBLIC Eigen3::Eigen nereid_options)

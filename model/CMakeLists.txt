@@ -1,0 +1,16 @@
+# nereid_model: the ball graph, kinematics, edits, collisions and the document format.
+add_library(nereid_model STATIC
+    ball.h ball.cpp
+    ballgraph.h ballgraph.cpp
+    graphchange.h graphchange.cpp
+    pose.h
+    kinematics.h kinematics.cpp
+    collisionindex.h collisionindex.cpp
+    collisions.h collisions.cpp
+    scene.h scene.cpp
+    edits.h edits.cpp
+    documentdata.h
+    jsonnumber.h jsonnumber.cpp
+    documentio.h documentreader.cpp documentwriter.cpp
+)
+target_link_libraries(nereid_model PUBLIC nereid_options nereid_animation Qt6::Core Qt6::Gui)

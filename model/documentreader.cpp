@@ -1,0 +1,584 @@
+// Reading and validating `.nereid` documents (spec section 3).
+#include "model/documentio.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace nereid {
+
+namespace {
+
+/// Thrown inside the reader only; becomes LoadResult::error.
+struct InvalidDocument
+{
+    QString message;
+};
+
+[[noreturn]] void fail(const QString &path, const QString &what)
+{
+    throw InvalidDocument{path.isEmpty() ? what : path + QStringLiteral(": ") + what};
+}
+
+QString member(const QString &path, const char *name)
+{
+    const QString key = QString::fromLatin1(name);
+    return path.isEmpty() ? key : path + QLatin1Char('.') + key;
+}
+
+QString element(const QString &path, qsizetype index)
+{
+    return path + QStringLiteral("[%1]").arg(index);
+}
+
+QString typeName(const QJsonValue &value)
+{
+    switch (value.type()) {
+    case QJsonValue::Null:
+        return QStringLiteral("null");
+    case QJsonValue::Bool:
+        return QStringLiteral("a boolean");
+    case QJsonValue::Double:
+        return QStringLiteral("a number");
+    case QJsonValue::String:
+        return QStringLiteral("a string");
+    case QJsonValue::Array:
+        return QStringLiteral("an array");
+    case QJsonValue::Object:
+        return QStringLiteral("an object");
+    case QJsonValue::Undefined:
+        break;
+    }
+    return QStringLiteral("nothing");
+}
+
+[[noreturn]] void wrongType(const QString &path, const QJsonValue &value, const char *expected)
+{
+    fail(path, QStringLiteral("expected %1, found %2").arg(QString::fromLatin1(expected),
+                                                          typeName(value)));
+}
+
+double number(const QString &path, const QJsonValue &value)
+{
+    if (!value.isDouble())
+        wrongType(path, value, "a number");
+    const double result = value.toDouble();
+    if (!std::isfinite(result))
+        fail(path, QStringLiteral("not a finite number"));
+    return result;
+}
+
+int wholeNumber(const QString &path, const QJsonValue &value, int minimum)
+{
+    const double result = number(path, value);
+    if (result != std::floor(result) || result < minimum || result > 2147483647.0)
+        fail(path, QStringLiteral("expected a whole number ≥ %1, found %2").arg(minimum).arg(result));
+    return static_cast<int>(result);
+}
+
+QJsonArray array(const QString &path, const QJsonValue &value)
+{
+    if (!value.isArray())
+        wrongType(path, value, "an array");
+    return value.toArray();
+}
+
+QJsonObject object(const QString &path, const QJsonValue &value)
+{
+    if (!value.isObject())
+        wrongType(path, value, "an object");
+    return value.toObject();
+}
+
+QString string(const QString &path, const QJsonValue &value)
+{
+    if (!value.isString())
+        wrongType(path, value, "a string");
+    return value.toString();
+}
+
+/// The value of one key: a number for scalar channels, an array of `width` numbers otherwise.
+using KeyValueReader = std::function<void(const QString &path, const QJsonValue &value)>;
+
+struct KeyCommon
+{
+    double frame = 0;
+    Interpolation interp = Interpolation::Linear;
+    HandleType handles = HandleType::AutoClamped;
+    Eigen::Vector2d left{0, 0}, right{0, 0};
+};
+
+Eigen::Vector2d handle(const QString &path, const QJsonValue &value)
+{
+    const QJsonArray pair = array(path, value);
+    if (pair.size() != 2)
+        fail(path, QStringLiteral("a handle is [dframe, dvalue], found %1 numbers").arg(pair.size()));
+    return {number(element(path, 0), pair[0]), number(element(path, 1), pair[1])};
+}
+
+/// Reads the "keys" and "extrapolation" of an animated channel; calls \a readValue for each
+/// key's value and returns the parts every key shares.
+std::vector<KeyCommon> readKeys(const QString &path,
+                                const QJsonObject &channel,
+                                Extrapolation *extrapolation,
+                                const KeyValueReader &readValue)
+{
+    const QString keysPath = member(path, "keys");
+    if (!channel.contains(QLatin1String("keys")))
+        fail(path, QStringLiteral("an animated channel needs \"keys\""));
+    const QJsonArray keys = array(keysPath, channel.value(QLatin1String("keys")));
+    if (keys.isEmpty())
+        fail(keysPath, QStringLiteral("an animated channel needs at least one key"));
+    *extrapolation = Extrapolation::Constant;
+    if (channel.contains(QLatin1String("extrapolation"))) {
+        const QString extrapolationPath = member(path, "extrapolation");
+        const QString name = string(extrapolationPath,
+                                    channel.value(QLatin1String("extrapolation")));
+        const auto parsed = extrapolationFromName(name.toStdString());
+        if (!parsed)
+            fail(extrapolationPath,
+                 QStringLiteral("unknown extrapolation \"%1\" (use \"constant\" or \"cycle\")")
+                     .arg(name));
+        *extrapolation = *parsed;
+    }
+    std::vector<KeyCommon> result;
+    result.reserve(keys.size());
+    for (qsizetype i = 0; i < keys.size(); ++i) {
+        const QString keyPath = element(keysPath, i);
+        const QJsonObject key = object(keyPath, keys[i]);
+        KeyCommon common;
+        if (!key.contains(QLatin1String("frame")))
+            fail(keyPath, QStringLiteral("a key needs a \"frame\""));
+        common.frame = number(member(keyPath, "frame"), key.value(QLatin1String("frame")));
+        if (!result.empty() && !(common.frame > result.back().frame))
+            fail(member(keyPath, "frame"),
+                 QStringLiteral("keys must be in increasing frame order, with distinct frames "
+                                "(%1 after %2)")
+                     .arg(common.frame)
+                     .arg(result.back().frame));
+        if (!key.contains(QLatin1String("value")))
+            fail(keyPath, QStringLiteral("a key needs a \"value\""));
+        readValue(member(keyPath, "value"), key.value(QLatin1String("value")));
+        if (key.contains(QLatin1String("interp"))) {
+            const QString interpPath = member(keyPath, "interp");
+            const QString name = string(interpPath, key.value(QLatin1String("interp")));
+            const auto parsed = interpolationFromName(name.toStdString());
+            if (!parsed)
+                fail(interpPath, QStringLiteral("unknown interpolation \"%1\" (use constant, "
+                                                "linear, catmull-rom or bezier)")
+                                     .arg(name));
+            common.interp = *parsed;
+        }
+        if (key.contains(QLatin1String("handles"))) {
+            const QString handlesPath = member(keyPath, "handles");
+            const QString name = string(handlesPath, key.value(QLatin1String("handles")));
+            const auto parsed = handleTypeFromName(name.toStdString());
+            if (!parsed)
+                fail(handlesPath, QStringLiteral("unknown handle type \"%1\" (use auto-clamped, "
+                                                 "auto, vector, aligned or free)")
+                                      .arg(name));
+            common.handles = *parsed;
+        }
+        if (key.contains(QLatin1String("left")))
+            common.left = handle(member(keyPath, "left"), key.value(QLatin1String("left")));
+        if (key.contains(QLatin1String("right")))
+            common.right = handle(member(keyPath, "right"), key.value(QLatin1String("right")));
+        result.push_back(common);
+    }
+    return result;
+}
+
+Channel readScalarChannel(const QString &path, const QJsonValue &value)
+{
+    if (value.isDouble())
+        return Channel(number(path, value));
+    if (!value.isObject())
+        wrongType(path, value, "a number or an animated channel object");
+    std::vector<double> values;
+    Extrapolation extrapolation;
+    const std::vector<KeyCommon> common = readKeys(path, value.toObject(), &extrapolation,
+                                                   [&](const QString &p, const QJsonValue &v) {
+                                                       values.push_back(number(p, v));
+                                                   });
+    std::vector<Key> keys(common.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        keys[i].frame = common[i].frame;
+        keys[i].value = values[i];
+        keys[i].interp = common[i].interp;
+        keys[i].handles = common[i].handles;
+        keys[i].left = common[i].left;
+        keys[i].right = common[i].right;
+    }
+    Channel channel;
+    channel.setKeys(std::move(keys));
+    channel.setExtrapolation(extrapolation);
+    return channel;
+}
+
+Eigen::Quaterniond quaternion(const QString &path, const QJsonValue &value)
+{
+    const QJsonArray parts = array(path, value);
+    if (parts.size() != 4)
+        fail(path, QStringLiteral("a rotation is [w, x, y, z], found %1 numbers").arg(parts.size()));
+    Eigen::Quaterniond q(number(element(path, 0), parts[0]), number(element(path, 1), parts[1]),
+                         number(element(path, 2), parts[2]), number(element(path, 3), parts[3]));
+    if (!(q.norm() > 1e-12) || !std::isfinite(q.norm()))
+        fail(path, QStringLiteral("a rotation quaternion must not be zero"));
+    return q.normalized();
+}
+
+QuatChannel readRotation(const QString &path, const QJsonValue &value)
+{
+    if (value.isArray())
+        return QuatChannel(quaternion(path, value));
+    if (!value.isObject())
+        wrongType(path, value, "[w, x, y, z] or an animated channel object");
+    std::vector<Eigen::Quaterniond> values;
+    Extrapolation extrapolation;
+    const std::vector<KeyCommon> common = readKeys(path, value.toObject(), &extrapolation,
+                                                   [&](const QString &p, const QJsonValue &v) {
+                                                       values.push_back(quaternion(p, v));
+                                                   });
+    std::vector<QuatChannel::Key> keys(common.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        keys[i].frame = common[i].frame;
+        keys[i].value = values[i];
+        keys[i].interp = common[i].interp;
+    }
+    QuatChannel channel;
+    channel.setKeys(std::move(keys));
+    channel.setExtrapolation(extrapolation);
+    return channel;
+}
+
+/// A translation is [x, y, z] of numbers or channels, or one channel whose key values are
+/// [x, y, z] (split into three channels with the same keys).
+std::array<Channel, 3> readTranslation(const QString &path, const QJsonValue &value)
+{
+    std::array<Channel, 3> result;
+    if (value.isArray()) {
+        const QJsonArray parts = value.toArray();
+        if (parts.size() != 3)
+            fail(path, QStringLiteral("a translation is [x, y, z], found %1 elements")
+                           .arg(parts.size()));
+        for (int axis = 0; axis < 3; ++axis)
+            result[axis] = readScalarChannel(element(path, axis), parts[axis]);
+        return result;
+    }
+    if (!value.isObject())
+        wrongType(path, value, "[x, y, z] or an animated channel object");
+    std::vector<Eigen::Vector3d> values;
+    Extrapolation extrapolation;
+    const std::vector<KeyCommon> common =
+        readKeys(path, value.toObject(), &extrapolation, [&](const QString &p, const QJsonValue &v) {
+            const QJsonArray parts = array(p, v);
+            if (parts.size() != 3)
+                fail(p, QStringLiteral("a translation key value is [x, y, z]"));
+            values.emplace_back(number(element(p, 0), parts[0]), number(element(p, 1), parts[1]),
+                                number(element(p, 2), parts[2]));
+        });
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<Key> keys(common.size());
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            keys[i].frame = common[i].frame;
+            keys[i].value = values[i][axis];
+            keys[i].interp = common[i].interp;
+            keys[i].handles = common[i].handles;
+        }
+        result[axis].setKeys(std::move(keys));
+        result[axis].setExtrapolation(extrapolation);
+    }
+    return result;
+}
+
+void requirePositive(const QString &path, const Channel &radius)
+{
+    if (!radius.isAnimated()) {
+        if (!(radius.staticValue() > 0))
+            fail(path, QStringLiteral("a radius must be greater than 0, found %1")
+                           .arg(radius.staticValue()));
+        return;
+    }
+    const std::vector<Key> &keys = radius.keys();
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (!(keys[i].value > 0))
+            fail(element(member(path, "keys"), static_cast<qsizetype>(i)) + QStringLiteral(".value"),
+                 QStringLiteral("a radius must be greater than 0, found %1").arg(keys[i].value));
+    }
+}
+
+const std::unordered_set<QString> &knownBallMembers()
+{
+    static const std::unordered_set<QString> known{
+        QStringLiteral("id"),          QStringLiteral("name"),     QStringLiteral("parents"),
+        QStringLiteral("radius"),      QStringLiteral("translation"), QStringLiteral("rotation"),
+        QStringLiteral("theta1"),      QStringLiteral("theta2"),   QStringLiteral("phi"),
+        QStringLiteral("side")};
+    return known;
+}
+
+Ball readBall(const QString &path, const QJsonValue &value)
+{
+    const QJsonObject object = nereid::object(path, value);
+    Ball ball;
+    if (!object.contains(QLatin1String("id")))
+        fail(path, QStringLiteral("every ball needs an \"id\""));
+    ball.id = wholeNumber(member(path, "id"), object.value(QLatin1String("id")), 0);
+    if (object.contains(QLatin1String("name")))
+        ball.name = string(member(path, "name"), object.value(QLatin1String("name")));
+    if (object.contains(QLatin1String("parents"))) {
+        const QString parentsPath = member(path, "parents");
+        const QJsonArray parents = array(parentsPath, object.value(QLatin1String("parents")));
+        if (parents.size() > 3)
+            fail(parentsPath,
+                 QStringLiteral("a ball has at most 3 parents, found %1").arg(parents.size()));
+        for (qsizetype i = 0; i < parents.size(); ++i)
+            ball.parents.push_back(wholeNumber(element(parentsPath, i), parents[i], 0));
+    }
+    if (!object.contains(QLatin1String("radius")))
+        fail(path, QStringLiteral("every ball needs a \"radius\""));
+    ball.radius = readScalarChannel(member(path, "radius"), object.value(QLatin1String("radius")));
+    requirePositive(member(path, "radius"), ball.radius);
+
+    const BallKind kind = ball.kind();
+    auto belongs = [&](const char *name, Dof dof) {
+        if (!object.contains(QLatin1String(name)))
+            return false;
+        if (!dofBelongsTo(dof, kind))
+            fail(member(path, name), QStringLiteral("a %1 has no %2 (it has %3 parents)")
+                                         .arg(kindName(kind), QString::fromLatin1(name))
+                                         .arg(ball.parents.size()));
+        return true;
+    };
+    if (belongs("translation", Dof::TranslationX))
+        ball.translation = readTranslation(member(path, "translation"),
+                                           object.value(QLatin1String("translation")));
+    if (belongs("rotation", Dof::Rotation))
+        ball.rotation = readRotation(member(path, "rotation"),
+                                     object.value(QLatin1String("rotation")));
+    if (belongs("theta1", Dof::Theta1))
+        ball.theta1 = readScalarChannel(member(path, "theta1"), object.value(QLatin1String("theta1")));
+    if (belongs("theta2", Dof::Theta2))
+        ball.theta2 = readScalarChannel(member(path, "theta2"), object.value(QLatin1String("theta2")));
+    if (belongs("phi", Dof::Phi))
+        ball.phi = readScalarChannel(member(path, "phi"), object.value(QLatin1String("phi")));
+    if (object.contains(QLatin1String("side"))) {
+        const QString sidePath = member(path, "side");
+        if (kind != BallKind::Ball3)
+            fail(sidePath, QStringLiteral("a %1 has no side (only a Ball3 has one)")
+                               .arg(kindName(kind)));
+        const double side = number(sidePath, object.value(QLatin1String("side")));
+        if (side != 1 && side != -1)
+            fail(sidePath, QStringLiteral("side must be 1 or -1, found %1").arg(side));
+        ball.side = static_cast<int>(side);
+    }
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        if (!knownBallMembers().count(it.key()))
+            ball.unknownMembers.insert(it.key(), it.value());
+    }
+    return ball;
+}
+
+/// Checks ids and parent references, and that the parent graph has no cycle.
+void checkReferences(const std::vector<Ball> &balls)
+{
+    std::unordered_map<int, std::size_t> indexOfId;
+    indexOfId.reserve(balls.size());
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+        const auto [it, inserted] = indexOfId.emplace(balls[i].id, i);
+        if (!inserted)
+            fail(QStringLiteral("balls[%1].id").arg(i),
+                 QStringLiteral("id %1 is already used by balls[%2]").arg(balls[i].id).arg(it->second));
+    }
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+        const std::vector<int> &parents = balls[i].parents;
+        for (std::size_t p = 0; p < parents.size(); ++p) {
+            const QString path = QStringLiteral("balls[%1].parents[%2]").arg(i).arg(p);
+            if (!indexOfId.count(parents[p]))
+                fail(path, QStringLiteral("no ball has id %1").arg(parents[p]));
+            if (parents[p] == balls[i].id)
+                fail(path, QStringLiteral("ball %1 cannot be its own parent").arg(parents[p]));
+            for (std::size_t q = 0; q < p; ++q) {
+                if (parents[q] == parents[p])
+                    fail(path, QStringLiteral("ball %1 is already listed as parents[%2]")
+                                   .arg(parents[p])
+                                   .arg(q));
+            }
+        }
+    }
+    // Kahn's algorithm; whatever is left over lies on or below a cycle.
+    std::vector<int> pending(balls.size(), 0);
+    std::vector<std::vector<std::size_t>> dependents(balls.size());
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+        for (int parent : balls[i].parents) {
+            dependents[indexOfId[parent]].push_back(i);
+            ++pending[i];
+        }
+    }
+    std::vector<std::size_t> ready;
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+        if (pending[i] == 0)
+            ready.push_back(i);
+    }
+    std::size_t done = 0;
+    while (!ready.empty()) {
+        const std::size_t i = ready.back();
+        ready.pop_back();
+        ++done;
+        for (std::size_t d : dependents[i]) {
+            if (--pending[d] == 0)
+                ready.push_back(d);
+        }
+    }
+    if (done == balls.size())
+        return;
+    // Walk parents from a leftover ball until one repeats: that is the cycle.
+    std::size_t start = 0;
+    while (pending[start] == 0)
+        ++start;
+    std::vector<std::size_t> walk;
+    std::unordered_map<std::size_t, std::size_t> seenAt;
+    std::size_t current = start;
+    while (!seenAt.count(current)) {
+        seenAt.emplace(current, walk.size());
+        walk.push_back(current);
+        for (int parent : balls[current].parents) {
+            const std::size_t p = indexOfId[parent];
+            if (pending[p] != 0) {
+                current = p;
+                break;
+            }
+        }
+    }
+    QStringList ids;
+    for (std::size_t k = seenAt[current]; k < walk.size(); ++k)
+        ids << QString::number(balls[walk[k]].id);
+    ids << QString::number(balls[current].id);
+    fail(QStringLiteral("balls[%1].parents").arg(current),
+         QStringLiteral("the parents form a cycle: %1").arg(ids.join(QStringLiteral(" → "))));
+}
+
+QString positionOfOffset(const QByteArray &json, int offset)
+{
+    int line = 1, column = 1;
+    for (int i = 0; i < offset && i < json.size(); ++i) {
+        if (json[i] == '\n') {
+            ++line;
+            column = 1;
+        } else if ((static_cast<unsigned char>(json[i]) & 0xC0) != 0x80) {
+            ++column;
+        }
+    }
+    return QStringLiteral("line %1, column %2").arg(line).arg(column);
+}
+
+DocumentData readDocument(const QByteArray &json)
+{
+    QJsonParseError parseError;
+    const QJsonDocument parsed = QJsonDocument::fromJson(json, &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        fail(positionOfOffset(json, parseError.offset),
+             QStringLiteral("not valid JSON (%1)").arg(parseError.errorString()));
+    if (!parsed.isObject())
+        fail(QString(), QStringLiteral("a document is a JSON object"));
+    const QJsonObject root = parsed.object();
+
+    if (!root.contains(QLatin1String("format")))
+        fail(QStringLiteral("format"), QStringLiteral("missing: a Nereid document has "
+                                                      "\"format\": \"nereid\""));
+    const QString format = string(QStringLiteral("format"), root.value(QLatin1String("format")));
+    if (format != QLatin1String("nereid"))
+        fail(QStringLiteral("format"),
+             QStringLiteral("expected \"nereid\", found \"%1\"").arg(format));
+    if (!root.contains(QLatin1String("version")))
+        fail(QStringLiteral("version"), QStringLiteral("missing"));
+    const int version = wholeNumber(QStringLiteral("version"), root.value(QLatin1String("version")),
+                                    1);
+    if (version > kFormatVersion)
+        fail(QStringLiteral("version"),
+             QStringLiteral("version %1 is newer than this program reads (%2): update Nereid")
+                 .arg(version)
+                 .arg(kFormatVersion));
+
+    DocumentData document;
+    if (root.contains(QLatin1String("name")))
+        document.name = string(QStringLiteral("name"), root.value(QLatin1String("name")));
+    if (root.contains(QLatin1String("fps"))) {
+        document.fps = number(QStringLiteral("fps"), root.value(QLatin1String("fps")));
+        if (!(document.fps > 0))
+            fail(QStringLiteral("fps"), QStringLiteral("must be greater than 0"));
+    }
+    if (root.contains(QLatin1String("frames"))) {
+        const QJsonArray frames = array(QStringLiteral("frames"), root.value(QLatin1String("frames")));
+        if (frames.size() != 2)
+            fail(QStringLiteral("frames"), QStringLiteral("expected [first, last]"));
+        document.firstFrame = number(QStringLiteral("frames[0]"), frames[0]);
+        document.lastFrame = number(QStringLiteral("frames[1]"), frames[1]);
+        if (document.lastFrame < document.firstFrame)
+            fail(QStringLiteral("frames"), QStringLiteral("the last frame comes before the first"));
+    }
+    if (root.contains(QLatin1String("skin"))) {
+        const QJsonObject skin = object(QStringLiteral("skin"), root.value(QLatin1String("skin")));
+        for (auto it = skin.begin(); it != skin.end(); ++it) {
+            if (it.key() == QLatin1String("preserve_volume")) {
+                if (!it.value().isBool())
+                    wrongType(QStringLiteral("skin.preserve_volume"), it.value(), "true or false");
+                document.preserveVolume = it.value().toBool();
+            } else {
+                document.skinUnknownMembers.insert(it.key(), it.value());
+            }
+        }
+    }
+    std::vector<Ball> balls;
+    if (root.contains(QLatin1String("balls"))) {
+        const QJsonArray array = nereid::array(QStringLiteral("balls"),
+                                               root.value(QLatin1String("balls")));
+        balls.reserve(array.size());
+        for (qsizetype i = 0; i < array.size(); ++i)
+            balls.push_back(readBall(element(QStringLiteral("balls"), i), array[i]));
+    }
+    checkReferences(balls);
+    document.graph = BallGraph(std::move(balls));
+
+    static const std::unordered_set<QString> known{
+        QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("name"),
+        QStringLiteral("fps"),    QStringLiteral("frames"),  QStringLiteral("balls"),
+        QStringLiteral("skin")};
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        if (!known.count(it.key()))
+            document.unknownMembers.insert(it.key(), it.value());
+    }
+    return document;
+}
+
+} // namespace
+
+LoadResult parseDocument(const QByteArray &json)
+{
+    LoadResult result;
+    try {
+        result.document = readDocument(json);
+    } catch (const InvalidDocument &invalid) {
+        result.error = invalid.message;
+    }
+    return result;
+}
+
+LoadResult loadDocument(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        LoadResult result;
+        result.error = QStringLiteral("cannot open %1: %2").arg(path, file.errorString());
+        return result;
+    }
+    return parseDocument(file.readAll());
+}
+
+} // namespace nereid

@@ -1,0 +1,64 @@
+#pragma once
+
+#include "skin/ballpivoting.h"
+#include "skin/skinmesh.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace nereid {
+
+// Combinatorial state of a triangle mesh (faces over vertex indices).
+struct TopologyReport
+{
+    int boundaryEdges = 0;       // directed edges whose twin is missing
+    int nonManifoldEdges = 0;    // directed edges used by more than one face
+    int nonManifoldVertices = 0; // used vertices whose faces do not form one single fan
+    int degenerateFaces = 0;     // faces repeating a vertex
+    int components = 0;          // connected pieces (through edges)
+    bool isClosed() const { return boundaryEdges == 0; }
+    // Each edge in exactly two faces with opposite directions (so orientation is consistent),
+    // each vertex a single fan.
+    bool isClosedManifold() const
+    {
+        return boundaryEdges == 0 && nonManifoldEdges == 0 && nonManifoldVertices == 0
+               && degenerateFaces == 0;
+    }
+};
+
+TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &faces);
+
+// Enclosed (signed) volume, world units cubed; positive for an outward-oriented closed mesh.
+double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
+                      const std::vector<SkinFace> &faces);
+
+// Number of pairs of faces that intersect other than in their shared vertices or edge
+// (non-coplanar cases; found with a hashed grid, not all pairs). Stops after maxCount.
+int countSelfIntersections(const std::vector<Eigen::Vector3d> &points,
+                           const std::vector<SkinFace> &faces, int maxCount = 1000000);
+
+// Distribution of the triangles' smallest angles, in degrees.
+struct AngleStats
+{
+    double minAngle = 180;
+    double meanMinAngle = 0;
+    std::array<int, 7> histogram{}; // smallest angle in [0,5) [5,10) [10,15) [15,20) [20,30) [30,45) [45,60]
+    int below(double degrees, const std::vector<double> &angles) const;
+};
+AngleStats angleStats(const std::vector<Eigen::Vector3d> &points,
+                      const std::vector<SkinFace> &faces, std::vector<double> *minAngles = nullptr);
+
+// The whole verdict: closed 2-manifold, outward (positive volume), and, if asked, free of
+// self-intersections.
+bool isWatertight(const std::vector<Eigen::Vector3d> &points, const std::vector<SkinFace> &faces,
+                  bool checkIntersections = true);
+
+// The same checks on an OpenMesh mesh (its vertices and faces are copied out).
+void meshArrays(const SkinTriMesh &mesh, std::vector<Eigen::Vector3d> *points,
+                std::vector<SkinFace> *faces);
+bool isWatertight(const SkinTriMesh &mesh, bool checkIntersections = true);
+double enclosedVolume(const SkinTriMesh &mesh);
+
+} // namespace nereid

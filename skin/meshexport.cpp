@@ -1,0 +1,46 @@
+// OpenMesh registers its readers and writers in MeshIO.hh, which must come before the kernel.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include "skin/meshexport.h"
+
+#include <QFileInfo>
+
+namespace nereid {
+
+bool exportMesh(const SkinTriMesh &mesh, const QString &path, QString *error)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
+    if (suffix == QLatin1String("stl") || suffix == QLatin1String("ply"))
+        options += OpenMesh::IO::Options::Binary;
+    else if (suffix != QLatin1String("obj") && suffix != QLatin1String("off")) {
+        if (error)
+            *error = QStringLiteral("Cannot write '%1': unknown mesh format '.%2'; use .obj, "
+                                    ".ply, .stl or .off.")
+                         .arg(path, suffix);
+        return false;
+    }
+    const QFileInfo info(path);
+    if (!info.absoluteDir().exists()) {
+        if (error)
+            *error = QStringLiteral("Cannot write '%1': the folder '%2' does not exist; create it "
+                                    "or choose another path.")
+                         .arg(path, info.absolutePath());
+        return false;
+    }
+    try {
+        if (OpenMesh::IO::write_mesh(mesh, path.toStdString(), options))
+            return true;
+    } catch (const std::exception &e) {
+        if (error)
+            *error = QStringLiteral("Cannot write '%1': %2.").arg(path, QString::fromUtf8(e.what()));
+        return false;
+    }
+    if (error)
+        *error = QStringLiteral("Cannot write '%1': check that the file is writable and that "
+                                "the disk is not full.")
+                     .arg(path);
+    return false;
+}
+
+} // namespace nereid

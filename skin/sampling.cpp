@@ -1,0 +1,266 @@
+#include "skin/sampling.h"
+
+#include "skin/pointindex.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace nereid {
+
+namespace {
+
+bool isCancelled(const std::atomic<bool> *cancel)
+{
+    return cancel && cancel->load(std::memory_order_relaxed);
+}
+
+Eigen::Vector3d perpendicular(const Eigen::Vector3d &u)
+{
+    const Eigen::Vector3d a = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX()
+                                                    : Eigen::Vector3d::UnitY();
+    return (a - a.dot(u) * u).normalized();
+}
+
+// Generatrix parameter t of the point of cone `prim`'s side nearest p, unclamped.
+double coneParameter(const SkinSolid &solid, int prim, const Eigen::Vector3d &p)
+{
+    const auto [ia, ib] = solid.coneBalls(prim);
+    const SkinBall &A = solid.ball(ia);
+    const SkinBall &B = solid.ball(ib);
+    const Eigen::Vector3d axis = B.center - A.center;
+    const double d = axis.norm();
+    const Eigen::Vector3d u = axis / d;
+    const double sb = solid.alpha() * (A.radius - B.radius) / d;
+    const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
+    const Eigen::Vector3d v = p - A.center;
+    const double x = v.dot(u);
+    const double y = (v - x * u).norm();
+    return (x * cb - y * sb) / (d * cb);
+}
+
+} // namespace
+
+double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution)
+{
+    const double f = kSpacingFactor / resolution;
+    if (!solid.isCone(prim))
+        return f * solid.alpha() * solid.ball(prim).radius;
+    const auto [ia, ib] = solid.coneBalls(prim);
+    const double t = std::clamp(coneParameter(solid, prim, p), 0.0, 1.0);
+    return f * solid.alpha() * ((1 - t) * solid.ball(ia).radius + t * solid.ball(ib).radius);
+}
+
+bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove)
+{
+    const Eigen::Vector3d start = p;
+    Eigen::Vector3d q = p;
+    const double scale = std::max(solid.primitiveRadius(a), solid.primitiveRadius(b));
+    for (int it = 0; it < 12; ++it) {
+        Eigen::Vector3d ga, gb;
+        const double fa = solid.primitiveDistance(a, q, &ga);
+        const double fb = solid.primitiveDistance(b, q, &gb);
+        if (std::abs(fa) < 1e-12 * scale && std::abs(fb) < 1e-12 * scale)
+            break;
+        const double c = ga.dot(gb);
+        if (std::abs(c) > 0.995) // nearly tangent: no well-defined crease here
+            return false;
+        const double inv = 1 / (1 - c * c);
+        const double la = inv * (fa - c * fb);
+        const double lb = inv * (fb - c * fa);
+        q -= la * ga + lb * gb;
+        if ((q - start).norm() > maxMove)
+            return false;
+    }
+    if (std::abs(solid.primitiveDistance(a, q)) > 1e-9 * scale
+        || std::abs(solid.primitiveDistance(b, q)) > 1e-9 * scale)
+        return false;
+    p = q;
+    return true;
+}
+
+bool placeSample(const SkinSolid &solid, SkinSample &s)
+{
+    switch (s.kind) {
+    case SampleKind::Ball:
+        s.position = solid.ballPoint(s.prim, s.dir);
+        s.normal = s.dir;
+        return true;
+    case SampleKind::Cone:
+        s.position = solid.conePoint(s.prim, s.t, s.dir, &s.normal);
+        return true;
+    case SampleKind::Crease: {
+        Eigen::Vector3d q = s.position;
+        if (!projectToCrease(solid, s.prim, s.prim2, q, 4 * s.spacing))
+            return false;
+        Eigen::Vector3d ga, gb;
+        solid.primitiveDistance(s.prim, q, &ga);
+        solid.primitiveDistance(s.prim2, q, &gb);
+        s.position = q;
+        s.normal = (ga + gb).normalized();
+        return true;
+    }
+    }
+    return false;
+}
+
+std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
+                                      const std::atomic<bool> *cancel)
+{
+    resolution = std::clamp(resolution, 0.05, 20.0);
+    const double f = kSpacingFactor / resolution;
+    std::vector<SkinSample> kept;    // uncovered and far from every other primitive
+    std::vector<SkinSample> seam;    // uncovered, near another primitive: thinned below
+    std::vector<SkinSample> creases; // on intersection curves: thinned below, first
+
+    std::vector<int> nearPrims;
+    // Classifies a lattice point of primitive `own`: covered, near a seam, or free; and
+    // spawns crease points where a non-tangent primitive's surface passes close by.
+    const auto consider = [&](SkinSample s) {
+        const int own = s.prim;
+        bool covered = false;
+        bool near = false;
+        nearPrims.clear();
+        solid.forEachNear(s.position, [&](int other) {
+            if (other == own)
+                return;
+            const double d = solid.primitiveDistance(other, s.position);
+            if (d < -1e-12 * s.spacing)
+                covered = true;
+            if (d < 0.7 * s.spacing)
+                near = true;
+            if (std::abs(d) < 0.5 * s.spacing && !solid.isSmoothNeighbour(own, other))
+                nearPrims.push_back(other);
+        });
+        for (int other : nearPrims) {
+            Eigen::Vector3d q = s.position;
+            if (!projectToCrease(solid, own, other, q, s.spacing))
+                continue;
+            bool onSurface = true;
+            solid.forEachNear(q, [&](int third) {
+                if (third != own && third != other
+                    && solid.primitiveDistance(third, q) < -1e-9 * s.spacing)
+                    onSurface = false;
+            });
+            if (!onSurface)
+                continue;
+            SkinSample c;
+            c.kind = SampleKind::Crease;
+            c.prim = std::min(own, other);
+            c.prim2 = std::max(own, other);
+            c.position = q;
+            Eigen::Vector3d ga, gb;
+            solid.primitiveDistance(own, q, &ga);
+            solid.primitiveDistance(other, q, &gb);
+            c.normal = (ga + gb).normalized();
+            c.spacing = std::min(spacingOn(solid, own, q, resolution),
+                                 spacingOn(solid, other, q, resolution));
+            c.nearSeam = true;
+            creases.push_back(c);
+        }
+        if (covered)
+            return;
+        s.nearSeam = near;
+        (near ? seam : kept).push_back(s);
+    };
+
+    // Balls: a Fibonacci lattice, about one point per sqrt(3)/2 s^2 of area.
+    const int ballPoints = std::max(
+        12, int(std::ceil(4 * std::numbers::pi / (std::sqrt(3.0) / 2 * f * f))));
+    const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+    for (int b = 0; b < solid.ballCount(); ++b) {
+        if (isCancelled(cancel))
+            return {};
+        const double spacing = f * solid.alpha() * solid.ball(b).radius;
+        for (int k = 0; k < ballPoints; ++k) {
+            const double z = 1 - (2 * k + 1.0) / ballPoints;
+            const double rho = std::sqrt(std::max(0.0, 1 - z * z));
+            const double phi = golden * k;
+            SkinSample s;
+            s.kind = SampleKind::Ball;
+            s.prim = b;
+            s.dir = Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z);
+            s.spacing = spacing;
+            placeSample(solid, s);
+            consider(s);
+        }
+    }
+    // Cone sides: staggered rings, as many points per ring at every t (spacing follows radius).
+    for (int prim = solid.ballCount(); prim < solid.primitiveCount(); ++prim) {
+        if (isCancelled(cancel))
+            return {};
+        const auto [ia, ib] = solid.coneBalls(prim);
+        const double ra = solid.alpha() * solid.ball(ia).radius;
+        const double rb = solid.alpha() * solid.ball(ib).radius;
+        const Eigen::Vector3d u = solid.coneAxis(prim);
+        const double d = (solid.ball(ib).center - solid.ball(ia).center).norm();
+        const double sb = (ra - rb) / d;
+        const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
+        const double length = d * cb;
+        const int perRing = std::max(6, int(std::ceil(2 * std::numbers::pi * cb / f)));
+        const Eigen::Vector3d e1 = perpendicular(u);
+        const Eigen::Vector3d e2 = u.cross(e1);
+        std::vector<double> rings{0.0};
+        while (true) {
+            const double t = rings.back();
+            const double step = std::sqrt(3.0) / 2 * f * ((1 - t) * ra + t * rb) / length;
+            if (t + 1.5 * step >= 1) {
+                rings.push_back(1.0);
+                break;
+            }
+            rings.push_back(t + step);
+        }
+        for (size_t ring = 0; ring < rings.size(); ++ring) {
+            const double t = rings[ring];
+            const double offset = (ring % 2) * 0.5;
+            for (int k = 0; k < perRing; ++k) {
+                const double phi = 2 * std::numbers::pi * (k + offset) / perRing;
+                SkinSample s;
+                s.kind = SampleKind::Cone;
+                s.prim = prim;
+                s.t = t;
+                s.dir = std::cos(phi) * e1 + std::sin(phi) * e2;
+                s.spacing = f * ((1 - t) * ra + t * rb);
+                placeSample(solid, s);
+                consider(s);
+            }
+        }
+    }
+    if (isCancelled(cancel))
+        return {};
+
+    // The paper's second remedy: redraw (here: drop) a sample that lands too close to one
+    // already accepted. Creases go first so the curves stay sampled.
+    std::vector<SkinSample> contested = std::move(creases);
+    const size_t creaseCount = contested.size();
+    contested.insert(contested.end(), seam.begin(), seam.end());
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(contested.size());
+    for (const auto &s : contested)
+        points.push_back(s.position);
+    std::vector<char> removed(contested.size(), 0);
+    if (!points.empty()) {
+        PointIndex index(points);
+        std::vector<std::pair<std::uint32_t, double>> found;
+        for (size_t i = 0; i < contested.size(); ++i) {
+            if (removed[i])
+                continue;
+            index.radius(points[i], 0.7 * contested[i].spacing, found);
+            for (const auto &[j, d2] : found) {
+                if (j <= i || removed[j])
+                    continue;
+                const bool bothCrease = i < creaseCount && j < creaseCount;
+                const double limit = (bothCrease ? 0.7 : 0.6)
+                                     * std::min(contested[i].spacing, contested[j].spacing);
+                if (d2 < limit * limit)
+                    removed[j] = 1;
+            }
+        }
+    }
+    for (size_t i = 0; i < contested.size(); ++i)
+        if (!removed[i])
+            kept.push_back(contested[i]);
+    return kept;
+}
+
+} // namespace nereid

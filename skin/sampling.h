@@ -1,0 +1,58 @@
+#pragma once
+
+#include "skin/solid.h"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+namespace nereid {
+
+// Where a sample lies, so it can follow its primitive when alpha changes.
+enum class SampleKind : std::uint8_t {
+    Ball,  // on ball `prim`, at unit direction `dir` from its centre
+    Cone,  // on the side of cone `prim`, at generatrix parameter `t` in [0,1], azimuth `dir`
+    Crease // on the intersection curve of primitives `prim` and `prim2`
+};
+
+// One surface sample: position and outward unit normal in world units, and the local target
+// spacing (world units) that ball pivoting uses to choose its ball radius.
+struct SkinSample
+{
+    Eigen::Vector3d position;
+    Eigen::Vector3d normal;
+    Eigen::Vector3d dir;
+    double t = 0;
+    double spacing = 0;
+    int prim = -1;
+    int prim2 = -1;
+    SampleKind kind = SampleKind::Ball;
+    bool nearSeam = false; // within a spacing of another primitive (repulsion moves only these)
+};
+
+// Relative spacing of the samples: spacing = kSpacingFactor * local radius / resolution.
+inline constexpr double kSpacingFactor = 0.3;
+
+// Samples of the solid's surface at the solid's current alpha: a Fibonacci lattice on each ball
+// and staggered rings on each cone side, kept only where no other primitive covers them; points
+// ON every crease (intersection curve of two primitives that are not tangent); then samples
+// too close to one another across seams are redrawn away (greedy thinning, creases first).
+// Returns an empty vector if *cancel becomes true.
+std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
+                                      const std::atomic<bool> *cancel = nullptr);
+
+// Moves a sample onto the solid at the solid's current alpha, keeping its parameters (a ball
+// direction, a cone (t, azimuth), or a crease's two primitives: re-projected by Newton steps).
+// Returns false if a crease point could not be re-projected (it keeps its old position).
+bool placeSample(const SkinSolid &solid, SkinSample &sample);
+
+// Target spacing on primitive `prim` near point p (world units).
+double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);
+
+// Projects p onto the intersection curve of primitives a and b (Newton on both distance
+// functions). Returns false if it does not converge within `maxMove` of p.
+bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove);
+
+} // namespace nereid

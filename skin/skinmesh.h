@@ -1,0 +1,48 @@
+#pragma once
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+namespace nereid {
+
+// Vertex positions and normals in double precision; the skin is exported from this type.
+struct SkinMeshTraits : public OpenMesh::DefaultTraits
+{
+    using Point = OpenMesh::Vec3d;
+    using Normal = OpenMesh::Vec3d;
+    VertexAttributes(OpenMesh::Attributes::Normal);
+    FaceAttributes(OpenMesh::Attributes::Normal);
+};
+
+using SkinTriMesh = OpenMesh::TriMesh_ArrayKernelT<SkinMeshTraits>;
+
+// Wall-clock time of each stage of buildSkin, in milliseconds.
+struct SkinTimings
+{
+    double sampling = 0;  // candidates, coverage, crease points, thinning
+    double repulsion = 0; // relaxation of the samples near seams
+    double pivoting = 0;  // ball pivoting
+    double closing = 0;   // hole closing
+    double volume = 0;    // alpha search (moving the vertices with their primitives)
+    double checks = 0;    // verification (closed, manifold, oriented, self-intersections)
+    double output = 0;    // building the OpenMesh mesh
+};
+
+// The result of buildSkin. `watertight` is the verdict of the checks in meshchecks.h on the
+// final mesh (closed, 2-manifold, consistently oriented outward, no self-intersections); it is
+// never assumed.
+struct SkinMesh
+{
+    SkinTriMesh mesh;
+    double volume = 0;       // enclosed volume of the mesh
+    double targetVolume = 0; // sum of 4/3 pi r^3 (full radii)
+    double alpha = 1;        // shrink factor of the solid the mesh approximates
+    bool watertight = false;
+    bool cancelled = false;   // the build was cancelled; the mesh is empty
+    int holesClosed = 0;      // boundary loops the hole-closing pass had to fill
+    int remeshes = 0;         // extra sampling+pivoting passes (alpha moved too far)
+    double ms = 0;            // total wall-clock time
+    SkinTimings timings;
+    int sampleCount = 0;
+};
+
+} // namespace nereid

@@ -1,0 +1,95 @@
+#include "skin/skinscheduler.h"
+
+#include "skin/buildskin.h"
+
+#include <QMetaObject>
+
+namespace nereid {
+
+SkinScheduler::SkinScheduler(QObject *parent)
+    : QObject(parent)
+{
+    qRegisterMetaType<std::shared_ptr<const nereid::SkinMesh>>();
+    m_pool.setMaxThreadCount(1);
+    m_pool.setObjectName(QStringLiteral("SkinScheduler"));
+}
+
+SkinScheduler::~SkinScheduler()
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_shuttingDown = true;
+        m_pending.reset();
+        if (m_cancel)
+            m_cancel->store(true);
+    }
+    m_pool.waitForDone();
+}
+
+quint64 SkinScheduler::request(SkinInput snapshot, SkinOptions options)
+{
+    const quint64 generation = ++m_latest;
+    bool start = false;
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_pending)
+            m_cancelled.fetch_add(1); // superseded before it started
+        m_pending = Job{std::move(snapshot), options, generation};
+        if (m_cancel)
+            m_cancel->store(true); // the running build is stale now
+        if (!m_running) {
+            m_running = true;
+            start = true;
+        }
+    }
+    if (start)
+        m_pool.start([this] { work(); });
+    return generation;
+}
+
+void SkinScheduler::waitForIdle()
+{
+    std::unique_lock lock(m_mutex);
+    m_idle.wait(lock, [this] { return !m_running && !m_pending; });
+}
+
+void SkinScheduler::work()
+{
+    while (true) {
+        Job job;
+        std::shared_ptr<std::atomic<bool>> cancel;
+        {
+            std::lock_guard lock(m_mutex);
+            if (!m_pending || m_shuttingDown) {
+                m_running = false;
+                m_cancel.reset();
+                m_idle.notify_all();
+                return;
+            }
+            job = std::move(*m_pending);
+            m_pending.reset();
+            cancel = std::make_shared<std::atomic<bool>>(false);
+            m_cancel = cancel;
+        }
+        auto mesh = std::make_shared<SkinMesh>(buildSkin(job.input, job.options, cancel.get()));
+        if (cancel->load() || mesh->cancelled) {
+            m_cancelled.fetch_add(1);
+            continue;
+        }
+        std::shared_ptr<const SkinMesh> result = std::move(mesh);
+        const quint64 generation = job.generation;
+        QMetaObject::invokeMethod(
+            this, [this, result, generation] { deliver(result, generation); },
+            Qt::QueuedConnection);
+    }
+}
+
+void SkinScheduler::deliver(std::shared_ptr<const SkinMesh> mesh, quint64 generation)
+{
+    if (generation <= m_delivered)
+        return; // a newer mesh is already out
+    m_delivered = generation;
+    emit meshReady(std::move(mesh), generation);
+}
+
+} // namespace nereid

@@ -1,0 +1,215 @@
+#include "skin/solid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace nereid {
+
+namespace {
+
+std::int64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z)
+{
+    constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
+    return ((x & mask) << 42) | ((y & mask) << 21) | (z & mask);
+}
+
+// Any unit vector perpendicular to unit u.
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d &u)
+{
+    const Eigen::Vector3d a = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX()
+                                                    : Eigen::Vector3d::UnitY();
+    return (a - a.dot(u) * u).normalized();
+}
+
+} // namespace
+
+SkinSolid::SkinSolid(const SkinInput &input, double alpha)
+    : m_balls(input.balls)
+    , m_alpha(alpha)
+{
+    const int n = int(m_balls.size());
+    m_ballLinks.resize(size_t(n));
+    for (const auto &[a, b] : input.links) {
+        if (a < 0 || b < 0 || a >= n || b >= n || a == b)
+            continue;
+        const double d = (m_balls[size_t(a)].center - m_balls[size_t(b)].center).norm();
+        // A hull adds nothing when one ball holds the other (impossible for touching balls).
+        if (d <= std::abs(m_balls[size_t(a)].radius - m_balls[size_t(b)].radius) + 1e-12)
+            continue;
+        const int prim = n + int(m_links.size());
+        m_links.emplace_back(a, b);
+        m_ballLinks[size_t(a)].push_back(prim);
+        m_ballLinks[size_t(b)].push_back(prim);
+    }
+
+    std::vector<double> radii;
+    double maxRadius = 0;
+    for (const auto &b : m_balls) {
+        radii.push_back(b.radius);
+        maxRadius = std::max(maxRadius, b.radius);
+    }
+    if (radii.empty())
+        return;
+    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
+    m_cell = std::max(2.0 * radii[radii.size() / 2], 1e-9);
+    m_margin = 0.5 * maxRadius;
+
+    // Hash every primitive's box at alpha = 1, grown by half its largest radius.
+    for (int prim = 0; prim < primitiveCount(); ++prim) {
+        const auto [a, b] = coneBalls(prim);
+        const SkinBall &ba = m_balls[size_t(a)];
+        const SkinBall &bb = m_balls[size_t(b)];
+        const double grow = 1.5 * std::max(ba.radius, bb.radius);
+        const Eigen::Vector3d lo = ba.center.cwiseMin(bb.center).array() - grow;
+        const Eigen::Vector3d hi = ba.center.cwiseMax(bb.center).array() + grow;
+        const Eigen::Vector3d cl = (lo / m_cell).array().floor();
+        const Eigen::Vector3d ch = (hi / m_cell).array().floor();
+        for (auto x = std::int64_t(cl.x()); x <= std::int64_t(ch.x()); ++x)
+            for (auto y = std::int64_t(cl.y()); y <= std::int64_t(ch.y()); ++y)
+                for (auto z = std::int64_t(cl.z()); z <= std::int64_t(ch.z()); ++z)
+                    m_cells[packCell(x, y, z)].push_back(prim);
+    }
+}
+
+std::int64_t SkinSolid::cellKey(const Eigen::Vector3d &p) const
+{
+    return packCell(std::int64_t(std::floor(p.x() / m_cell)),
+                    std::int64_t(std::floor(p.y() / m_cell)),
+                    std::int64_t(std::floor(p.z() / m_cell)));
+}
+
+std::pair<int, int> SkinSolid::coneBalls(int prim) const
+{
+    if (prim < ballCount())
+        return {prim, prim};
+    return m_links[size_t(prim - ballCount())];
+}
+
+double SkinSolid::primitiveRadius(int prim) const
+{
+    const auto [a, b] = coneBalls(prim);
+    return m_alpha * std::min(m_balls[size_t(a)].radius, m_balls[size_t(b)].radius);
+}
+
+bool SkinSolid::isSmoothNeighbour(int a, int b) const
+{
+    if (a == b)
+        return true;
+    if (isCone(a) == isCone(b))
+        return false;
+    const int ball = isCone(a) ? b : a;
+    const auto [c0, c1] = coneBalls(isCone(a) ? a : b);
+    return ball == c0 || ball == c1;
+}
+
+double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) const
+{
+    return primitiveDistance(prim, p, nullptr);
+}
+
+double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p,
+                                    Eigen::Vector3d *grad) const
+{
+    const auto sphere = [&](const SkinBall &b) {
+        const Eigen::Vector3d v = p - b.center;
+        const double len = v.norm();
+        if (grad)
+            *grad = len > 0 ? Eigen::Vector3d(v / len) : Eigen::Vector3d::UnitZ();
+        return len - m_alpha * b.radius;
+    };
+    if (!isCone(prim))
+        return sphere(m_balls[size_t(prim)]);
+
+    const auto [ia, ib] = coneBalls(prim);
+    const SkinBall &A = m_balls[size_t(ia)];
+    const SkinBall &B = m_balls[size_t(ib)];
+    const Eigen::Vector3d axis = B.center - A.center;
+    const double d = axis.norm();
+    const Eigen::Vector3d u = axis / d;
+    const double ra = m_alpha * A.radius;
+    const double rb = m_alpha * B.radius;
+    const double sb = (ra - rb) / d;
+    const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
+    const Eigen::Vector3d v = p - A.center;
+    const double x = v.dot(u);
+    const Eigen::Vector3d radial = v - x * u;
+    const double y = radial.norm();
+    // Coordinate along the side's generatrix, 0 at A's tangent circle, d*cb at B's.
+    const double q = x * cb - y * sb;
+    if (q < 0)
+        return sphere(A);
+    if (q > d * cb)
+        return sphere(B);
+    if (grad) {
+        const Eigen::Vector3d w = y > 1e-300 ? Eigen::Vector3d(radial / y) : anyPerpendicular(u);
+        *grad = sb * u + cb * w;
+    }
+    return x * sb + y * cb - ra;
+}
+
+double SkinSolid::distance(const Eigen::Vector3d &p, int *nearestPrim) const
+{
+    double best = std::numeric_limits<double>::max();
+    int bestPrim = -1;
+    forEachNear(p, [&](int prim) {
+        const double d = primitiveDistance(prim, p);
+        if (d < best) {
+            best = d;
+            bestPrim = prim;
+        }
+    });
+    if (nearestPrim)
+        *nearestPrim = bestPrim;
+    return best;
+}
+
+double SkinSolid::localRadius(const Eigen::Vector3d &p) const
+{
+    double best = std::numeric_limits<double>::max();
+    double radius = 0;
+    forEachNear(p, [&](int prim) {
+        const double d = std::abs(primitiveDistance(prim, p));
+        if (d < best) {
+            best = d;
+            radius = primitiveRadius(prim);
+        }
+    });
+    return radius;
+}
+
+Eigen::Vector3d SkinSolid::coneAxis(int prim) const
+{
+    const auto [ia, ib] = coneBalls(prim);
+    return (m_balls[size_t(ib)].center - m_balls[size_t(ia)].center).normalized();
+}
+
+Eigen::Vector3d SkinSolid::conePoint(int prim, double t, const Eigen::Vector3d &w,
+                                     Eigen::Vector3d *normal) const
+{
+    const auto [ia, ib] = coneBalls(prim);
+    const SkinBall &A = m_balls[size_t(ia)];
+    const SkinBall &B = m_balls[size_t(ib)];
+    const Eigen::Vector3d axis = B.center - A.center;
+    const double d = axis.norm();
+    const Eigen::Vector3d u = axis / d;
+    const double ra = m_alpha * A.radius;
+    const double rb = m_alpha * B.radius;
+    const double sb = (ra - rb) / d;
+    const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
+    const Eigen::Vector3d m = sb * u + cb * w;
+    if (normal)
+        *normal = m;
+    return (1 - t) * (A.center + ra * m) + t * (B.center + rb * m);
+}
+
+double SkinSolid::targetVolume() const
+{
+    double v = 0;
+    for (const auto &b : m_balls)
+        v += 4.0 / 3.0 * std::numbers::pi * b.radius * b.radius * b.radius;
+    return v;
+}
+
+} // namespace nereid

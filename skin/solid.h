@@ -1,0 +1,86 @@
+#pragma once
+
+#include "skin/skininput.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace nereid {
+
+// The solid of spec section 6 for a shrink factor alpha: every ball shrunk to alpha*r and, for
+// every linked pair, the convex hull of its two shrunk balls (a round cone). Primitive indices:
+// balls first (primitive i is ball i), then one cone per link (primitive balls+k is link k).
+// Lengths are in world units; signed distances are negative inside.
+class SkinSolid
+{
+public:
+    SkinSolid(const SkinInput &input, double alpha);
+
+    void setAlpha(double alpha) { m_alpha = alpha; }
+    double alpha() const { return m_alpha; }
+
+    int primitiveCount() const { return int(m_balls.size() + m_links.size()); }
+    int ballCount() const { return int(m_balls.size()); }
+    bool isCone(int prim) const { return prim >= ballCount(); }
+    // The two balls of a cone primitive (or the ball twice).
+    std::pair<int, int> coneBalls(int prim) const;
+    const SkinBall &ball(int i) const { return m_balls[size_t(i)]; }
+
+    // Signed distance from p to one primitive's surface (exact for spheres and round cones).
+    double primitiveDistance(int prim, const Eigen::Vector3d &p) const;
+    // Signed distance and its gradient (the outward unit normal of the nearest surface point).
+    double primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::Vector3d *grad) const;
+    // Radius of a primitive at the current alpha: the ball's, or the smaller of a cone's two.
+    double primitiveRadius(int prim) const;
+    // True if the primitives are tangent along a whole circle (a ball and a cone of its links),
+    // so their union is smooth there and has no crease.
+    bool isSmoothNeighbour(int a, int b) const;
+
+    // Calls f(prim) for every primitive whose bounding box, at alpha = 1 and grown by the
+    // margin given to the constructor's grid, contains p. Cheap: a hashed grid lookup.
+    template<typename F>
+    void forEachNear(const Eigen::Vector3d &p, F &&f) const
+    {
+        auto it = m_cells.find(cellKey(p));
+        if (it == m_cells.end())
+            return;
+        for (int prim : it->second)
+            f(prim);
+    }
+    // Signed distance of the union; also returns the nearest primitive. Far from the solid
+    // (no primitive near) the result is +margin and prim = -1.
+    double distance(const Eigen::Vector3d &p, int *nearestPrim = nullptr) const;
+    // Local radius at p (spec of the Hausdorff bound): radius of the nearest primitive.
+    double localRadius(const Eigen::Vector3d &p) const;
+    double margin() const { return m_margin; }
+
+    // Point of a ball primitive for a fixed outward direction n (unit).
+    Eigen::Vector3d ballPoint(int ball, const Eigen::Vector3d &n) const
+    {
+        return m_balls[size_t(ball)].center + m_alpha * m_balls[size_t(ball)].radius * n;
+    }
+    // Point on a cone's side: t in [0, 1] from the first ball's tangent circle to the second's,
+    // w a unit vector perpendicular to the axis (the azimuth). Also returns the outward normal.
+    Eigen::Vector3d conePoint(int prim, double t, const Eigen::Vector3d &w,
+                              Eigen::Vector3d *normal = nullptr) const;
+    // Unit axis of a cone (first ball to second).
+    Eigen::Vector3d coneAxis(int prim) const;
+
+    double targetVolume() const;
+
+private:
+    std::int64_t cellKey(const Eigen::Vector3d &p) const;
+
+    std::vector<SkinBall> m_balls;
+    std::vector<std::pair<int, int>> m_links;
+    std::vector<std::vector<int>> m_ballLinks; // cone primitives touching each ball
+    double m_alpha = 1;
+    double m_margin = 0;
+    double m_cell = 1;
+    std::unordered_map<std::int64_t, std::vector<int>> m_cells;
+};
+
+} // namespace nereid

@@ -1,0 +1,3 @@
+# Helpers shared by tests, benchmarks and fuzz targets: seeded random creatures.
+add_library(nereid_test_support STATIC randomcreature.h randomcreature.cpp)
+target_link_libraries(nereid_test_support PUBLIC nereid_model)

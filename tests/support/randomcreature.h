@@ -1,0 +1,28 @@
+#pragma once
+
+#include "model/ballgraph.h"
+
+#include <cstdint>
+
+namespace nereid::test {
+
+/// Options for random graphs.
+struct RandomGraphOptions
+{
+    int balls = 50;
+    bool animate = true;  ///< make roughly half the angles animated
+    double minRadius = 0.1;
+    double maxRadius = 2.0;
+};
+
+/// A random valid graph of every kind of ball (not necessarily collision-free), from \a seed.
+BallGraph randomGraph(std::uint32_t seed, const RandomGraphOptions &options = {});
+
+/// A random collision-free creature grown with the model's own add/insert/triplet/quadruplet
+/// edits (each checked by the scene, so every kept step is collision-free at frame 0).
+BallGraph randomCreature(std::uint32_t seed, int balls);
+
+/// A chain of \a length Ball1s below one root, with every angle animated when \a animate.
+BallGraph chain(int length, bool animate);
+
+} // namespace nereid::test
