@@ -7,6 +7,18 @@
 namespace nereid {
 
 namespace {
+// Normalizes, but leaves a quaternion that is already unit to rounding untouched, so that
+// normalizing again (as every load does) never changes the stored numbers.
+Eigen::Quaterniond unitQuaternion(const Eigen::Quaterniond &q)
+{
+    if (std::abs(q.squaredNorm() - 1.0) < 1e-15)
+        return q;
+    return q.normalized();
+}
+} // namespace
+
+
+namespace {
 
 using Quat = Eigen::Quaterniond;
 
@@ -67,12 +79,12 @@ bool QuatChannel::Key::operator==(const Key &other) const
 QuatChannel::QuatChannel() = default;
 
 QuatChannel::QuatChannel(const Eigen::Quaterniond &staticValue)
-    : m_staticValue(staticValue.normalized())
+    : m_staticValue(unitQuaternion(staticValue))
 {}
 
 void QuatChannel::setStaticValue(const Eigen::Quaterniond &q)
 {
-    m_staticValue = q.normalized();
+    m_staticValue = unitQuaternion(q);
     m_keys.clear();
     rebuild();
 }
@@ -81,7 +93,7 @@ void QuatChannel::setKeys(std::vector<Key> keys)
 {
     m_keys = std::move(keys);
     for (Key &key : m_keys)
-        key.value.normalize();
+        key.value = unitQuaternion(key.value);
     rebuild();
 }
 
@@ -150,7 +162,7 @@ int QuatChannel::setKey(double frame, const Eigen::Quaterniond &q, Interpolation
 {
     int index = keyIndexAt(frame);
     if (index >= 0) {
-        m_keys[static_cast<std::size_t>(index)].value = q.normalized();
+        m_keys[static_cast<std::size_t>(index)].value = unitQuaternion(q);
     } else {
         const auto it
             = std::upper_bound(m_keys.begin(), m_keys.end(), frame, [](double f, const Key &k) {
@@ -158,7 +170,7 @@ int QuatChannel::setKey(double frame, const Eigen::Quaterniond &q, Interpolation
               });
         // Take the position before inserting: insert() may reallocate.
         index = static_cast<int>(it - m_keys.begin());
-        m_keys.insert(it, Key{frame, q.normalized(), interp});
+        m_keys.insert(it, Key{frame, unitQuaternion(q), interp});
     }
     rebuild();
     return index;
@@ -186,7 +198,7 @@ void QuatChannel::replaceKey(int index, const Key &key)
               return f < k.frame;
           });
     Key normalized = key;
-    normalized.value.normalize();
+    normalized.value = unitQuaternion(normalized.value);
     m_keys.insert(it, normalized);
     rebuild();
 }

@@ -11,6 +11,16 @@ add_library(nereid_model STATIC
     edits.h edits.cpp
     documentdata.h
     jsonnumber.h jsonnumber.cpp
+    jsonparser.h jsonparser.cpp
     documentio.h documentreader.cpp documentwriter.cpp
 )
 target_link_libraries(nereid_model PUBLIC nereid_options nereid_animation Qt6::Core Qt6::Gui)
+
+# The editing layer (issue 4): the Document, its undo commands and the outliner's item model.
+target_sources(nereid_model PRIVATE
+    document.h document.cpp
+    balltreemodel.h balltreemodel.cpp
+    commands/commandid.h
+    commands/applygraphchange.h commands/applygraphchange.cpp
+    commands/keyedits.h commands/keyedits.cpp
+)

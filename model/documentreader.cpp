@@ -1,10 +1,10 @@
 // Reading and validating `.nereid` documents (spec section 3).
 #include "model/documentio.h"
 
+#include "model/jsonparser.h"
+
 #include <QFile>
 #include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonParseError>
 
 #include <cmath>
 #include <stdexcept>
@@ -230,7 +230,7 @@ Eigen::Quaterniond quaternion(const QString &path, const QJsonValue &value)
                          number(element(path, 2), parts[2]), number(element(path, 3), parts[3]));
     if (!(q.norm() > 1e-12) || !std::isfinite(q.norm()))
         fail(path, QStringLiteral("a rotation quaternion must not be zero"));
-    return q.normalized();
+    return q; // QuatChannel normalizes
 }
 
 QuatChannel readRotation(const QString &path, const QJsonValue &value)
@@ -464,30 +464,15 @@ void checkReferences(const std::vector<Ball> &balls)
          QStringLiteral("the parents form a cycle: %1").arg(ids.join(QStringLiteral(" → "))));
 }
 
-QString positionOfOffset(const QByteArray &json, int offset)
-{
-    int line = 1, column = 1;
-    for (int i = 0; i < offset && i < json.size(); ++i) {
-        if (json[i] == '\n') {
-            ++line;
-            column = 1;
-        } else if ((static_cast<unsigned char>(json[i]) & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return QStringLiteral("line %1, column %2").arg(line).arg(column);
-}
-
 DocumentData readDocument(const QByteArray &json)
 {
-    QJsonParseError parseError;
-    const QJsonDocument parsed = QJsonDocument::fromJson(json, &parseError);
-    if (parseError.error != QJsonParseError::NoError)
-        fail(positionOfOffset(json, parseError.offset),
-             QStringLiteral("not valid JSON (%1)").arg(parseError.errorString()));
-    if (!parsed.isObject())
+    QString syntaxError;
+    const std::optional<QJsonValue> parsed = parseJson(json, &syntaxError);
+    if (!parsed)
+        throw InvalidDocument{syntaxError};
+    if (!parsed->isObject())
         fail(QString(), QStringLiteral("a document is a JSON object"));
-    const QJsonObject root = parsed.object();
+    const QJsonObject root = parsed->toObject();
 
     if (!root.contains(QLatin1String("format")))
         fail(QStringLiteral("format"), QStringLiteral("missing: a Nereid document has "

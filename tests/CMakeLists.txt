@@ -19,7 +19,7 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(dir animation model cli skin views app)
+foreach(dir animation model cli skin editor views app)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

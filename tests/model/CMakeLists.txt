@@ -4,3 +4,5 @@ nereid_add_test(NAME tst_edits SOURCES tst_edits.cpp LIBS nereid_test_support)
 nereid_add_test(NAME tst_collisions SOURCES tst_collisions.cpp LIBS nereid_test_support)
 qt_add_resources(tst_kinematics spec_example PREFIX / BASE ${CMAKE_SOURCE_DIR}/tests/data
                  FILES ${CMAKE_SOURCE_DIR}/tests/data/spec-example.nereid)
+nereid_add_resources(tst_documentio)
+nereid_add_resources(tst_edits)
