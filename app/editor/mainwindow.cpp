@@ -92,7 +92,8 @@ MainWindow::MainWindow(QWidget *parent)
     m_autosaveTimer->start(kAutosaveMs);
 
     QSettings settings;
-    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
+        resize(1400, 900);
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     updateRecentFilesMenu();
     updateTitle();
@@ -325,7 +326,7 @@ void MainWindow::runEdit(EditOperation operation)
     }
     const QString name = editOperationName(operation);
     const QString text = name.left(1).toUpper() + name.mid(1);
-    m_document->perform(runEdit(m_document->scene(), operation, ball), text);
+    m_document->perform(nereid::runEdit(m_document->scene(), operation, ball), text);
 }
 
 void MainWindow::showRefusal(const QString &text, const Refusal &refusal)

@@ -1,0 +1,123 @@
+// Model benchmarks: posing, loading and saving 100 000 balls; an edit with its collision check.
+#include "model/documentio.h"
+#include "model/edits.h"
+#include "model/kinematics.h"
+#include "tests/support/randomcreature.h"
+
+#include <benchmark/benchmark.h>
+
+using namespace nereid;
+
+namespace {
+
+/// `rows × rows` roots in a grid, each with a chain of `length` balls: a big collision-free
+/// model where one edit moves only one chain's tip.
+BallGraph forest(int roots, int length)
+{
+    std::vector<Ball> balls;
+    balls.reserve(roots * (length + 1));
+    int id = 0;
+    const int side = static_cast<int>(std::ceil(std::sqrt(roots)));
+    for (int r = 0; r < roots; ++r) {
+        Ball root;
+        root.id = id++;
+        root.radius = Channel(0.5);
+        root.translation[0] = Channel(4.0 * (r % side));
+        root.translation[1] = Channel(4.0 * (r / side));
+        balls.push_back(root);
+        // Chains rise along z, bending gently.
+        for (int k = 0; k < length; ++k) {
+            Ball ball;
+            ball.id = id++;
+            ball.parents = {id - 2};
+            ball.radius = Channel(0.3);
+            ball.theta1 = Channel(k == 0 ? -90 : 2);
+            balls.push_back(ball);
+        }
+    }
+    return BallGraph(std::move(balls));
+}
+
+void evaluatePoseAnimated(benchmark::State &state)
+{
+    const BallGraph graph = test::chain(static_cast<int>(state.range(0)), true);
+    double frame = 0;
+    for (auto _ : state) {
+        Pose pose = evaluatePose(graph, frame);
+        benchmark::DoNotOptimize(pose.centers.back());
+        frame += 0.7;
+    }
+    state.SetItemsProcessed(state.iterations() * graph.size());
+    state.counters["ns_per_ball"] = benchmark::Counter(
+        static_cast<double>(graph.size()),
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_ball"] = benchmark::Counter(
+        static_cast<double>(state.iterations() * graph.size()),
+        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(evaluatePoseAnimated)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void saveDocumentBench(benchmark::State &state)
+{
+    DocumentData document;
+    document.graph = test::randomGraph(1, {static_cast<int>(state.range(0)), true, 0.1, 2.0});
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        const QByteArray json = serializeDocument(document);
+        bytes = static_cast<std::size_t>(json.size());
+        benchmark::DoNotOptimize(json.data());
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+}
+BENCHMARK(saveDocumentBench)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void loadDocumentBench(benchmark::State &state)
+{
+    DocumentData document;
+    document.graph = test::randomGraph(1, {static_cast<int>(state.range(0)), true, 0.1, 2.0});
+    const QByteArray json = serializeDocument(document);
+    for (auto _ : state) {
+        LoadResult loaded = parseDocument(json);
+        if (!loaded.document)
+            state.SkipWithError("load failed");
+        benchmark::DoNotOptimize(loaded.document->graph.size());
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * json.size()));
+}
+BENCHMARK(loadDocumentBench)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void editWithCollisionCheck(benchmark::State &state)
+{
+    const int balls = static_cast<int>(state.range(0));
+    Scene scene(forest(balls / 10, 9), 0);
+    // The tip of the middle chain swings back and forth: each edit moves one ball (and each is
+    // a real collision check against the index of every other ball).
+    const int tip = (balls / 20) * 10 + 9;
+    double angle = 10;
+    for (auto _ : state) {
+        angle = -angle;
+        const EditResult edit = setDof(scene, tip, Dof::Theta2, angle, false);
+        if (applyEdit(scene, edit))
+            state.SkipWithError("edit refused");
+    }
+}
+BENCHMARK(editWithCollisionCheck)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+void editMovingSubtree(benchmark::State &state)
+{
+    // The same, but turning the base of a chain: ten balls move.
+    const int balls = static_cast<int>(state.range(0));
+    Scene scene(forest(balls / 10, 9), 0);
+    const int base = (balls / 20) * 10 + 1;
+    double angle = -80;
+    for (auto _ : state) {
+        angle = angle == -80 ? -100 : -80;
+        if (applyEdit(scene, setDof(scene, base, Dof::Theta1, angle, false)))
+            state.SkipWithError("edit refused");
+    }
+}
+BENCHMARK(editMovingSubtree)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

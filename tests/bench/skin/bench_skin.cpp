@@ -1,0 +1,175 @@
+// Benchmarks of the skin on the octopus (about 100 balls) at the default resolution: each stage
+// separately and buildSkin end to end. Peak resident memory is reported as a counter.
+// Run: build/<dir>/tests/bench/skin/bench_skin --benchmark_min_time=2
+
+#include "skin/ballpivoting.h"
+#include "skin/buildskin.h"
+#include "skin/holeclosing.h"
+#include "skin/meshchecks.h"
+#include "skin/repulsion.h"
+#include "skin/sampling.h"
+#include "skin/solid.h"
+#include "skin/volumesearch.h"
+
+#include "tests/skin/creatures.h"
+
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+using namespace nereid;
+
+namespace {
+
+constexpr double kOctopusAlpha = 0.8286; // what the volume search finds for testing::octopus()
+
+double peakMegabytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0;
+}
+
+struct Prepared
+{
+    SkinInput input = testing::octopus();
+    SkinSolid solid{input, kOctopusAlpha};
+    std::vector<SkinSample> samples;
+    std::vector<SkinFace> faces;
+    std::vector<SkinFace> closed;
+    Prepared()
+    {
+        samples = sampleSurface(solid, 1.0);
+        relaxSamples(solid, samples, 2);
+        faces = pivotBall(samples, solid, 1.3);
+        closed = faces;
+        std::vector<Eigen::Vector3d> points;
+        for (const auto &s : samples)
+            points.push_back(s.position);
+        closeHoles(points, closed);
+    }
+};
+
+const Prepared &prepared()
+{
+    static const Prepared p;
+    return p;
+}
+
+void BM_Sampling(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state) {
+        auto samples = sampleSurface(p.solid, 1.0);
+        benchmark::DoNotOptimize(samples.data());
+    }
+    state.counters["samples"] = double(p.samples.size());
+}
+
+void BM_Repulsion(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    const auto raw = sampleSurface(p.solid, 1.0);
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto samples = raw;
+        state.ResumeTiming();
+        relaxSamples(p.solid, samples, 2);
+        benchmark::DoNotOptimize(samples.data());
+    }
+}
+
+void BM_Pivoting(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state) {
+        auto faces = pivotBall(p.samples, p.solid, 1.3);
+        benchmark::DoNotOptimize(faces.data());
+    }
+    state.counters["faces"] = double(p.faces.size());
+}
+
+void BM_HoleClosing(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    std::vector<Eigen::Vector3d> points;
+    for (const auto &s : p.samples)
+        points.push_back(s.position);
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto faces = p.faces;
+        state.ResumeTiming();
+        closeHoles(points, faces);
+        benchmark::DoNotOptimize(faces.data());
+    }
+}
+
+void BM_VolumeSearch(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    SkinSolid solid(p.input, 0.9);
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto samples = p.samples;
+        solid.setAlpha(kOctopusAlpha * 1.01);
+        std::vector<Eigen::Vector3d> points;
+        state.ResumeTiming();
+        auto r = searchAlpha(solid, samples, p.closed, solid.targetVolume(), points);
+        benchmark::DoNotOptimize(r);
+    }
+}
+
+void BM_Checks(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    std::vector<Eigen::Vector3d> points;
+    for (const auto &s : p.samples)
+        points.push_back(s.position);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(isWatertight(points, p.closed, true));
+}
+
+// End to end, as the editor's worker runs it: with the previous frame's alpha as a hint.
+void BM_BuildSkinOctopus(benchmark::State &state)
+{
+    const SkinInput in = testing::octopus();
+    SkinOptions options;
+    options.alphaHint = kOctopusAlpha;
+    options.checkSelfIntersections = state.range(0) != 0;
+    SkinMesh last;
+    for (auto _ : state) {
+        last = buildSkin(in, options);
+        benchmark::DoNotOptimize(last.volume);
+    }
+    state.counters["faces"] = double(last.mesh.n_faces());
+    state.counters["watertight"] = last.watertight ? 1 : 0;
+    state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
+    state.counters["alpha"] = last.alpha;
+    state.counters["peak_MB"] = peakMegabytes();
+}
+
+// End to end from scratch (no hint: a coarse pre-pass guesses alpha first).
+void BM_BuildSkinOctopusCold(benchmark::State &state)
+{
+    const SkinInput in = testing::octopus();
+    SkinMesh last;
+    for (auto _ : state) {
+        last = buildSkin(in, {});
+        benchmark::DoNotOptimize(last.volume);
+    }
+    state.counters["faces"] = double(last.mesh.n_faces());
+    state.counters["watertight"] = last.watertight ? 1 : 0;
+    state.counters["peak_MB"] = peakMegabytes();
+}
+
+} // namespace
+
+BENCHMARK(BM_Sampling)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Repulsion)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Pivoting)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HoleClosing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VolumeSearch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Checks)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildSkinOctopus)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildSkinOctopusCold)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,101 @@
+// Prints the stages, timings and checks of one skin build: `skinprobe [octopus|SEED SHAPE N]
+// [resolution] [out.obj]`. A diagnostic aid next to the benchmarks.
+
+#include "skin/buildskin.h"
+#include "skin/meshchecks.h"
+#include "skin/meshexport.h"
+#include "skin/solid.h"
+
+#include "tests/skin/creatures.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using namespace nereid;
+
+int main(int argc, char **argv)
+{
+    SkinInput in = testing::octopus();
+    int arg = 1;
+    if (argc > 3 && std::string(argv[1]) != "octopus") {
+        const auto cr = testing::randomCreature(1000 + std::strtoull(argv[1], nullptr, 10),
+                                                testing::CreatureShape(std::atoi(argv[2])),
+                                                std::atoi(argv[3]));
+        in = *testing::evaluate(cr);
+        arg = 4;
+    } else if (argc > 1) {
+        arg = 2;
+    }
+    SkinOptions options;
+    if (argc > arg)
+        options.resolution = std::atof(argv[arg]);
+    if (std::getenv("PROBE_HINT"))
+        options.alphaHint = std::atof(std::getenv("PROBE_HINT"));
+    const SkinMesh m = buildSkin(in, options);
+    std::vector<Eigen::Vector3d> p;
+    std::vector<SkinFace> f;
+    meshArrays(m.mesh, &p, &f);
+    const auto topo = checkTopology(p.size(), f);
+    const auto angles = angleStats(p, f);
+    std::printf("balls %zu links %zu samples %d vertices %zu faces %zu\n", in.balls.size(),
+                in.links.size(), m.sampleCount, m.mesh.n_vertices(), m.mesh.n_faces());
+    std::printf("watertight %d boundary %d nmEdges %d nmVertices %d components %d selfX %d\n",
+                int(m.watertight), topo.boundaryEdges, topo.nonManifoldEdges,
+                topo.nonManifoldVertices, topo.components, countSelfIntersections(p, f, 1000));
+    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d\n", m.alpha,
+                m.volume, m.targetVolume, m.volume / m.targetVolume - 1, m.holesClosed,
+                m.remeshes);
+    std::printf("ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f volume %.1f "
+                "checks %.1f output %.1f\n",
+                m.ms, m.timings.estimate, m.timings.sampling, m.timings.repulsion, m.timings.pivoting,
+                m.timings.closing, m.timings.volume, m.timings.checks, m.timings.output);
+    std::printf("min angle %.2f mean %.2f hist", angles.minAngle, angles.meanMinAngle);
+    for (int h : angles.histogram)
+        std::printf(" %d", h);
+    std::printf("\n");
+    {
+        SkinSolid solid(in, m.alpha);
+        double worst = 0;
+        Eigen::Vector3d at = Eigen::Vector3d::Zero();
+        for (const auto &face : f) {
+            const Eigen::Vector3d c = (p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3;
+            const double ratio = std::abs(solid.distance(c)) / solid.localRadius(c);
+            if (ratio > worst) {
+                worst = ratio;
+                at = c;
+            }
+        }
+        int prim = -1;
+        const double d = solid.distance(at, &prim);
+        const auto [a, b] = solid.coneBalls(prim);
+        std::printf("worst face centre ratio %.3f at (%.3f %.3f %.3f) dist %.4f prim %d (%d,%d) "
+                    "r %.3f / %.3f\n",
+                    worst, at.x(), at.y(), at.z(), d, prim, a, b, solid.ball(a).radius,
+                    solid.ball(b).radius);
+    }
+    if (std::getenv("PROBE_PAIRS")) {
+        std::vector<std::pair<int, int>> pairs;
+        countSelfIntersections(p, f, 50, &pairs);
+        SkinSolid solid(in, m.alpha);
+        for (const auto &[i, j] : pairs) {
+            for (int g : {i, j}) {
+                const Eigen::Vector3d c = (p[size_t(f[size_t(g)][0])] + p[size_t(f[size_t(g)][1])]
+                                           + p[size_t(f[size_t(g)][2])])
+                                          / 3;
+                int prim = -1;
+                const double d = solid.distance(c, &prim);
+                const auto [a, b] = solid.coneBalls(prim);
+                std::printf("  face %d at (%.3f %.3f %.3f) dist %.4f prim %d (%d,%d) r %.3f\n", g,
+                            c.x(), c.y(), c.z(), d, prim, a, b, solid.primitiveRadius(prim));
+            }
+            std::printf("\n");
+        }
+    }
+    if (argc > arg + 1) {
+        QString error;
+        if (!exportMesh(m.mesh, QString::fromLocal8Bit(argv[arg + 1]), &error))
+            std::fprintf(stderr, "%s\n", qPrintable(error));
+    }
+    return 0;
+}
