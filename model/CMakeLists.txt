@@ -12,6 +12,7 @@ add_library(nereid_model STATIC
     documentdata.h
     jsonnumber.h jsonnumber.cpp
     jsonparser.h jsonparser.cpp
+    jsonvalue.h jsonvalue.cpp
     documentio.h documentreader.cpp documentwriter.cpp
 )
 target_link_libraries(nereid_model PUBLIC nereid_options nereid_animation Qt6::Core Qt6::Gui)

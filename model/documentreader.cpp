@@ -4,7 +4,6 @@
 #include "model/jsonparser.h"
 
 #include <QFile>
-#include <QJsonArray>
 
 #include <cmath>
 #include <stdexcept>
@@ -21,50 +20,82 @@ struct InvalidDocument
     QString message;
 };
 
-[[noreturn]] void fail(const QString &path, const QString &what)
+/// Where in the document a value is, e.g. `balls[3].parents[1]`. Built as a chain on the
+/// stack and spelled out only for an error, since loading visits millions of values.
+class Path
 {
+public:
+    Path(QString root = {}) // implicit: a literal names a top-level member
+        : m_root(std::move(root))
+    {}
+    Path(const Path *parent, const char *name, qsizetype index)
+        : m_parent(parent)
+        , m_name(name)
+        , m_index(index)
+    {}
+
+    QString toString() const
+    {
+        if (!m_parent)
+            return m_root;
+        const QString base = m_parent->toString();
+        if (m_name) {
+            const QString name = QString::fromLatin1(m_name);
+            return base.isEmpty() ? name : base + QLatin1Char('.') + name;
+        }
+        return base + QStringLiteral("[%1]").arg(m_index);
+    }
+
+private:
+    QString m_root;
+    const Path *m_parent = nullptr;
+    const char *m_name = nullptr;
+    qsizetype m_index = -1;
+};
+
+[[noreturn]] void fail(const Path &where, const QString &what)
+{
+    const QString path = where.toString();
     throw InvalidDocument{path.isEmpty() ? what : path + QStringLiteral(": ") + what};
 }
 
-QString member(const QString &path, const char *name)
+Path member(const Path &path, const char *name)
 {
-    const QString key = QString::fromLatin1(name);
-    return path.isEmpty() ? key : path + QLatin1Char('.') + key;
+    return Path(&path, name, -1);
 }
 
-QString element(const QString &path, qsizetype index)
+Path element(const Path &path, qsizetype index)
 {
-    return path + QStringLiteral("[%1]").arg(index);
+    return Path(&path, nullptr, index);
 }
 
-QString typeName(const QJsonValue &value)
+QString typeName(const JsonValue &value)
 {
     switch (value.type()) {
-    case QJsonValue::Null:
+    case JsonValue::Type::Null:
         return QStringLiteral("null");
-    case QJsonValue::Bool:
+    case JsonValue::Type::Bool:
         return QStringLiteral("a boolean");
-    case QJsonValue::Double:
+    case JsonValue::Type::Number:
         return QStringLiteral("a number");
-    case QJsonValue::String:
+    case JsonValue::Type::String:
         return QStringLiteral("a string");
-    case QJsonValue::Array:
+    case JsonValue::Type::Array:
         return QStringLiteral("an array");
-    case QJsonValue::Object:
+    case JsonValue::Type::Object:
         return QStringLiteral("an object");
-    case QJsonValue::Undefined:
-        break;
     }
     return QStringLiteral("nothing");
 }
 
-[[noreturn]] void wrongType(const QString &path, const QJsonValue &value, const char *expected)
+[[noreturn]] void wrongType(const Path &path, const JsonValue &value, const char *expected)
 {
-    fail(path, QStringLiteral("expected %1, found %2").arg(QString::fromLatin1(expected),
-                                                          typeName(value)));
+    fail(path,
+         QStringLiteral("expected %1, found %2")
+             .arg(QString::fromLatin1(expected), typeName(value)));
 }
 
-double number(const QString &path, const QJsonValue &value)
+double number(const Path &path, const JsonValue &value)
 {
     if (!value.isDouble())
         wrongType(path, value, "a number");
@@ -74,29 +105,30 @@ double number(const QString &path, const QJsonValue &value)
     return result;
 }
 
-int wholeNumber(const QString &path, const QJsonValue &value, int minimum)
+int wholeNumber(const Path &path, const JsonValue &value, int minimum)
 {
     const double result = number(path, value);
     if (result != std::floor(result) || result < minimum || result > 2147483647.0)
-        fail(path, QStringLiteral("expected a whole number ≥ %1, found %2").arg(minimum).arg(result));
+        fail(path,
+             QStringLiteral("expected a whole number ≥ %1, found %2").arg(minimum).arg(result));
     return static_cast<int>(result);
 }
 
-QJsonArray array(const QString &path, const QJsonValue &value)
+const JsonValue &array(const Path &path, const JsonValue &value)
 {
     if (!value.isArray())
         wrongType(path, value, "an array");
-    return value.toArray();
+    return value;
 }
 
-QJsonObject object(const QString &path, const QJsonValue &value)
+const JsonValue &object(const Path &path, const JsonValue &value)
 {
     if (!value.isObject())
         wrongType(path, value, "an object");
-    return value.toObject();
+    return value;
 }
 
-QString string(const QString &path, const QJsonValue &value)
+const QString &string(const Path &path, const JsonValue &value)
 {
     if (!value.isString())
         wrongType(path, value, "a string");
@@ -104,7 +136,7 @@ QString string(const QString &path, const QJsonValue &value)
 }
 
 /// The value of one key: a number for scalar channels, an array of `width` numbers otherwise.
-using KeyValueReader = std::function<void(const QString &path, const QJsonValue &value)>;
+using KeyValueReader = std::function<void(const Path &path, const JsonValue &value)>;
 
 struct KeyCommon
 {
@@ -114,32 +146,33 @@ struct KeyCommon
     Eigen::Vector2d left{0, 0}, right{0, 0};
 };
 
-Eigen::Vector2d handle(const QString &path, const QJsonValue &value)
+Eigen::Vector2d handle(const Path &path, const JsonValue &value)
 {
-    const QJsonArray pair = array(path, value);
+    const JsonValue &pair = array(path, value);
     if (pair.size() != 2)
-        fail(path, QStringLiteral("a handle is [dframe, dvalue], found %1 numbers").arg(pair.size()));
+        fail(path,
+             QStringLiteral("a handle is [dframe, dvalue], found %1 numbers").arg(pair.size()));
     return {number(element(path, 0), pair[0]), number(element(path, 1), pair[1])};
 }
 
 /// Reads the "keys" and "extrapolation" of an animated channel; calls \a readValue for each
 /// key's value and returns the parts every key shares.
-std::vector<KeyCommon> readKeys(const QString &path,
-                                const QJsonObject &channel,
+std::vector<KeyCommon> readKeys(const Path &path,
+                                const JsonValue &channel,
                                 Extrapolation *extrapolation,
                                 const KeyValueReader &readValue)
 {
-    const QString keysPath = member(path, "keys");
+    const Path keysPath = member(path, "keys");
     if (!channel.contains(QLatin1String("keys")))
         fail(path, QStringLiteral("an animated channel needs \"keys\""));
-    const QJsonArray keys = array(keysPath, channel.value(QLatin1String("keys")));
+    const JsonValue &keys = array(keysPath, channel.value(QLatin1String("keys")));
     if (keys.isEmpty())
         fail(keysPath, QStringLiteral("an animated channel needs at least one key"));
     *extrapolation = Extrapolation::Constant;
     if (channel.contains(QLatin1String("extrapolation"))) {
-        const QString extrapolationPath = member(path, "extrapolation");
-        const QString name = string(extrapolationPath,
-                                    channel.value(QLatin1String("extrapolation")));
+        const Path extrapolationPath = member(path, "extrapolation");
+        const QString name
+            = string(extrapolationPath, channel.value(QLatin1String("extrapolation")));
         const auto parsed = extrapolationFromName(name.toStdString());
         if (!parsed)
             fail(extrapolationPath,
@@ -150,8 +183,8 @@ std::vector<KeyCommon> readKeys(const QString &path,
     std::vector<KeyCommon> result;
     result.reserve(keys.size());
     for (qsizetype i = 0; i < keys.size(); ++i) {
-        const QString keyPath = element(keysPath, i);
-        const QJsonObject key = object(keyPath, keys[i]);
+        const Path keyPath = element(keysPath, i);
+        const JsonValue &key = object(keyPath, keys[i]);
         KeyCommon common;
         if (!key.contains(QLatin1String("frame")))
             fail(keyPath, QStringLiteral("a key needs a \"frame\""));
@@ -166,23 +199,25 @@ std::vector<KeyCommon> readKeys(const QString &path,
             fail(keyPath, QStringLiteral("a key needs a \"value\""));
         readValue(member(keyPath, "value"), key.value(QLatin1String("value")));
         if (key.contains(QLatin1String("interp"))) {
-            const QString interpPath = member(keyPath, "interp");
+            const Path interpPath = member(keyPath, "interp");
             const QString name = string(interpPath, key.value(QLatin1String("interp")));
             const auto parsed = interpolationFromName(name.toStdString());
             if (!parsed)
-                fail(interpPath, QStringLiteral("unknown interpolation \"%1\" (use constant, "
-                                                "linear, catmull-rom or bezier)")
-                                     .arg(name));
+                fail(interpPath,
+                     QStringLiteral("unknown interpolation \"%1\" (use constant, "
+                                    "linear, catmull-rom or bezier)")
+                         .arg(name));
             common.interp = *parsed;
         }
         if (key.contains(QLatin1String("handles"))) {
-            const QString handlesPath = member(keyPath, "handles");
+            const Path handlesPath = member(keyPath, "handles");
             const QString name = string(handlesPath, key.value(QLatin1String("handles")));
             const auto parsed = handleTypeFromName(name.toStdString());
             if (!parsed)
-                fail(handlesPath, QStringLiteral("unknown handle type \"%1\" (use auto-clamped, "
-                                                 "auto, vector, aligned or free)")
-                                      .arg(name));
+                fail(handlesPath,
+                     QStringLiteral("unknown handle type \"%1\" (use auto-clamped, "
+                                    "auto, vector, aligned or free)")
+                         .arg(name));
             common.handles = *parsed;
         }
         if (key.contains(QLatin1String("left")))
@@ -194,7 +229,7 @@ std::vector<KeyCommon> readKeys(const QString &path,
     return result;
 }
 
-Channel readScalarChannel(const QString &path, const QJsonValue &value)
+Channel readScalarChannel(const Path &path, const JsonValue &value)
 {
     if (value.isDouble())
         return Channel(number(path, value));
@@ -202,10 +237,10 @@ Channel readScalarChannel(const QString &path, const QJsonValue &value)
         wrongType(path, value, "a number or an animated channel object");
     std::vector<double> values;
     Extrapolation extrapolation;
-    const std::vector<KeyCommon> common = readKeys(path, value.toObject(), &extrapolation,
-                                                   [&](const QString &p, const QJsonValue &v) {
-                                                       values.push_back(number(p, v));
-                                                   });
+    const std::vector<KeyCommon> common
+        = readKeys(path, value, &extrapolation, [&](const Path &p, const JsonValue &v) {
+              values.push_back(number(p, v));
+          });
     std::vector<Key> keys(common.size());
     for (std::size_t i = 0; i < keys.size(); ++i) {
         keys[i].frame = common[i].frame;
@@ -221,19 +256,22 @@ Channel readScalarChannel(const QString &path, const QJsonValue &value)
     return channel;
 }
 
-Eigen::Quaterniond quaternion(const QString &path, const QJsonValue &value)
+Eigen::Quaterniond quaternion(const Path &path, const JsonValue &value)
 {
-    const QJsonArray parts = array(path, value);
+    const JsonValue &parts = array(path, value);
     if (parts.size() != 4)
-        fail(path, QStringLiteral("a rotation is [w, x, y, z], found %1 numbers").arg(parts.size()));
-    Eigen::Quaterniond q(number(element(path, 0), parts[0]), number(element(path, 1), parts[1]),
-                         number(element(path, 2), parts[2]), number(element(path, 3), parts[3]));
+        fail(path,
+             QStringLiteral("a rotation is [w, x, y, z], found %1 numbers").arg(parts.size()));
+    Eigen::Quaterniond q(number(element(path, 0), parts[0]),
+                         number(element(path, 1), parts[1]),
+                         number(element(path, 2), parts[2]),
+                         number(element(path, 3), parts[3]));
     if (!(q.norm() > 1e-12) || !std::isfinite(q.norm()))
         fail(path, QStringLiteral("a rotation quaternion must not be zero"));
     return q; // QuatChannel normalizes
 }
 
-QuatChannel readRotation(const QString &path, const QJsonValue &value)
+QuatChannel readRotation(const Path &path, const JsonValue &value)
 {
     if (value.isArray())
         return QuatChannel(quaternion(path, value));
@@ -241,10 +279,10 @@ QuatChannel readRotation(const QString &path, const QJsonValue &value)
         wrongType(path, value, "[w, x, y, z] or an animated channel object");
     std::vector<Eigen::Quaterniond> values;
     Extrapolation extrapolation;
-    const std::vector<KeyCommon> common = readKeys(path, value.toObject(), &extrapolation,
-                                                   [&](const QString &p, const QJsonValue &v) {
-                                                       values.push_back(quaternion(p, v));
-                                                   });
+    const std::vector<KeyCommon> common
+        = readKeys(path, value, &extrapolation, [&](const Path &p, const JsonValue &v) {
+              values.push_back(quaternion(p, v));
+          });
     std::vector<QuatChannel::Key> keys(common.size());
     for (std::size_t i = 0; i < keys.size(); ++i) {
         keys[i].frame = common[i].frame;
@@ -259,14 +297,14 @@ QuatChannel readRotation(const QString &path, const QJsonValue &value)
 
 /// A translation is [x, y, z] of numbers or channels, or one channel whose key values are
 /// [x, y, z] (split into three channels with the same keys).
-std::array<Channel, 3> readTranslation(const QString &path, const QJsonValue &value)
+std::array<Channel, 3> readTranslation(const Path &path, const JsonValue &value)
 {
     std::array<Channel, 3> result;
     if (value.isArray()) {
-        const QJsonArray parts = value.toArray();
+        const JsonValue &parts = value;
         if (parts.size() != 3)
-            fail(path, QStringLiteral("a translation is [x, y, z], found %1 elements")
-                           .arg(parts.size()));
+            fail(path,
+                 QStringLiteral("a translation is [x, y, z], found %1 elements").arg(parts.size()));
         for (int axis = 0; axis < 3; ++axis)
             result[axis] = readScalarChannel(element(path, axis), parts[axis]);
         return result;
@@ -275,14 +313,15 @@ std::array<Channel, 3> readTranslation(const QString &path, const QJsonValue &va
         wrongType(path, value, "[x, y, z] or an animated channel object");
     std::vector<Eigen::Vector3d> values;
     Extrapolation extrapolation;
-    const std::vector<KeyCommon> common =
-        readKeys(path, value.toObject(), &extrapolation, [&](const QString &p, const QJsonValue &v) {
-            const QJsonArray parts = array(p, v);
-            if (parts.size() != 3)
-                fail(p, QStringLiteral("a translation key value is [x, y, z]"));
-            values.emplace_back(number(element(p, 0), parts[0]), number(element(p, 1), parts[1]),
-                                number(element(p, 2), parts[2]));
-        });
+    const std::vector<KeyCommon> common
+        = readKeys(path, value, &extrapolation, [&](const Path &p, const JsonValue &v) {
+              const JsonValue &parts = array(p, v);
+              if (parts.size() != 3)
+                  fail(p, QStringLiteral("a translation key value is [x, y, z]"));
+              values.emplace_back(number(element(p, 0), parts[0]),
+                                  number(element(p, 1), parts[1]),
+                                  number(element(p, 2), parts[2]));
+          });
     for (int axis = 0; axis < 3; ++axis) {
         std::vector<Key> keys(common.size());
         for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -297,35 +336,41 @@ std::array<Channel, 3> readTranslation(const QString &path, const QJsonValue &va
     return result;
 }
 
-void requirePositive(const QString &path, const Channel &radius)
+void requirePositive(const Path &path, const Channel &radius)
 {
     if (!radius.isAnimated()) {
         if (!(radius.staticValue() > 0))
-            fail(path, QStringLiteral("a radius must be greater than 0, found %1")
-                           .arg(radius.staticValue()));
+            fail(path,
+                 QStringLiteral("a radius must be greater than 0, found %1")
+                     .arg(radius.staticValue()));
         return;
     }
     const std::vector<Key> &keys = radius.keys();
     for (std::size_t i = 0; i < keys.size(); ++i) {
         if (!(keys[i].value > 0))
-            fail(element(member(path, "keys"), static_cast<qsizetype>(i)) + QStringLiteral(".value"),
+            fail(member(element(member(path, "keys"), static_cast<qsizetype>(i)), "value"),
                  QStringLiteral("a radius must be greater than 0, found %1").arg(keys[i].value));
     }
 }
 
-const std::unordered_set<QString> &knownBallMembers()
+const std::unordered_set<std::string> &knownBallMembers()
 {
-    static const std::unordered_set<QString> known{
-        QStringLiteral("id"),          QStringLiteral("name"),     QStringLiteral("parents"),
-        QStringLiteral("radius"),      QStringLiteral("translation"), QStringLiteral("rotation"),
-        QStringLiteral("theta1"),      QStringLiteral("theta2"),   QStringLiteral("phi"),
-        QStringLiteral("side")};
+    static const std::unordered_set<std::string> known{"id",
+                                                       "name",
+                                                       "parents",
+                                                       "radius",
+                                                       "translation",
+                                                       "rotation",
+                                                       "theta1",
+                                                       "theta2",
+                                                       "phi",
+                                                       "side"};
     return known;
 }
 
-Ball readBall(const QString &path, const QJsonValue &value)
+Ball readBall(const Path &path, const JsonValue &value)
 {
-    const QJsonObject object = nereid::object(path, value);
+    const JsonValue &object = nereid::object(path, value);
     Ball ball;
     if (!object.contains(QLatin1String("id")))
         fail(path, QStringLiteral("every ball needs an \"id\""));
@@ -333,8 +378,8 @@ Ball readBall(const QString &path, const QJsonValue &value)
     if (object.contains(QLatin1String("name")))
         ball.name = string(member(path, "name"), object.value(QLatin1String("name")));
     if (object.contains(QLatin1String("parents"))) {
-        const QString parentsPath = member(path, "parents");
-        const QJsonArray parents = array(parentsPath, object.value(QLatin1String("parents")));
+        const Path parentsPath = member(path, "parents");
+        const JsonValue &parents = array(parentsPath, object.value(QLatin1String("parents")));
         if (parents.size() > 3)
             fail(parentsPath,
                  QStringLiteral("a ball has at most 3 parents, found %1").arg(parents.size()));
@@ -351,36 +396,39 @@ Ball readBall(const QString &path, const QJsonValue &value)
         if (!object.contains(QLatin1String(name)))
             return false;
         if (!dofBelongsTo(dof, kind))
-            fail(member(path, name), QStringLiteral("a %1 has no %2 (it has %3 parents)")
-                                         .arg(kindName(kind), QString::fromLatin1(name))
-                                         .arg(ball.parents.size()));
+            fail(member(path, name),
+                 QStringLiteral("a %1 has no %2 (it has %3 parents)")
+                     .arg(kindName(kind), QString::fromLatin1(name))
+                     .arg(ball.parents.size()));
         return true;
     };
     if (belongs("translation", Dof::TranslationX))
         ball.translation = readTranslation(member(path, "translation"),
                                            object.value(QLatin1String("translation")));
     if (belongs("rotation", Dof::Rotation))
-        ball.rotation = readRotation(member(path, "rotation"),
-                                     object.value(QLatin1String("rotation")));
+        ball.rotation
+            = readRotation(member(path, "rotation"), object.value(QLatin1String("rotation")));
     if (belongs("theta1", Dof::Theta1))
-        ball.theta1 = readScalarChannel(member(path, "theta1"), object.value(QLatin1String("theta1")));
+        ball.theta1
+            = readScalarChannel(member(path, "theta1"), object.value(QLatin1String("theta1")));
     if (belongs("theta2", Dof::Theta2))
-        ball.theta2 = readScalarChannel(member(path, "theta2"), object.value(QLatin1String("theta2")));
+        ball.theta2
+            = readScalarChannel(member(path, "theta2"), object.value(QLatin1String("theta2")));
     if (belongs("phi", Dof::Phi))
         ball.phi = readScalarChannel(member(path, "phi"), object.value(QLatin1String("phi")));
     if (object.contains(QLatin1String("side"))) {
-        const QString sidePath = member(path, "side");
+        const Path sidePath = member(path, "side");
         if (kind != BallKind::Ball3)
-            fail(sidePath, QStringLiteral("a %1 has no side (only a Ball3 has one)")
-                               .arg(kindName(kind)));
+            fail(sidePath,
+                 QStringLiteral("a %1 has no side (only a Ball3 has one)").arg(kindName(kind)));
         const double side = number(sidePath, object.value(QLatin1String("side")));
         if (side != 1 && side != -1)
             fail(sidePath, QStringLiteral("side must be 1 or -1, found %1").arg(side));
         ball.side = static_cast<int>(side);
     }
-    for (auto it = object.begin(); it != object.end(); ++it) {
-        if (!knownBallMembers().count(it.key()))
-            ball.unknownMembers.insert(it.key(), it.value());
+    for (const JsonValue::Member &m : object.members()) {
+        if (!knownBallMembers().count(m.name))
+            ball.unknownMembers.insert(m.key(), m.value.toQJsonValue());
     }
     return ball;
 }
@@ -394,21 +442,24 @@ void checkReferences(const std::vector<Ball> &balls)
         const auto [it, inserted] = indexOfId.emplace(balls[i].id, i);
         if (!inserted)
             fail(QStringLiteral("balls[%1].id").arg(i),
-                 QStringLiteral("id %1 is already used by balls[%2]").arg(balls[i].id).arg(it->second));
+                 QStringLiteral("id %1 is already used by balls[%2]")
+                     .arg(balls[i].id)
+                     .arg(it->second));
     }
     for (std::size_t i = 0; i < balls.size(); ++i) {
         const std::vector<int> &parents = balls[i].parents;
         for (std::size_t p = 0; p < parents.size(); ++p) {
-            const QString path = QStringLiteral("balls[%1].parents[%2]").arg(i).arg(p);
+            const auto path = [&] { return QStringLiteral("balls[%1].parents[%2]").arg(i).arg(p); };
             if (!indexOfId.count(parents[p]))
-                fail(path, QStringLiteral("no ball has id %1").arg(parents[p]));
+                fail(path(), QStringLiteral("no ball has id %1").arg(parents[p]));
             if (parents[p] == balls[i].id)
-                fail(path, QStringLiteral("ball %1 cannot be its own parent").arg(parents[p]));
+                fail(path(), QStringLiteral("ball %1 cannot be its own parent").arg(parents[p]));
             for (std::size_t q = 0; q < p; ++q) {
                 if (parents[q] == parents[p])
-                    fail(path, QStringLiteral("ball %1 is already listed as parents[%2]")
-                                   .arg(parents[p])
-                                   .arg(q));
+                    fail(path(),
+                         QStringLiteral("ball %1 is already listed as parents[%2]")
+                             .arg(parents[p])
+                             .arg(q));
             }
         }
     }
@@ -467,24 +518,25 @@ void checkReferences(const std::vector<Ball> &balls)
 DocumentData readDocument(const QByteArray &json)
 {
     QString syntaxError;
-    const std::optional<QJsonValue> parsed = parseJson(json, &syntaxError);
+    const std::optional<JsonValue> parsed = parseJson(json, &syntaxError);
     if (!parsed)
         throw InvalidDocument{syntaxError};
     if (!parsed->isObject())
         fail(QString(), QStringLiteral("a document is a JSON object"));
-    const QJsonObject root = parsed->toObject();
+    const JsonValue &root = *parsed;
 
     if (!root.contains(QLatin1String("format")))
-        fail(QStringLiteral("format"), QStringLiteral("missing: a Nereid document has "
-                                                      "\"format\": \"nereid\""));
+        fail(QStringLiteral("format"),
+             QStringLiteral("missing: a Nereid document has "
+                            "\"format\": \"nereid\""));
     const QString format = string(QStringLiteral("format"), root.value(QLatin1String("format")));
     if (format != QLatin1String("nereid"))
         fail(QStringLiteral("format"),
              QStringLiteral("expected \"nereid\", found \"%1\"").arg(format));
     if (!root.contains(QLatin1String("version")))
         fail(QStringLiteral("version"), QStringLiteral("missing"));
-    const int version = wholeNumber(QStringLiteral("version"), root.value(QLatin1String("version")),
-                                    1);
+    const int version
+        = wholeNumber(QStringLiteral("version"), root.value(QLatin1String("version")), 1);
     if (version > kFormatVersion)
         fail(QStringLiteral("version"),
              QStringLiteral("version %1 is newer than this program reads (%2): update Nereid")
@@ -500,7 +552,8 @@ DocumentData readDocument(const QByteArray &json)
             fail(QStringLiteral("fps"), QStringLiteral("must be greater than 0"));
     }
     if (root.contains(QLatin1String("frames"))) {
-        const QJsonArray frames = array(QStringLiteral("frames"), root.value(QLatin1String("frames")));
+        const JsonValue &frames
+            = array(QStringLiteral("frames"), root.value(QLatin1String("frames")));
         if (frames.size() != 2)
             fail(QStringLiteral("frames"), QStringLiteral("expected [first, last]"));
         document.firstFrame = number(QStringLiteral("frames[0]"), frames[0]);
@@ -509,21 +562,21 @@ DocumentData readDocument(const QByteArray &json)
             fail(QStringLiteral("frames"), QStringLiteral("the last frame comes before the first"));
     }
     if (root.contains(QLatin1String("skin"))) {
-        const QJsonObject skin = object(QStringLiteral("skin"), root.value(QLatin1String("skin")));
-        for (auto it = skin.begin(); it != skin.end(); ++it) {
-            if (it.key() == QLatin1String("preserve_volume")) {
-                if (!it.value().isBool())
-                    wrongType(QStringLiteral("skin.preserve_volume"), it.value(), "true or false");
-                document.preserveVolume = it.value().toBool();
+        const JsonValue &skin = object(QStringLiteral("skin"), root.value(QLatin1String("skin")));
+        for (const JsonValue::Member &m : skin.members()) {
+            if (m.name == "preserve_volume") {
+                if (!m.value.isBool())
+                    wrongType(QStringLiteral("skin.preserve_volume"), m.value, "true or false");
+                document.preserveVolume = m.value.toBool();
             } else {
-                document.skinUnknownMembers.insert(it.key(), it.value());
+                document.skinUnknownMembers.insert(m.key(), m.value.toQJsonValue());
             }
         }
     }
     std::vector<Ball> balls;
     if (root.contains(QLatin1String("balls"))) {
-        const QJsonArray array = nereid::array(QStringLiteral("balls"),
-                                               root.value(QLatin1String("balls")));
+        const JsonValue &array
+            = nereid::array(QStringLiteral("balls"), root.value(QLatin1String("balls")));
         balls.reserve(array.size());
         for (qsizetype i = 0; i < array.size(); ++i)
             balls.push_back(readBall(element(QStringLiteral("balls"), i), array[i]));
@@ -531,13 +584,11 @@ DocumentData readDocument(const QByteArray &json)
     checkReferences(balls);
     document.graph = BallGraph(std::move(balls));
 
-    static const std::unordered_set<QString> known{
-        QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("name"),
-        QStringLiteral("fps"),    QStringLiteral("frames"),  QStringLiteral("balls"),
-        QStringLiteral("skin")};
-    for (auto it = root.begin(); it != root.end(); ++it) {
-        if (!known.count(it.key()))
-            document.unknownMembers.insert(it.key(), it.value());
+    static const std::unordered_set<std::string> known{
+        "format", "version", "name", "fps", "frames", "balls", "skin"};
+    for (const JsonValue::Member &m : root.members()) {
+        if (!known.count(m.name))
+            document.unknownMembers.insert(m.key(), m.value.toQJsonValue());
     }
     return document;
 }

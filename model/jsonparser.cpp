@@ -1,8 +1,5 @@
 #include "model/jsonparser.h"
 
-#include <QJsonArray>
-#include <QJsonObject>
-
 #include <charconv>
 #include <cmath>
 
@@ -21,10 +18,10 @@ public:
         , m_end(text.constData() + text.size())
     {}
 
-    std::optional<QJsonValue> document(QString *error)
+    std::optional<JsonValue> document(QString *error)
     {
         skipSpace();
-        QJsonValue value = parseValue(0);
+        JsonValue value = parseValue(0);
         if (m_error.isEmpty()) {
             skipSpace();
             if (m_p != m_end)
@@ -75,7 +72,7 @@ private:
         return true;
     }
 
-    QJsonValue parseValue(int depth)
+    JsonValue parseValue(int depth)
     {
         if (m_p >= m_end) {
             fail("the text ends where a value should be");
@@ -89,20 +86,20 @@ private:
         case '"': {
             QString text;
             if (parseString(&text))
-                return text;
+                return JsonValue::string(std::move(text));
             return {};
         }
         case 't':
             if (consume("true"))
-                return true;
+                return JsonValue::boolean(true);
             break;
         case 'f':
             if (consume("false"))
-                return false;
+                return JsonValue::boolean(false);
             break;
         case 'n':
             if (consume("null"))
-                return QJsonValue(QJsonValue::Null);
+                return JsonValue();
             break;
         default:
             if (*m_p == '-' || (*m_p >= '0' && *m_p <= '9'))
@@ -113,7 +110,7 @@ private:
         return {};
     }
 
-    QJsonValue parseNumber()
+    JsonValue parseNumber()
     {
         // Check the JSON grammar, then let from_chars convert exactly.
         const char *start = m_p;
@@ -170,7 +167,7 @@ private:
             return {};
         }
         m_p = p;
-        return value;
+        return JsonValue::number(value);
     }
 
     static int hexDigit(char c)
@@ -302,14 +299,32 @@ private:
         return true;
     }
 
-    QJsonValue parseArray(int depth)
+    bool parseName(std::string *out)
+    {
+        const char *start = m_p + 1;
+        const char *p = start;
+        while (p < m_end && *p != '"' && *p != '\\' && static_cast<unsigned char>(*p) >= 0x20)
+            ++p;
+        if (p < m_end && *p == '"') {
+            out->assign(start, p);
+            m_p = p + 1;
+            return true;
+        }
+        QString name;
+        if (!parseString(&name))
+            return false;
+        *out = name.toStdString();
+        return true;
+    }
+
+    JsonValue parseArray(int depth)
     {
         if (depth > kMaxDepth) {
             fail("nested too deeply");
             return {};
         }
         ++m_p;
-        QJsonArray array;
+        JsonValue array(JsonValue::Type::Array);
         skipSpace();
         if (m_p < m_end && *m_p == ']') {
             ++m_p;
@@ -317,7 +332,7 @@ private:
         }
         while (m_error.isEmpty()) {
             skipSpace();
-            array.append(parseValue(depth));
+            array.items().push_back(parseValue(depth));
             skipSpace();
             if (m_p < m_end && *m_p == ',') {
                 ++m_p;
@@ -332,14 +347,14 @@ private:
         return {};
     }
 
-    QJsonValue parseObject(int depth)
+    JsonValue parseObject(int depth)
     {
         if (depth > kMaxDepth) {
             fail("nested too deeply");
             return {};
         }
         ++m_p;
-        QJsonObject object;
+        JsonValue object(JsonValue::Type::Object);
         skipSpace();
         if (m_p < m_end && *m_p == '}') {
             ++m_p;
@@ -351,8 +366,8 @@ private:
                 fail("expected a member name in quotes");
                 break;
             }
-            QString key;
-            if (!parseString(&key))
+            std::string key;
+            if (!parseName(&key))
                 break;
             skipSpace();
             if (m_p >= m_end || *m_p != ':') {
@@ -361,7 +376,7 @@ private:
             }
             ++m_p;
             skipSpace();
-            object.insert(key, parseValue(depth));
+            object.mutableMembers().push_back({std::move(key), parseValue(depth)});
             skipSpace();
             if (m_p < m_end && *m_p == ',') {
                 ++m_p;
@@ -384,7 +399,7 @@ private:
 
 } // namespace
 
-std::optional<QJsonValue> parseJson(const QByteArray &text, QString *error)
+std::optional<JsonValue> parseJson(const QByteArray &text, QString *error)
 {
     return Parser(text).document(error);
 }
