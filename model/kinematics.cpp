@@ -239,11 +239,23 @@ void evaluateSlot(Pose &pose, const BallGraph &graph, int slot)
 Pose evaluatePose(const BallGraph &graph, double frame)
 {
     Pose pose;
+    evaluatePoseInto(pose, graph, frame);
+    return pose;
+}
+
+void evaluatePoseInto(Pose &pose, const BallGraph &graph, double frame)
+{
     pose.frame = frame;
     pose.resize(graph.slotCount());
     for (int slot : graph.evaluationOrder())
         evaluateSlot(pose, graph, slot);
-    return pose;
+    // Free slots hold no ball: radius 0 keeps them out of every check.
+    if (graph.size() != graph.slotCount()) {
+        for (int slot = 0; slot < graph.slotCount(); ++slot) {
+            if (!graph.isSlotUsed(slot))
+                pose.radii[slot] = 0;
+        }
+    }
 }
 
 void updatePose(Pose &pose, const BallGraph &graph, const std::vector<int> &slotList)

@@ -29,6 +29,8 @@ Placement placeBall(const Ball &ball, const ParentPlacements &parents, double fr
 
 /// Evaluates the whole graph at \a frame, parents first (iterative: any depth).
 Pose evaluatePose(const BallGraph &graph, double frame);
+/// The same into \a pose, reusing its buffers (playback evaluates every frame this way).
+void evaluatePoseInto(Pose &pose, const BallGraph &graph, double frame);
 
 /// Re-evaluates only \a slotList (which must be listed parents first) into \a pose, reading every
 /// other ball from \a pose as it is.

@@ -42,15 +42,13 @@ void evaluatePoseAnimated(benchmark::State &state)
 {
     const BallGraph graph = test::chain(static_cast<int>(state.range(0)), true);
     double frame = 0;
+    Pose pose; // reused frame to frame, as playback does
     for (auto _ : state) {
-        Pose pose = evaluatePose(graph, frame);
+        evaluatePoseInto(pose, graph, frame);
         benchmark::DoNotOptimize(pose.centers.back());
         frame += 0.7;
     }
     state.SetItemsProcessed(state.iterations() * graph.size());
-    state.counters["ns_per_ball"] = benchmark::Counter(
-        static_cast<double>(graph.size()),
-        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
     state.counters["ns_per_ball"] = benchmark::Counter(
         static_cast<double>(state.iterations() * graph.size()),
         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

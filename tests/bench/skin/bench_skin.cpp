@@ -92,12 +92,13 @@ void BM_Pivoting(benchmark::State &state)
 void BM_HoleClosing(benchmark::State &state)
 {
     const Prepared &p = prepared();
-    std::vector<Eigen::Vector3d> points;
+    std::vector<Eigen::Vector3d> original;
     for (const auto &s : p.samples)
-        points.push_back(s.position);
+        original.push_back(s.position);
     for (auto _ : state) {
         state.PauseTiming();
         auto faces = p.faces;
+        auto points = original;
         state.ResumeTiming();
         closeHoles(points, faces);
         benchmark::DoNotOptimize(faces.data());
@@ -115,7 +116,7 @@ void BM_VolumeSearch(benchmark::State &state)
         std::vector<Eigen::Vector3d> points;
         state.ResumeTiming();
         auto r = searchAlpha(solid, samples, p.closed, solid.targetVolume(), points);
-        benchmark::DoNotOptimize(r);
+        benchmark::DoNotOptimize(&r);
     }
 }
 
@@ -139,7 +140,7 @@ void BM_BuildSkinOctopus(benchmark::State &state)
     SkinMesh last;
     for (auto _ : state) {
         last = buildSkin(in, options);
-        benchmark::DoNotOptimize(last.volume);
+        benchmark::DoNotOptimize(&last);
     }
     state.counters["faces"] = double(last.mesh.n_faces());
     state.counters["watertight"] = last.watertight ? 1 : 0;
@@ -155,7 +156,7 @@ void BM_BuildSkinOctopusCold(benchmark::State &state)
     SkinMesh last;
     for (auto _ : state) {
         last = buildSkin(in, {});
-        benchmark::DoNotOptimize(last.volume);
+        benchmark::DoNotOptimize(&last);
     }
     state.counters["faces"] = double(last.mesh.n_faces());
     state.counters["watertight"] = last.watertight ? 1 : 0;
