@@ -24,6 +24,7 @@ target_sources(nereid_model PRIVATE
     commands/commandid.h
     commands/applygraphchange.h commands/applygraphchange.cpp
     commands/keyedits.h commands/keyedits.cpp
+    commands/channeledits.h commands/channeledits.cpp
 )
 # Lets the compiler fuse sin/cos pairs into one sincos in the kinematics (nothing here reads errno).
 set_source_files_properties(kinematics.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

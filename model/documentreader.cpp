@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -114,21 +115,21 @@ int wholeNumber(const Path &path, const JsonValue &value, int minimum)
     return static_cast<int>(result);
 }
 
-const JsonValue &array(const Path &path, const JsonValue &value)
+JsonValue array(const Path &path, const JsonValue &value)
 {
     if (!value.isArray())
         wrongType(path, value, "an array");
     return value;
 }
 
-const JsonValue &object(const Path &path, const JsonValue &value)
+JsonValue object(const Path &path, const JsonValue &value)
 {
     if (!value.isObject())
         wrongType(path, value, "an object");
     return value;
 }
 
-const QString &string(const Path &path, const JsonValue &value)
+QString string(const Path &path, const JsonValue &value)
 {
     if (!value.isString())
         wrongType(path, value, "a string");
@@ -353,9 +354,9 @@ void requirePositive(const Path &path, const Channel &radius)
     }
 }
 
-const std::unordered_set<std::string> &knownBallMembers()
+const std::unordered_set<std::string_view> &knownBallMembers()
 {
-    static const std::unordered_set<std::string> known{"id",
+    static const std::unordered_set<std::string_view> known{"id",
                                                        "name",
                                                        "parents",
                                                        "radius",
@@ -426,7 +427,7 @@ Ball readBall(const Path &path, const JsonValue &value)
             fail(sidePath, QStringLiteral("side must be 1 or -1, found %1").arg(side));
         ball.side = static_cast<int>(side);
     }
-    for (const JsonValue::Member &m : object.members()) {
+    for (const JsonValue::Member m : object.members()) {
         if (!knownBallMembers().count(m.name))
             ball.unknownMembers.insert(m.key(), m.value.toQJsonValue());
     }
@@ -518,12 +519,12 @@ void checkReferences(const std::vector<Ball> &balls)
 DocumentData readDocument(const QByteArray &json)
 {
     QString syntaxError;
-    const std::optional<JsonValue> parsed = parseJson(json, &syntaxError);
+    const std::optional<JsonTree> parsed = parseJson(json, &syntaxError);
     if (!parsed)
         throw InvalidDocument{syntaxError};
-    if (!parsed->isObject())
+    const JsonValue root = parsed->root();
+    if (!root.isObject())
         fail(QString(), QStringLiteral("a document is a JSON object"));
-    const JsonValue &root = *parsed;
 
     if (!root.contains(QLatin1String("format")))
         fail(QStringLiteral("format"),
@@ -563,7 +564,7 @@ DocumentData readDocument(const QByteArray &json)
     }
     if (root.contains(QLatin1String("skin"))) {
         const JsonValue &skin = object(QStringLiteral("skin"), root.value(QLatin1String("skin")));
-        for (const JsonValue::Member &m : skin.members()) {
+        for (const JsonValue::Member m : skin.members()) {
             if (m.name == "preserve_volume") {
                 if (!m.value.isBool())
                     wrongType(QStringLiteral("skin.preserve_volume"), m.value, "true or false");
@@ -584,9 +585,9 @@ DocumentData readDocument(const QByteArray &json)
     checkReferences(balls);
     document.graph = BallGraph(std::move(balls));
 
-    static const std::unordered_set<std::string> known{
+    static const std::unordered_set<std::string_view> known{
         "format", "version", "name", "fps", "frames", "balls", "skin"};
-    for (const JsonValue::Member &m : root.members()) {
+    for (const JsonValue::Member m : root.members()) {
         if (!known.count(m.name))
             document.unknownMembers.insert(m.key(), m.value.toQJsonValue());
     }

@@ -18,10 +18,12 @@ public:
         , m_end(text.constData() + text.size())
     {}
 
-    std::optional<JsonValue> document(QString *error)
+    std::optional<JsonTree> document(QString *error)
     {
+        m_tree.nodes.reserve(static_cast<std::size_t>(m_end - m_begin) / 16 + 16);
+        m_tree.children.reserve(static_cast<std::size_t>(m_end - m_begin) / 16 + 16);
         skipSpace();
-        JsonValue value = parseValue(0);
+        parseValue(0);
         if (m_error.isEmpty()) {
             skipSpace();
             if (m_p != m_end)
@@ -31,7 +33,7 @@ public:
             *error = m_error;
             return std::nullopt;
         }
-        return value;
+        return std::move(m_tree);
     }
 
 private:
@@ -72,11 +74,19 @@ private:
         return true;
     }
 
-    JsonValue parseValue(int depth)
+    /// Appends a node and returns its index.
+    std::uint32_t addNode(JsonValue::Type type)
+    {
+        m_tree.nodes.emplace_back();
+        m_tree.nodes.back().type = type;
+        return static_cast<std::uint32_t>(m_tree.nodes.size() - 1);
+    }
+
+    std::uint32_t parseValue(int depth)
     {
         if (m_p >= m_end) {
             fail("the text ends where a value should be");
-            return {};
+            return addNode(JsonValue::Type::Null);
         }
         switch (*m_p) {
         case '{':
@@ -85,21 +95,29 @@ private:
             return parseArray(depth + 1);
         case '"': {
             QString text;
-            if (parseString(&text))
-                return JsonValue::string(std::move(text));
-            return {};
+            const std::uint32_t node = addNode(JsonValue::Type::String);
+            if (parseString(&text)) {
+                m_tree.nodes[node].first = static_cast<std::uint32_t>(m_tree.strings.size());
+                m_tree.strings.push_back(std::move(text));
+            } else {
+                m_tree.nodes[node].type = JsonValue::Type::Null;
+            }
+            return node;
         }
         case 't':
-            if (consume("true"))
-                return JsonValue::boolean(true);
+            if (consume("true")) {
+                const std::uint32_t node = addNode(JsonValue::Type::Bool);
+                m_tree.nodes[node].boolean = true;
+                return node;
+            }
             break;
         case 'f':
             if (consume("false"))
-                return JsonValue::boolean(false);
+                return addNode(JsonValue::Type::Bool);
             break;
         case 'n':
             if (consume("null"))
-                return JsonValue();
+                return addNode(JsonValue::Type::Null);
             break;
         default:
             if (*m_p == '-' || (*m_p >= '0' && *m_p <= '9'))
@@ -107,10 +125,10 @@ private:
             break;
         }
         fail("unexpected character");
-        return {};
+        return addNode(JsonValue::Type::Null);
     }
 
-    JsonValue parseNumber()
+    std::uint32_t parseNumber()
     {
         // Check the JSON grammar, then let from_chars convert exactly.
         const char *start = m_p;
@@ -124,14 +142,14 @@ private:
                 ++p;
         } else {
             fail("malformed number");
-            return {};
+            return addNode(JsonValue::Type::Null);
         }
         if (p < m_end && *p == '.') {
             ++p;
             if (p >= m_end || *p < '0' || *p > '9') {
                 m_p = p;
                 fail("malformed number");
-                return {};
+                return addNode(JsonValue::Type::Null);
             }
             while (p < m_end && *p >= '0' && *p <= '9')
                 ++p;
@@ -143,7 +161,7 @@ private:
             if (p >= m_end || *p < '0' || *p > '9') {
                 m_p = p;
                 fail("malformed number");
-                return {};
+                return addNode(JsonValue::Type::Null);
             }
             while (p < m_end && *p >= '0' && *p <= '9')
                 ++p;
@@ -164,10 +182,12 @@ private:
                 value = 0;
         } else if (result.ec != std::errc()) {
             fail("malformed number");
-            return {};
+            return addNode(JsonValue::Type::Null);
         }
         m_p = p;
-        return JsonValue::number(value);
+        const std::uint32_t node = addNode(JsonValue::Type::Number);
+        m_tree.nodes[node].number = value;
+        return node;
     }
 
     static int hexDigit(char c)
@@ -299,6 +319,7 @@ private:
         return true;
     }
 
+    /// Reads a member name, appending its UTF-8 to \a out.
     bool parseName(std::string *out)
     {
         const char *start = m_p + 1;
@@ -306,33 +327,48 @@ private:
         while (p < m_end && *p != '"' && *p != '\\' && static_cast<unsigned char>(*p) >= 0x20)
             ++p;
         if (p < m_end && *p == '"') {
-            out->assign(start, p);
+            out->append(start, p);
             m_p = p + 1;
             return true;
         }
         QString name;
         if (!parseString(&name))
             return false;
-        *out = name.toStdString();
+        out->append(name.toStdString());
         return true;
     }
 
-    JsonValue parseArray(int depth)
+    /// Moves the child indices pushed since \a mark into the tree as \a node's children.
+    void closeContainer(std::uint32_t node, std::size_t mark)
     {
+        JsonTree::Node &container = m_tree.nodes[node];
+        container.first = static_cast<std::uint32_t>(m_tree.children.size());
+        container.count = static_cast<std::uint32_t>(m_stack.size() - mark);
+        m_tree.children.insert(m_tree.children.end(),
+                               m_stack.begin() + static_cast<std::ptrdiff_t>(mark),
+                               m_stack.end());
+        m_stack.resize(mark);
+    }
+
+    std::uint32_t parseArray(int depth)
+    {
+        const std::uint32_t node = addNode(JsonValue::Type::Array);
         if (depth > kMaxDepth) {
             fail("nested too deeply");
-            return {};
+            return node;
         }
         ++m_p;
-        JsonValue array(JsonValue::Type::Array);
+        const std::size_t mark = m_stack.size();
         skipSpace();
         if (m_p < m_end && *m_p == ']') {
             ++m_p;
-            return array;
+            closeContainer(node, mark);
+            return node;
         }
         while (m_error.isEmpty()) {
             skipSpace();
-            array.items().push_back(parseValue(depth));
+            const std::uint32_t child = parseValue(depth);
+            m_stack.push_back(child);
             skipSpace();
             if (m_p < m_end && *m_p == ',') {
                 ++m_p;
@@ -340,25 +376,28 @@ private:
             }
             if (m_p < m_end && *m_p == ']') {
                 ++m_p;
-                return array;
+                break;
             }
             fail("expected ',' or ']'");
         }
-        return {};
+        closeContainer(node, mark);
+        return node;
     }
 
-    JsonValue parseObject(int depth)
+    std::uint32_t parseObject(int depth)
     {
+        const std::uint32_t node = addNode(JsonValue::Type::Object);
         if (depth > kMaxDepth) {
             fail("nested too deeply");
-            return {};
+            return node;
         }
         ++m_p;
-        JsonValue object(JsonValue::Type::Object);
+        const std::size_t mark = m_stack.size();
         skipSpace();
         if (m_p < m_end && *m_p == '}') {
             ++m_p;
-            return object;
+            closeContainer(node, mark);
+            return node;
         }
         while (m_error.isEmpty()) {
             skipSpace();
@@ -366,9 +405,11 @@ private:
                 fail("expected a member name in quotes");
                 break;
             }
-            std::string key;
-            if (!parseName(&key))
+            const std::uint32_t nameOffset = static_cast<std::uint32_t>(m_tree.names.size());
+            if (!parseName(&m_tree.names))
                 break;
+            const std::uint32_t nameLength
+                = static_cast<std::uint32_t>(m_tree.names.size()) - nameOffset;
             skipSpace();
             if (m_p >= m_end || *m_p != ':') {
                 fail("expected ':'");
@@ -376,7 +417,10 @@ private:
             }
             ++m_p;
             skipSpace();
-            object.mutableMembers().push_back({std::move(key), parseValue(depth)});
+            const std::uint32_t child = parseValue(depth);
+            m_tree.nodes[child].nameOffset = nameOffset;
+            m_tree.nodes[child].nameLength = nameLength;
+            m_stack.push_back(child);
             skipSpace();
             if (m_p < m_end && *m_p == ',') {
                 ++m_p;
@@ -384,13 +428,16 @@ private:
             }
             if (m_p < m_end && *m_p == '}') {
                 ++m_p;
-                return object;
+                break;
             }
             fail("expected ',' or '}'");
         }
-        return {};
+        closeContainer(node, mark);
+        return node;
     }
 
+    JsonTree m_tree;
+    std::vector<std::uint32_t> m_stack;
     const char *m_begin;
     const char *m_p;
     const char *m_end;
@@ -399,7 +446,7 @@ private:
 
 } // namespace
 
-std::optional<JsonValue> parseJson(const QByteArray &text, QString *error)
+std::optional<JsonTree> parseJson(const QByteArray &text, QString *error)
 {
     return Parser(text).document(error);
 }

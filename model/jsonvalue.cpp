@@ -7,70 +7,94 @@
 
 namespace nereid {
 
-const JsonValue *JsonValue::find(QLatin1String name) const
+JsonValue::Type JsonValue::type() const
 {
-    // Last match wins, as when a parser overwrites repeated names.
-    for (auto it = m_members.rbegin(); it != m_members.rend(); ++it) {
-        if (it->name.size() == static_cast<std::size_t>(name.size())
-            && std::memcmp(it->name.data(), name.data(), it->name.size()) == 0)
-            return &it->value;
-    }
-    return nullptr;
+    return m_tree ? m_tree->nodes[m_index].type : Type::Null;
 }
 
-const JsonValue &JsonValue::value(QLatin1String name) const
+bool JsonValue::toBool() const
 {
-    static const JsonValue null;
-    const JsonValue *found = find(name);
-    return found ? *found : null;
+    return m_tree && m_tree->nodes[m_index].boolean;
+}
+
+double JsonValue::toDouble() const
+{
+    return m_tree ? m_tree->nodes[m_index].number : 0.0;
+}
+
+QString JsonValue::toString() const
+{
+    if (!isString())
+        return {};
+    return m_tree->strings[m_tree->nodes[m_index].first];
+}
+
+qsizetype JsonValue::size() const
+{
+    if (!isArray() && !isObject())
+        return 0;
+    return m_tree->nodes[m_index].count;
+}
+
+JsonValue JsonValue::operator[](qsizetype index) const
+{
+    const JsonTree::Node &node = m_tree->nodes[m_index];
+    return JsonValue(m_tree, m_tree->children[node.first + static_cast<std::uint32_t>(index)]);
+}
+
+JsonValue JsonValue::value(QLatin1String name) const
+{
+    if (!isObject())
+        return {};
+    const JsonTree::Node &node = m_tree->nodes[m_index];
+    for (std::uint32_t i = node.count; i-- > 0;) {
+        const std::uint32_t child = m_tree->children[node.first + i];
+        const JsonTree::Node &member = m_tree->nodes[child];
+        if (member.nameLength == static_cast<std::uint32_t>(name.size())
+            && std::memcmp(m_tree->names.data() + member.nameOffset, name.data(), member.nameLength)
+                   == 0)
+            return JsonValue(m_tree, child);
+    }
+    return {};
+}
+
+JsonValue::Members JsonValue::members() const
+{
+    return Members(isObject() ? *this : JsonValue());
+}
+
+JsonValue::Member JsonValue::Members::iterator::operator*() const
+{
+    const JsonValue value = (*m_object)[m_position];
+    const JsonTree::Node &node = value.m_tree->nodes[value.m_index];
+    return {std::string_view(value.m_tree->names.data() + node.nameOffset, node.nameLength), value};
 }
 
 QJsonValue JsonValue::toQJsonValue() const
 {
-    switch (m_type) {
+    switch (type()) {
     case Type::Null:
         return QJsonValue(QJsonValue::Null);
     case Type::Bool:
-        return m_bool;
+        return toBool();
     case Type::Number:
-        return m_number;
+        return toDouble();
     case Type::String:
-        return m_string;
+        return toString();
     case Type::Array: {
         QJsonArray array;
-        for (const JsonValue &item : m_items)
-            array.append(item.toQJsonValue());
+        for (qsizetype i = 0; i < size(); ++i)
+            array.append((*this)[i].toQJsonValue());
         return array;
     }
     case Type::Object: {
         QJsonObject object;
-        for (const Member &member : m_members)
+        for (const Member &member : members())
             object.insert(member.key(), member.value.toQJsonValue());
         return object;
     }
     }
     return {};
-}
-
-JsonValue JsonValue::boolean(bool value)
-{
-    JsonValue result(Type::Bool);
-    result.m_bool = value;
-    return result;
-}
-
-JsonValue JsonValue::number(double value)
-{
-    JsonValue result(Type::Number);
-    result.m_number = value;
-    return result;
-}
-
-JsonValue JsonValue::string(QString value)
-{
-    JsonValue result(Type::String);
-    result.m_string = std::move(value);
-    return result;
 }
 
 } // namespace nereid

@@ -4,72 +4,127 @@
 #include <QLatin1String>
 #include <QString>
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace nereid {
 
-/// A parsed JSON value, built for reading documents fast: arrays and objects are plain vectors,
-/// member names plain UTF-8. The reader's accessors mirror QJsonValue's names; toQJsonValue()
-/// converts the rare unknown members the document keeps.
+class JsonTree;
+
+/// A handle on one value of a parsed JsonTree (valid while the tree lives). Accessors mirror
+/// QJsonValue's names; a missing member reads as null. Built for loading big documents fast:
+/// the tree is a few flat arrays, not one allocation per value.
 class JsonValue
 {
 public:
-    enum class Type { Null, Bool, Number, String, Array, Object };
+    enum class Type : std::uint8_t { Null, Bool, Number, String, Array, Object };
     struct Member;
+    class Members;
 
     JsonValue() = default;
-    explicit JsonValue(Type type)
-        : m_type(type)
-    {}
 
-    Type type() const { return m_type; }
-    bool isNull() const { return m_type == Type::Null; }
-    bool isBool() const { return m_type == Type::Bool; }
-    bool isDouble() const { return m_type == Type::Number; }
-    bool isString() const { return m_type == Type::String; }
-    bool isArray() const { return m_type == Type::Array; }
-    bool isObject() const { return m_type == Type::Object; }
+    Type type() const;
+    bool isNull() const { return type() == Type::Null; }
+    bool isBool() const { return type() == Type::Bool; }
+    bool isDouble() const { return type() == Type::Number; }
+    bool isString() const { return type() == Type::String; }
+    bool isArray() const { return type() == Type::Array; }
+    bool isObject() const { return type() == Type::Object; }
 
-    bool toBool() const { return m_bool; }
-    double toDouble() const { return m_number; }
-    const QString &toString() const { return m_string; }
+    bool toBool() const;
+    double toDouble() const;
+    QString toString() const;
 
-    /// Array elements.
-    qsizetype size() const { return static_cast<qsizetype>(m_items.size()); }
-    bool isEmpty() const { return m_items.empty(); }
-    const JsonValue &operator[](qsizetype index) const { return m_items[index]; }
+    /// Number of elements (array) or members (object).
+    qsizetype size() const;
+    bool isEmpty() const { return size() == 0; }
+    /// Array element \a index (precondition: 0 ≤ index < size()).
+    JsonValue operator[](qsizetype index) const;
 
-    /// Object members, in file order (a repeated name: the last one counts).
-    const std::vector<Member> &members() const { return m_members; }
-    bool contains(QLatin1String name) const { return find(name) != nullptr; }
-    /// The member's value, or a null value when there is none.
-    const JsonValue &value(QLatin1String name) const;
-    const JsonValue *find(QLatin1String name) const;
+    bool contains(QLatin1String name) const { return !value(name).isMissing(); }
+    /// The member \a name (the last one when repeated), or a null value.
+    JsonValue value(QLatin1String name) const;
+    Members members() const;
 
     QJsonValue toQJsonValue() const;
 
-    // Building (the parser).
-    static JsonValue boolean(bool value);
-    static JsonValue number(double value);
-    static JsonValue string(QString value);
-    std::vector<JsonValue> &items() { return m_items; }
-    std::vector<Member> &mutableMembers() { return m_members; }
-
 private:
-    Type m_type = Type::Null;
-    bool m_bool = false;
-    double m_number = 0;
-    QString m_string;
-    std::vector<JsonValue> m_items;
-    std::vector<Member> m_members;
+    friend class JsonTree;
+    JsonValue(const JsonTree *tree, std::uint32_t index)
+        : m_tree(tree)
+        , m_index(index)
+    {}
+    bool isMissing() const { return m_tree == nullptr; }
+
+    const JsonTree *m_tree = nullptr;
+    std::uint32_t m_index = 0;
 };
 
+/// One member of an object.
 struct JsonValue::Member
 {
-    std::string name; ///< UTF-8
+    std::string_view name; ///< UTF-8
     JsonValue value;
-    QString key() const { return QString::fromStdString(name); }
+    QString key() const { return QString::fromUtf8(name.data(), qsizetype(name.size())); }
+};
+
+/// The members of an object, in file order.
+class JsonValue::Members
+{
+public:
+    class iterator
+    {
+    public:
+        Member operator*() const;
+        iterator &operator++()
+        {
+            ++m_position;
+            return *this;
+        }
+        bool operator!=(const iterator &other) const { return m_position != other.m_position; }
+
+    private:
+        friend class Members;
+        iterator(const JsonValue *object, qsizetype position)
+            : m_object(object)
+            , m_position(position)
+        {}
+        const JsonValue *m_object;
+        qsizetype m_position;
+    };
+    iterator begin() const { return iterator(&m_object, 0); }
+    iterator end() const { return iterator(&m_object, m_object.size()); }
+
+private:
+    friend class JsonValue;
+    explicit Members(JsonValue object)
+        : m_object(object)
+    {}
+    JsonValue m_object;
+};
+
+/// A parsed JSON text: nodes in flat arrays. Made by parseJson().
+class JsonTree
+{
+public:
+    JsonValue root() const { return JsonValue(this, 0); }
+
+    struct Node
+    {
+        JsonValue::Type type = JsonValue::Type::Null;
+        bool boolean = false;
+        std::uint32_t first = 0; ///< children (array, object) or strings (string) index
+        std::uint32_t count = 0;
+        std::uint32_t nameOffset = 0; ///< this node's member name in m_names, if in an object
+        std::uint32_t nameLength = 0;
+        double number = 0;
+    };
+    std::vector<Node> nodes;
+    std::vector<std::uint32_t> children;
+    std::vector<QString> strings;
+    std::string names;
 };
 
 } // namespace nereid

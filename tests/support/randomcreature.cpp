@@ -4,6 +4,7 @@
 #include "model/scene.h"
 
 #include <random>
+#include <unordered_map>
 
 namespace nereid::test {
 
@@ -40,9 +41,11 @@ BallGraph randomGraph(std::uint32_t seed, const RandomGraphOptions &options)
     std::uniform_real_distribution<double> radius(options.minRadius, options.maxRadius);
     std::uniform_real_distribution<double> unit(-1, 1);
     std::vector<Ball> balls;
+    std::unordered_map<int, int> indexOfId;
     for (int i = 0; i < options.balls; ++i) {
         Ball ball;
         ball.id = i * 3 + static_cast<int>(random() % 3); // ids need not be dense
+        indexOfId[ball.id] = i;
         ball.radius = Channel(radius(random));
         const int maxKind = std::min(i, 3);
         const int kind = i == 0 ? 0 : static_cast<int>(random() % (maxKind + 1));
@@ -61,12 +64,7 @@ BallGraph randomGraph(std::uint32_t seed, const RandomGraphOptions &options)
                 parents.push_back(balls[current].id);
                 current = balls[current].parents.empty()
                               ? -1
-                              : [&] {
-                                    for (int j = 0; j < i; ++j)
-                                        if (balls[j].id == balls[current].parents[0])
-                                            return j;
-                                    return -1;
-                                }();
+                              : indexOfId[balls[current].parents[0]];
             }
             while (static_cast<int>(parents.size()) < kind) {
                 const int other = balls[random() % i].id;
