@@ -31,6 +31,8 @@ if(NEREID_SANITIZE)
     target_compile_options(nereid_options INTERFACE -fsanitize=${_nereid_sanitizers}
                            -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(nereid_options INTERFACE -fsanitize=${_nereid_sanitizers})
+    # GCC's flow analysis reports false "maybe uninitialized" warnings in sanitized code.
+    target_compile_options(nereid_options INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 enable_testing()
@@ -45,4 +47,5 @@ if(NEREID_BUILD_GUI AND EXISTS ${PROJECT_SOURCE_DIR}/views/CMakeLists.txt)
     add_subdirectory(views)
 endif()
 add_subdirectory(app)
+add_subdirectory(scripts)
 add_subdirectory(tests)

@@ -6,5 +6,7 @@ add_library(nereid_animation STATIC
     key.h
     quatchannel.cpp
     quatchannel.h
+    swimcycle.cpp
+    swimcycle.h
 )
 target_link_libraries(nereid_animation PUBLIC Eigen3::Eigen nereid_options)

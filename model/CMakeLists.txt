@@ -9,6 +9,7 @@ add_library(nereid_model STATIC
     collisions.h collisions.cpp
     scene.h scene.cpp
     edits.h edits.cpp
+    swimedit.h swimedit.cpp
     documentdata.h
     jsonnumber.h jsonnumber.cpp
     jsonparser.h jsonparser.cpp

@@ -129,9 +129,12 @@ EditResult withBall(const Scene &scene, int id, Function function)
 
 void keyOrSet(Channel &channel, double frame, double value, bool autoKey)
 {
-    if (channel.isAnimated() || autoKey)
+    if (channel.isAnimated() || autoKey) {
+        // Key only what changes: a DOF a pose edit leaves where it was gets no new key.
+        if (channel.keyIndexAt(frame) < 0 && std::abs(channel.evaluate(frame) - value) <= 1e-9)
+            return;
         channel.setKey(frame, value);
-    else
+    } else
         channel.setStaticValue(value);
 }
 

@@ -11,6 +11,7 @@ add_library(nereid_skin STATIC
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h
     pointindex.h
+    poseinput.cpp poseinput.h
     repulsion.cpp repulsion.h
     sampling.cpp sampling.h
     skininput.h
@@ -19,7 +20,7 @@ add_library(nereid_skin STATIC
     solid.cpp solid.h
     volumesearch.cpp volumesearch.h
 )
-target_link_libraries(nereid_skin PUBLIC nereid_options Qt6::Core Qt6::Concurrent Eigen3::Eigen
+target_link_libraries(nereid_skin PUBLIC nereid_options nereid_model Qt6::Core Qt6::Concurrent Eigen3::Eigen
                       OpenMeshCore)
 if(TARGET nanoflann::nanoflann)
     target_link_libraries(nereid_skin PUBLIC nanoflann::nanoflann)

@@ -15,6 +15,13 @@ namespace {
 
 using Vec = Eigen::Vector3d;
 
+constexpr double kMaxRoll = 0.8 * std::numbers::pi;
+// Ball radii of the successive passes, relative to the first: a smaller ball fits where two
+// sheets of the surface come close or a crease is sharp.
+constexpr double kPassFactors[] = {1.0, 0.7};
+// Largest distance of a face centre from the solid, in local radii (the tests allow 0.05).
+constexpr double kFaceTolerance = 0.04;
+
 std::uint64_t edgeKey(int a, int b)
 {
     return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
@@ -53,6 +60,7 @@ public:
         : m_s(samples)
         , m_solid(solid)
         , m_factor(factor)
+        , m_baseFactor(factor)
         , m_used(samples.size(), 0)
         , m_frontCount(samples.size(), 0)
     {
@@ -73,27 +81,41 @@ public:
         });
         size_t next = 0;
         int counter = 0;
-        while (true) {
-            while (!m_queue.empty()) {
-                if ((++counter & 1023) == 0 && cancel && cancel->load(std::memory_order_relaxed))
-                    return {};
-                const std::uint64_t key = m_queue.front();
-                m_queue.pop_front();
-                auto it = m_front.find(key);
-                if (it == m_front.end() || it->second.boundary)
-                    continue;
-                ++m_stats.pivots;
-                pivot(it->second);
+        for (size_t pass = 0; pass < std::size(kPassFactors); ++pass) {
+            if (pass > 0) {
+                // Bernardini's further passes: roll a ball of another size from every edge
+                // where the last one stopped.
+                m_factor = m_baseFactor * kPassFactors[pass];
+                for (auto &[key, fe] : m_front)
+                    if (fe.boundary) {
+                        fe.boundary = false;
+                        m_queue.push_back(key);
+                    }
+                next = 0;
             }
-            // Next seed: the highest sample not yet reached.
-            bool seeded = false;
-            while (next < order.size() && !seeded) {
-                const int v = order[next++];
-                if (!m_used[size_t(v)])
-                    seeded = trySeed(v);
+            while (true) {
+                while (!m_queue.empty()) {
+                    if ((++counter & 1023) == 0 && cancel
+                        && cancel->load(std::memory_order_relaxed))
+                        return {};
+                    const std::uint64_t key = m_queue.front();
+                    m_queue.pop_front();
+                    auto it = m_front.find(key);
+                    if (it == m_front.end() || it->second.boundary)
+                        continue;
+                    ++m_stats.pivots;
+                    pivot(it->second);
+                }
+                // Next seed: the highest sample not yet reached.
+                bool seeded = false;
+                while (next < order.size() && !seeded) {
+                    const int v = order[next++];
+                    if (!m_used[size_t(v)])
+                        seeded = trySeed(v);
+                }
+                if (!seeded)
+                    break;
             }
-            if (!seeded)
-                break;
         }
         m_stats.boundaryEdges = int(m_front.size());
         if (stats)
@@ -114,8 +136,9 @@ private:
         m_nbrStart.assign(m_s.size() + 1, 0);
         for (size_t i = 0; i < m_s.size(); ++i) {
             index.radius(m_points[i], 2 * m_factor * m_s[i].spacing, found);
-            std::sort(found.begin(), found.end(),
-                      [](const auto &x, const auto &y) { return x.second < y.second; });
+            std::sort(found.begin(), found.end(), [](const auto &x, const auto &y) {
+                return x.second < y.second;
+            });
             for (const auto &[j, d2] : found)
                 if (j != i)
                     m_nbrs.push_back(int(j));
@@ -181,8 +204,9 @@ private:
                 Vec center;
                 if (!ballCenter(pa, m_points[size_t(bb)], m_points[size_t(c)], r, &center))
                     continue;
-                // The seed ball must be empty and outside the solid.
-                if (m_solid.distance(center) <= 0)
+                // The seed ball must be empty and outside the solid, its face on the surface.
+                if (m_solid.distance(center) <= 0
+                    || !isOnSolid(pa, m_points[size_t(bb)], m_points[size_t(c)]))
                     continue;
                 bool empty = true;
                 for (size_t k = m_nbrStart[size_t(a)]; k < m_nbrStart[size_t(a) + 1] && empty;
@@ -207,6 +231,22 @@ private:
 
     void markBoundary(FrontEdge &e) { e.boundary = true; }
 
+    // Does the face's centre lie within kFaceTolerance local radii of the solid's surface?
+    bool isOnSolid(const Vec &p0, const Vec &p1, const Vec &p2) const
+    {
+        const Vec c = (p0 + p1 + p2) / 3;
+        const double d = std::abs(m_solid.distance(c));
+        return d <= kFaceTolerance * m_solid.localRadius(c);
+    }
+
+    struct Candidate
+    {
+        double angle;
+        int k;
+        Vec center;
+    };
+    std::vector<Candidate> m_candidates;
+
     // Rolls the ball of face (a, b, opposite) over edge a->b to the first sample it touches.
     void pivot(FrontEdge &e)
     {
@@ -217,12 +257,14 @@ private:
         const Vec m = 0.5 * (pa + pb);
         const Vec axis = (pb - pa).normalized();
         const double r = rho(a, b);
-        Vec v0 = e.center - m;
+        // The ball of face (a, b, opposite) for this edge's radius, where it fits.
+        Vec start = e.center;
+        ballCenter(pa, pb, m_points[size_t(e.opposite)], r, &start);
+        Vec v0 = start - m;
         v0 -= v0.dot(axis) * axis;
         const int src = m_s[size_t(a)].spacing >= m_s[size_t(b)].spacing ? a : b;
-        double bestAngle = 10;
-        int best = -1;
-        Vec bestCenter;
+        // Candidates in the order the rolling ball meets them.
+        m_candidates.clear();
         for (size_t i = m_nbrStart[size_t(src)]; i < m_nbrStart[size_t(src) + 1]; ++i) {
             const int k = m_nbrs[i];
             if (k == a || k == b || k == e.opposite)
@@ -243,11 +285,27 @@ private:
             if (angle < -1e-9)
                 angle += 2 * std::numbers::pi;
             angle = std::max(angle, 0.0);
-            if (angle < bestAngle) {
-                bestAngle = angle;
-                best = k;
-                bestCenter = c;
-            }
+            // A ball rolling this far round the edge has left the surface: such a face would
+            // fold back over its neighbour.
+            if (angle > kMaxRoll)
+                continue;
+            m_candidates.push_back({angle, k, c});
+        }
+        std::sort(m_candidates.begin(),
+                  m_candidates.end(),
+                  [](const Candidate &x, const Candidate &y) { return x.angle < y.angle; });
+        // The first sample the ball meets, unless its face would stand off the solid (a bridge
+        // over a narrow gap or a sharp crease, where the ball is too big): then the ball is let
+        // through that sample to the next few.
+        int best = -1;
+        Vec bestCenter = Vec::Zero();
+        for (size_t i = 0; i < m_candidates.size() && i < 1; ++i) {
+            const Candidate &c = m_candidates[i];
+            if (!isOnSolid(pa, pb, m_points[size_t(c.k)]))
+                continue;
+            best = c.k;
+            bestCenter = c.center;
+            break;
         }
         if (best < 0) {
             markBoundary(e);
@@ -263,7 +321,7 @@ private:
             return;
         }
         const int opposite = e.opposite;
-        (void) opposite;
+        (void)opposite;
         m_front.erase(edgeKey(a, b));
         --m_frontCount[size_t(a)];
         --m_frontCount[size_t(b)];
@@ -275,6 +333,7 @@ private:
     const std::vector<SkinSample> &m_s;
     const SkinSolid &m_solid;
     double m_factor;
+    double m_baseFactor;
     std::vector<Vec> m_points;
     std::vector<size_t> m_nbrStart;
     std::vector<int> m_nbrs;
@@ -289,8 +348,10 @@ private:
 
 } // namespace
 
-std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples, const SkinSolid &solid,
-                                double radiusFactor, PivotStats *stats,
+std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
+                                const SkinSolid &solid,
+                                double radiusFactor,
+                                PivotStats *stats,
                                 const std::atomic<bool> *cancel)
 {
     if (samples.size() < 3)

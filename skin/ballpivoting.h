@@ -13,8 +13,8 @@ using SkinFace = std::array<int, 3>; // vertex indices, counter-clockwise seen f
 // Statistics of one ball-pivoting run.
 struct PivotStats
 {
-    int seeds = 0;        // seed triangles (one per connected piece of surface)
-    int pivots = 0;       // front edges pivoted
+    int seeds = 0;         // seed triangles (one per connected piece of surface)
+    int pivots = 0;        // front edges pivoted
     int boundaryEdges = 0; // front edges where the ball found no admissible sample
 };
 
@@ -25,8 +25,10 @@ struct PivotStats
 // by more than two faces and orientation is consistent; the result may still have holes and
 // pinched vertices, which closeHoles() repairs. Returns faces over sample indices, or nothing if
 // cancelled.
-std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples, const SkinSolid &solid,
-                                double radiusFactor, PivotStats *stats = nullptr,
+std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
+                                const SkinSolid &solid,
+                                double radiusFactor,
+                                PivotStats *stats = nullptr,
                                 const std::atomic<bool> *cancel = nullptr);
 
 } // namespace nereid

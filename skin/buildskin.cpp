@@ -8,9 +8,12 @@
 #include "skin/solid.h"
 #include "skin/volumesearch.h"
 
+#include <QtGlobal>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace nereid {
 
@@ -28,10 +31,10 @@ bool isCancelled(const std::atomic<bool> *cancel)
     return cancel && cancel->load(std::memory_order_relaxed);
 }
 
+// Remesh a verified mesh when the alpha search moved alpha by more than this (relative).
+constexpr double kRemeshAlphaChange = 0.03;
 // Ball radius of the pivoting, relative to the local sample spacing.
 constexpr double kPivotFactor = 1.3;
-// Remesh when the alpha search moved alpha by more than this (relative).
-constexpr double kRemeshAlphaChange = 0.02;
 
 // Samples, faces over the used samples only, and pass statistics.
 struct Surface
@@ -42,7 +45,9 @@ struct Surface
     bool ok = true;
 };
 
-Surface meshSurface(SkinSolid &solid, double resolution, SkinTimings &t,
+Surface meshSurface(SkinSolid &solid,
+                    double resolution,
+                    SkinTimings &t,
                     const std::atomic<bool> *cancel)
 {
     Surface s;
@@ -64,7 +69,92 @@ Surface meshSurface(SkinSolid &solid, double resolution, SkinTimings &t,
     std::vector<Eigen::Vector3d> points(s.samples.size());
     for (size_t i = 0; i < s.samples.size(); ++i)
         points[i] = s.samples[i].position;
-    const HoleStats holes = closeHoles(points, s.faces);
+    const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
+    if (debug) {
+        const auto r = checkTopology(points.size(), s.faces);
+        qInfo("pivot: %zu samples %zu faces seeds %d pivots %d boundary %d pinch %d; topo boundary "
+              "%d nmV %d comps %d selfX %d",
+              s.samples.size(),
+              s.faces.size(),
+              pivotStats.seeds,
+              pivotStats.pivots,
+              pivotStats.boundaryEdges,
+              0,
+              r.boundaryEdges,
+              r.nonManifoldVertices,
+              r.components,
+              countSelfIntersections(points, s.faces));
+    }
+    std::vector<Eigen::Vector3d> normals(s.samples.size());
+    for (size_t i = 0; i < s.samples.size(); ++i)
+        normals[i] = s.samples[i].normal;
+    const auto fits
+        = [&](const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, const Eigen::Vector3d &p2) {
+              const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
+              return std::abs(solid.distance(c)) <= 0.04 * solid.localRadius(c);
+          };
+    // A fan centre goes onto the nearest primitive, as a sample that follows it with alpha.
+    std::vector<SkinSample> centres;
+    const auto placeCentre = [&](const Eigen::Vector3d &p) {
+        int prim = -1;
+        solid.distance(p, &prim);
+        SkinSample c;
+        if (prim < 0) {
+            c = s.samples.front();
+        } else {
+            c.kind = solid.isCone(prim) ? SampleKind::Cone : SampleKind::Ball;
+            c.prim = prim;
+            c.spacing = spacingOn(solid, prim, p, resolution);
+            moveOnPrimitive(solid, c, p);
+        }
+        centres.push_back(c);
+        return c.position;
+    };
+    const size_t pivoted = s.faces.size();
+    HoleStats holes = closeHoles(points, s.faces, 8, &normals, fits, placeCentre);
+    s.samples.insert(s.samples.end(), centres.begin(), centres.end());
+    // Repair: where a filled hole cuts through the mesh, open it wider (the crossing faces and
+    // every face touching them) and close it again; a few rounds.
+    size_t firstNew = pivoted;
+    for (int round = 0; round < 3; ++round) {
+        std::vector<std::pair<int, int>> crossings;
+        if (round == 0)
+            countSelfIntersections(points, s.faces, 100000, &crossings);
+        else
+            crossings = crossingsOf(points, s.faces, firstNew);
+        if (crossings.empty())
+            break;
+        std::vector<char> badVertex(points.size(), 0);
+        for (const auto &[f, g] : crossings)
+            for (int face : {f, g})
+                for (int v : s.faces[size_t(face)])
+                    badVertex[size_t(v)] = 1;
+        std::erase_if(s.faces, [&](const SkinFace &f) {
+            return badVertex[size_t(f[0])] || badVertex[size_t(f[1])] || badVertex[size_t(f[2])];
+        });
+        firstNew = s.faces.size();
+        normals.resize(points.size());
+        for (size_t i = 0; i < s.samples.size(); ++i)
+            normals[i] = s.samples[i].normal;
+        centres.clear();
+        const HoleStats again = closeHoles(points, s.faces, 8, &normals, fits, placeCentre);
+        s.samples.insert(s.samples.end(), centres.begin(), centres.end());
+        holes.loops += again.loops;
+        holes.unclosed = again.unclosed;
+    }
+    if (debug) {
+        const auto r = checkTopology(points.size(), s.faces);
+        qInfo("close: loops %d added %d removed %d unclosed %d fans %d; boundary %d nmV %d "
+              "selfX %d",
+              holes.loops,
+              holes.facesAdded,
+              holes.removedPieces,
+              holes.unclosed,
+              holes.fans,
+              r.boundaryEdges,
+              r.nonManifoldVertices,
+              countSelfIntersections(points, s.faces));
+    }
     s.holes = holes.loops;
     s.ok = holes.unclosed == 0;
     // Keep only the samples the faces use.
@@ -85,21 +175,47 @@ Surface meshSurface(SkinSolid &solid, double resolution, SkinTimings &t,
 
 } // namespace
 
-SkinMesh buildSkin(const SkinInput &input, const SkinOptions &options,
+SkinMesh buildSkin(const SkinInput &input,
+                   const SkinOptions &options,
                    const std::atomic<bool> *cancel)
 {
     const auto start = Clock::now();
     SkinMesh out;
     SkinSolid solid(input, 1.0);
     out.targetVolume = solid.targetVolume();
-    if (solid.ballCount() == 0)
-        return out;
+    const bool valid = std::all_of(input.balls.begin(), input.balls.end(), [](const SkinBall &b) {
+        return b.center.allFinite() && std::isfinite(b.radius) && b.radius > 0;
+    });
+    if (solid.ballCount() == 0 || !valid)
+        return out; // nothing to skin (or not a pose): empty, not watertight
 
-    double alpha = options.preserveVolume
-                       ? (options.alphaHint > 0 ? options.alphaHint : (input.links.empty() ? 1.0 : 0.9))
-                       : std::clamp(options.alpha, 1e-3, 1.0);
+    double alpha
+        = options.preserveVolume
+              ? (options.alphaHint > 0 ? options.alphaHint : (input.links.empty() ? 1.0 : 0.9))
+              : std::clamp(options.alpha, 1e-3, 1.0);
     Surface surface;
     std::vector<Eigen::Vector3d> points;
+    if (options.preserveVolume && options.alphaHint <= 0 && !input.links.empty()) {
+        // First guess of alpha from a coarse mesh (a quarter of the samples), so the real mesh
+        // is sampled close to the alpha it will end at.
+        solid.setAlpha(alpha);
+        SkinTimings coarseTimings;
+        Surface coarse = meshSurface(solid, 0.5 * options.resolution, coarseTimings, cancel);
+        if (isCancelled(cancel)) {
+            out.cancelled = true;
+            return out;
+        }
+        if (!coarse.faces.empty()) {
+            const AlphaSearch guess = searchAlpha(
+                solid, coarse.samples, coarse.faces, out.targetVolume, points, 1e-3, 1.1, cancel);
+            if (guess.converged && std::isfinite(guess.alpha))
+                alpha = guess.alpha;
+        }
+        out.timings.estimate = msSince(start);
+    }
+    std::optional<Surface> kept;
+    std::vector<Eigen::Vector3d> keptPoints;
+    double keptAlpha = alpha;
     for (int pass = 0; pass < 2; ++pass) {
         solid.setAlpha(alpha);
         surface = meshSurface(solid, options.resolution, out.timings, cancel);
@@ -113,8 +229,8 @@ SkinMesh buildSkin(const SkinInput &input, const SkinOptions &options,
             points[i] = surface.samples[i].position;
         double found = alpha;
         if (options.preserveVolume && !surface.faces.empty()) {
-            const AlphaSearch search = searchAlpha(solid, surface.samples, surface.faces,
-                                                   out.targetVolume, points, 2e-4, 1.1, cancel);
+            const AlphaSearch search = searchAlpha(
+                solid, surface.samples, surface.faces, out.targetVolume, points, 2e-4, 1.1, cancel);
             found = search.alpha;
         }
         out.timings.volume += msSince(t0);
@@ -123,13 +239,34 @@ SkinMesh buildSkin(const SkinInput &input, const SkinOptions &options,
             return out;
         }
         t0 = Clock::now();
-        out.watertight = surface.ok
-                         && isWatertight(points, surface.faces, options.checkSelfIntersections);
+        std::vector<int> origin;
+        splitPinchedVertices(points, surface.faces, &origin);
+        for (int o : origin)
+            surface.samples.push_back(surface.samples[size_t(o)]);
+        out.watertight
+            = surface.ok && isWatertight(points, surface.faces, options.checkSelfIntersections);
         out.timings.checks += msSince(t0);
+        // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
+        // moved so far that samples drawn there fit the solid better; a verified mesh is never
+        // traded for an unverified one.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
         alpha = found;
-        if (pass == 1 || (!moved && out.watertight))
+        if (pass == 1) {
+            if (!out.watertight && kept) {
+                surface = std::move(*kept);
+                points = std::move(keptPoints);
+                alpha = keptAlpha;
+                out.watertight = true;
+            }
             break;
+        }
+        if (out.watertight && !moved)
+            break;
+        if (out.watertight) {
+            kept = std::move(surface);
+            keptPoints = points;
+            keptAlpha = alpha;
+        }
         ++out.remeshes;
     }
     out.alpha = alpha;
@@ -143,8 +280,8 @@ SkinMesh buildSkin(const SkinInput &input, const SkinOptions &options,
     std::vector<SkinTriMesh::VertexHandle> handles;
     handles.reserve(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
-        handles.push_back(mesh.add_vertex(SkinTriMesh::Point(points[i].x(), points[i].y(),
-                                                             points[i].z())));
+        handles.push_back(
+            mesh.add_vertex(SkinTriMesh::Point(points[i].x(), points[i].y(), points[i].z())));
         const Eigen::Vector3d &n = surface.samples[i].normal;
         mesh.set_normal(handles.back(), SkinTriMesh::Normal(n.x(), n.y(), n.z()));
     }

@@ -9,11 +9,12 @@ namespace nereid {
 
 // The whole skin of spec section 6: sampling and repulsion at a first alpha, ball pivoting, hole
 // closing, then (with preserveVolume) the alpha search moving the vertices with their
-// primitives, and the checks that set `watertight`. If alpha had to move far from the alpha the
-// samples were drawn at, or the moved mesh fails the checks, the surface is sampled and pivoted
-// once more at the alpha found. Returns a result with `cancelled` set (and an empty mesh) as soon
+// primitives, and the checks that set `watertight`. Without alphaHint, a coarse pre-pass guesses
+// alpha first. If the moved mesh fails the checks, the surface is sampled and pivoted once more
+// at the alpha found (SkinMesh::remeshes). Returns a result with `cancelled` set (and an empty mesh) as soon
 // as *cancel becomes true; safe to call from any thread.
-SkinMesh buildSkin(const SkinInput &input, const SkinOptions &options,
+SkinMesh buildSkin(const SkinInput &input,
+                   const SkinOptions &options,
                    const std::atomic<bool> *cancel = nullptr);
 
 } // namespace nereid

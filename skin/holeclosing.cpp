@@ -1,5 +1,8 @@
 #include "skin/holeclosing.h"
 
+#include "skin/meshchecks.h"
+#include "skin/pointindex.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -104,8 +107,55 @@ std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces,
 }
 
 // Fills one simple loop by ear clipping; false if it got stuck.
-bool fillLoop(const std::vector<Vec> &p, std::vector<int> loop, std::vector<SkinFace> &faces,
-              std::unordered_set<std::uint64_t> &edges, int *added)
+using FaceFits = std::function<bool(const Vec &, const Vec &, const Vec &)>;
+
+// Faces near a point, for rejecting ears that would cut through the mesh.
+struct Neighbourhood
+{
+    const std::vector<Vec> &points;
+    const std::vector<SkinFace> &faces;
+    PointIndex index{points};
+    std::vector<std::vector<int>> vertexFaces;
+    std::vector<std::pair<std::uint32_t, double>> found;
+
+    Neighbourhood(const std::vector<Vec> &p, const std::vector<SkinFace> &f)
+        : points(p)
+        , faces(f)
+        , vertexFaces(p.size())
+    {
+        for (size_t i = 0; i < f.size(); ++i)
+            added(int(i));
+    }
+    void added(int face)
+    {
+        for (int v : faces[size_t(face)])
+            vertexFaces[size_t(v)].push_back(face);
+    }
+    // Would face (a, b, c) cross an existing face?
+    bool crosses(int a, int b, int c)
+    {
+        const Vec &pa = points[size_t(a)], &pb = points[size_t(b)], &pc = points[size_t(c)];
+        const Vec centre = (pa + pb + pc) / 3;
+        const double reach
+            = 1.5 * std::max({(pa - centre).norm(), (pb - centre).norm(), (pc - centre).norm()});
+        index.radius(centre, reach, found);
+        const SkinFace ear{a, b, c};
+        for (const auto &[v, d2] : found)
+            for (int f : vertexFaces[v])
+                if (trianglesIntersect(points, ear, faces[size_t(f)]))
+                    return true;
+        return false;
+    }
+};
+
+bool fillLoop(const std::vector<Vec> &p,
+              std::vector<int> &loop,
+              std::vector<SkinFace> &faces,
+              std::unordered_set<std::uint64_t> &edges,
+              int *added,
+              const std::vector<Vec> *normals,
+              const FaceFits &fits,
+              Neighbourhood &near)
 {
     // Newell normal of the loop: the side the filling faces must face.
     Vec normal = Vec::Zero();
@@ -128,9 +178,18 @@ bool fillLoop(const std::vector<Vec> &p, std::vector<int> loop, std::vector<Skin
             const Vec e1 = pa - pb;
             const Vec e2 = pc - pb;
             const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
-            // Prefer ears facing the loop's side and with a small opening angle.
-            const double facing = tn.dot(normal) > 0 ? 0 : 10;
-            const double score = facing + angle;
+            // Prefer ears facing the loop's side, agreeing with the samples' normals, lying on
+            // the surface, and with a small opening angle.
+            double score = angle + (tn.dot(normal) > 0 ? 0 : 10);
+            if (normals) {
+                const Vec &na = (*normals)[size_t(a)];
+                const Vec &nb = (*normals)[size_t(b)];
+                const Vec &nc = (*normals)[size_t(c)];
+                if (tn.dot(na) <= 0 || tn.dot(nb) <= 0 || tn.dot(nc) <= 0)
+                    score += 20;
+            }
+            if (fits && score < bestScore && !fits(pa, pb, pc))
+                score += 40;
             if (score < bestScore) {
                 bestScore = score;
                 best = i;
@@ -138,10 +197,28 @@ bool fillLoop(const std::vector<Vec> &p, std::vector<int> loop, std::vector<Skin
         }
         if (best == n)
             return false;
+        // The best ear that does not cut through the mesh (else the best one).
+        if (near.crosses(loop[best], loop[(best + 1) % n], loop[(best + 2) % n])) {
+            std::vector<std::pair<double, size_t>> ranked;
+            for (size_t i = 0; i < n; ++i) {
+                const int a = loop[i], b = loop[(i + 1) % n], c = loop[(i + 2) % n];
+                if (edges.count(edgeKey(c, a)) || edges.count(edgeKey(a, c)))
+                    continue;
+                const Vec e1 = p[size_t(a)] - p[size_t(b)], e2 = p[size_t(c)] - p[size_t(b)];
+                ranked.emplace_back(std::atan2(e1.cross(e2).norm(), e1.dot(e2)), i);
+            }
+            std::sort(ranked.begin(), ranked.end());
+            for (const auto &[angle, i] : ranked)
+                if (!near.crosses(loop[i], loop[(i + 1) % n], loop[(i + 2) % n])) {
+                    best = i;
+                    break;
+                }
+        }
         const int a = loop[best];
         const int b = loop[(best + 1) % n];
         const int c = loop[(best + 2) % n];
         faces.push_back({a, b, c});
+        near.added(int(faces.size()) - 1);
         edges.insert(edgeKey(a, b));
         edges.insert(edgeKey(b, c));
         edges.insert(edgeKey(c, a));
@@ -161,8 +238,12 @@ bool fillLoop(const std::vector<Vec> &p, std::vector<int> loop, std::vector<Skin
 
 } // namespace
 
-HoleStats closeHoles(const std::vector<Eigen::Vector3d> &points, std::vector<SkinFace> &faces,
-                     int minPieceFaces)
+HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
+                     std::vector<SkinFace> &faces,
+                     int minPieceFaces,
+                     const std::vector<Eigen::Vector3d> *normals,
+                     const FaceFits &faceFits,
+                     const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre)
 {
     HoleStats stats;
     stats.removedPieces = removeTinyPieces(faces, points.size(), minPieceFaces);
@@ -176,13 +257,137 @@ HoleStats closeHoles(const std::vector<Eigen::Vector3d> &points, std::vector<Ski
         if (loops.empty())
             break;
         stats.unclosed = 0;
-        for (const auto &loop : loops) {
-            ++stats.loops;
-            if (!fillLoop(points, loop, faces, edges, &stats.facesAdded))
+        std::vector<std::vector<int>> stuck;
+        {
+            Neighbourhood near(points, faces);
+            for (auto loop : loops) {
+                ++stats.loops;
+                if (!fillLoop(
+                        points, loop, faces, edges, &stats.facesAdded, normals, faceFits, near))
+                    stuck.push_back(std::move(loop));
+            }
+        }
+        for (const auto &loop : stuck) {
+            if (!placeCentre) {
                 ++stats.unclosed;
+                continue;
+            }
+            // A fan around a new vertex: its edges are new, so it always closes the loop.
+            Vec centre = Vec::Zero();
+            for (int v : loop)
+                centre += points[size_t(v)];
+            centre /= double(loop.size());
+            const int c = int(points.size());
+            points.push_back(placeCentre(centre));
+            for (size_t i = 0; i < loop.size(); ++i) {
+                const int a = loop[i], b = loop[(i + 1) % loop.size()];
+                faces.push_back({a, b, c});
+                edges.insert(edgeKey(a, b));
+                edges.insert(edgeKey(b, c));
+                edges.insert(edgeKey(c, a));
+                ++stats.facesAdded;
+            }
+            ++stats.fans;
         }
     }
     return stats;
+}
+
+std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
+                                             const std::vector<SkinFace> &faces,
+                                             size_t firstFace)
+{
+    std::vector<std::pair<int, int>> out;
+    if (firstFace >= faces.size())
+        return out;
+    Neighbourhood near(points, faces);
+    std::vector<int> seen;
+    for (size_t f = firstFace; f < faces.size(); ++f) {
+        const SkinFace &t = faces[f];
+        const Vec &pa = points[size_t(t[0])], &pb = points[size_t(t[1])],
+                  &pc = points[size_t(t[2])];
+        const Vec centre = (pa + pb + pc) / 3;
+        const double reach
+            = 1.5 * std::max({(pa - centre).norm(), (pb - centre).norm(), (pc - centre).norm()});
+        near.index.radius(centre, reach, near.found);
+        seen.clear();
+        for (const auto &[v, d2] : near.found)
+            for (int g : near.vertexFaces[v])
+                if (size_t(g) != f && std::find(seen.begin(), seen.end(), g) == seen.end()) {
+                    seen.push_back(g);
+                    if (trianglesIntersect(points, t, faces[size_t(g)]))
+                        out.emplace_back(int(f), g);
+                }
+    }
+    return out;
+}
+
+int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
+                         std::vector<SkinFace> &faces,
+                         std::vector<int> *origin)
+{
+    struct Corner
+    {
+        int face, slot;
+    };
+    std::vector<std::vector<Corner>> corners(points.size());
+    for (size_t f = 0; f < faces.size(); ++f)
+        for (int k = 0; k < 3; ++k)
+            corners[size_t(faces[f][size_t(k)])].push_back({int(f), k});
+    int added = 0;
+    const size_t original = points.size();
+    for (size_t v = 0; v < original; ++v) {
+        auto &list = corners[v];
+        if (list.size() < 2)
+            continue;
+        // Union the faces around v that share an edge at v.
+        std::vector<int> group(list.size());
+        std::iota(group.begin(), group.end(), 0);
+        const auto find = [&](int x) {
+            while (group[size_t(x)] != x)
+                x = group[size_t(x)] = group[size_t(group[size_t(x)])];
+            return x;
+        };
+        const auto next
+            = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 1) % 3)]; };
+        const auto prev
+            = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 2) % 3)]; };
+        for (size_t i = 0; i < list.size(); ++i)
+            for (size_t j = i + 1; j < list.size(); ++j)
+                if (next(list[i]) == prev(list[j]) || next(list[j]) == prev(list[i]))
+                    group[size_t(find(int(i)))] = find(int(j));
+        std::vector<int> roots;
+        for (size_t i = 0; i < list.size(); ++i)
+            if (find(int(i)) == int(i))
+                roots.push_back(int(i));
+        if (roots.size() < 2)
+            continue;
+        const Vec p = points[v];
+        for (size_t g = 0; g < roots.size(); ++g) {
+            Vec centre = Vec::Zero();
+            int n = 0;
+            for (size_t i = 0; i < list.size(); ++i)
+                if (find(int(i)) == roots[g]) {
+                    centre += points[size_t(next(list[i]))] + points[size_t(prev(list[i]))];
+                    n += 2;
+                }
+            const Vec moved = p + 0.05 * (centre / n - p);
+            int target = int(v);
+            if (g > 0) {
+                target = int(points.size());
+                points.push_back(moved);
+                if (origin)
+                    origin->push_back(int(v));
+                ++added;
+            } else {
+                points[v] = moved;
+            }
+            for (size_t i = 0; i < list.size(); ++i)
+                if (find(int(i)) == roots[g])
+                    faces[size_t(list[i].face)][size_t(list[i].slot)] = target;
+        }
+    }
+    return added;
 }
 
 } // namespace nereid

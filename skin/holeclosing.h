@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace nereid {
@@ -11,10 +12,11 @@ namespace nereid {
 // What closeHoles() did.
 struct HoleStats
 {
-    int loops = 0;           // boundary loops found (after splitting at pinched vertices)
+    int loops = 0; // boundary loops found (after splitting at pinched vertices)
     int facesAdded = 0;
-    int removedPieces = 0;   // tiny disconnected pieces dropped (stray seed triangles)
-    int unclosed = 0;        // loops it could not close without breaking manifoldness
+    int removedPieces = 0; // tiny disconnected pieces dropped (stray seed triangles)
+    int unclosed = 0;      // loops it could not close without breaking manifoldness
+    int fans = 0;          // stuck loops closed by a fan around a new centre vertex
 };
 
 // Closes every hole that ball pivoting left. Boundary loops are walked along the missing
@@ -22,9 +24,33 @@ struct HoleStats
 // ear clipping: always the ear of smallest angle whose triangle faces the loop's outward side
 // and whose new edge does not already exist. Every ear shortens a loop by one, so the pass
 // terminates in at most (boundary edges) steps; a loop with no admissible ear is left open and
-// counted in `unclosed` (the mesh is then reported not watertight, never patched over).
+// closed by a fan around a new vertex at its centre, placed by `placeCentre` (e.g. on the solid)
+// and appended to `points`; without placeCentre it is left open and counted in `unclosed` (the
+// mesh is then reported not watertight, never patched over).
 // Pieces with fewer than `minPieceFaces` faces are removed first. `points` are world positions.
-HoleStats closeHoles(const std::vector<Eigen::Vector3d> &points, std::vector<SkinFace> &faces,
-                     int minPieceFaces = 8);
+// With `normals` (outward unit normals per point) and `faceFits` (true when a candidate face
+// lies on the surface), ears that agree with both are taken first.
+HoleStats closeHoles(
+    std::vector<Eigen::Vector3d> &points,
+    std::vector<SkinFace> &faces,
+    int minPieceFaces = 8,
+    const std::vector<Eigen::Vector3d> *normals = nullptr,
+    const std::function<
+        bool(const Eigen::Vector3d &, const Eigen::Vector3d &, const Eigen::Vector3d &)> &faceFits
+    = {},
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre = {});
+
+// Faces at index >= firstFace that cross some other face (each such pair once, as indices).
+std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
+                                             const std::vector<SkinFace> &faces,
+                                             size_t firstFace);
+
+// Splits every vertex whose faces form several fans (a pinch, where two sheets of the surface
+// touch in one sample) into one vertex per fan, each pulled 5% of the way towards the centre of
+// its own fan so the sheets no longer touch. Appends the new vertices to `points` and their
+// original index to `origin` (if given); returns the number of vertices added.
+int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
+                         std::vector<SkinFace> &faces,
+                         std::vector<int> *origin = nullptr);
 
 } // namespace nereid

@@ -42,6 +42,8 @@ bool segmentHitsTriangle(const Vec &s0, const Vec &s1, const Vec &a, const Vec &
     return t > eps && t < 1 - eps;
 }
 
+} // namespace
+
 bool trianglesIntersect(const std::vector<Vec> &p, const SkinFace &f, const SkinFace &g)
 {
     int shared = 0;
@@ -64,17 +66,15 @@ bool trianglesIntersect(const std::vector<Vec> &p, const SkinFace &f, const Skin
                || segmentHitsTriangle(P(g1), P(g2), P(f[0]), P(f[1]), P(f[2]));
     }
     for (int i = 0; i < 3; ++i) {
-        if (segmentHitsTriangle(P(f[size_t(i)]), P(f[size_t((i + 1) % 3)]), P(g[0]), P(g[1]),
-                                P(g[2])))
+        if (segmentHitsTriangle(
+                P(f[size_t(i)]), P(f[size_t((i + 1) % 3)]), P(g[0]), P(g[1]), P(g[2])))
             return true;
-        if (segmentHitsTriangle(P(g[size_t(i)]), P(g[size_t((i + 1) % 3)]), P(f[0]), P(f[1]),
-                                P(f[2])))
+        if (segmentHitsTriangle(
+                P(g[size_t(i)]), P(g[size_t((i + 1) % 3)]), P(f[0]), P(f[1]), P(f[2])))
             return true;
     }
     return false;
 }
-
-} // namespace
 
 TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &faces)
 {
@@ -119,7 +119,32 @@ TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &fa
         for (size_t i = 1; i < l.size(); ++i)
             if (l[i].first == l[i - 1].first)
                 ok = false;
-        if (ok) {
+        // An open fan (a boundary vertex) is a path: start where no link edge ends.
+        size_t first = 0;
+        int starts = 0;
+        for (size_t i = 0; i < l.size() && ok; ++i) {
+            const bool ends = std::any_of(
+                l.begin(), l.end(), [&](const auto &e) { return e.second == l[i].first; });
+            if (!ends) {
+                first = i;
+                ++starts;
+            }
+        }
+        if (starts > 1)
+            ok = false;
+        if (ok && starts == 1) {
+            int cur = l[first].first;
+            size_t steps = 1;
+            while (steps <= l.size()) {
+                auto it = std::lower_bound(l.begin(), l.end(), std::make_pair(cur, -1));
+                if (it == l.end() || it->first != cur)
+                    break;
+                cur = it->second;
+                ++steps;
+            }
+            // A path of n edges visits n + 1 vertices; a mismatch means more than one fan.
+            ok = steps == l.size() + 1;
+        } else if (ok) {
             int cur = l[0].first;
             size_t steps = 0;
             do {
@@ -154,7 +179,9 @@ double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
 }
 
 int countSelfIntersections(const std::vector<Eigen::Vector3d> &points,
-                           const std::vector<SkinFace> &faces, int maxCount)
+                           const std::vector<SkinFace> &faces,
+                           int maxCount,
+                           std::vector<std::pair<int, int>> *pairs)
 {
     if (faces.empty())
         return 0;
@@ -193,7 +220,11 @@ int countSelfIntersections(const std::vector<Eigen::Vector3d> &points,
                 // Test each pair once: in the cell holding the low corner of the overlap.
                 if (pack(cellOf(l.x()), cellOf(l.y()), cellOf(l.z())) != key)
                     continue;
-                if (trianglesIntersect(points, faces[i], faces[j]) && ++count >= maxCount)
+                if (!trianglesIntersect(points, faces[i], faces[j]))
+                    continue;
+                if (pairs)
+                    pairs->emplace_back(int(i), int(j));
+                if (++count >= maxCount)
                     return count;
             }
     }
@@ -206,7 +237,8 @@ int AngleStats::below(double degrees, const std::vector<double> &angles) const
 }
 
 AngleStats angleStats(const std::vector<Eigen::Vector3d> &points,
-                      const std::vector<SkinFace> &faces, std::vector<double> *minAngles)
+                      const std::vector<SkinFace> &faces,
+                      std::vector<double> *minAngles)
 {
     AngleStats s;
     if (minAngles)
@@ -223,7 +255,13 @@ AngleStats angleStats(const std::vector<Eigen::Vector3d> &points,
         }
         s.minAngle = std::min(s.minAngle, m);
         sum += m;
-        const int bin = m < 5 ? 0 : m < 10 ? 1 : m < 15 ? 2 : m < 20 ? 3 : m < 30 ? 4 : m < 45 ? 5 : 6;
+        const int bin = m < 5    ? 0
+                        : m < 10 ? 1
+                        : m < 15 ? 2
+                        : m < 20 ? 3
+                        : m < 30 ? 4
+                        : m < 45 ? 5
+                                 : 6;
         ++s.histogram[size_t(bin)];
         if (minAngles)
             minAngles->push_back(m);
@@ -232,7 +270,8 @@ AngleStats angleStats(const std::vector<Eigen::Vector3d> &points,
     return s;
 }
 
-bool isWatertight(const std::vector<Eigen::Vector3d> &points, const std::vector<SkinFace> &faces,
+bool isWatertight(const std::vector<Eigen::Vector3d> &points,
+                  const std::vector<SkinFace> &faces,
                   bool checkIntersections)
 {
     if (faces.size() < 4)
@@ -244,7 +283,8 @@ bool isWatertight(const std::vector<Eigen::Vector3d> &points, const std::vector<
     return !checkIntersections || countSelfIntersections(points, faces, 1) == 0;
 }
 
-void meshArrays(const SkinTriMesh &mesh, std::vector<Eigen::Vector3d> *points,
+void meshArrays(const SkinTriMesh &mesh,
+                std::vector<Eigen::Vector3d> *points,
                 std::vector<SkinFace> *faces)
 {
     points->clear();

@@ -37,26 +37,37 @@ double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
 // Number of pairs of faces that intersect other than in their shared vertices or edge
 // (non-coplanar cases; found with a hashed grid, not all pairs). Stops after maxCount.
 int countSelfIntersections(const std::vector<Eigen::Vector3d> &points,
-                           const std::vector<SkinFace> &faces, int maxCount = 1000000);
+                           const std::vector<SkinFace> &faces,
+                           int maxCount = 1000000,
+                           std::vector<std::pair<int, int>> *pairs = nullptr);
+
+// Do faces f and g cross other than in shared vertices or a shared edge (non-coplanar cases)?
+bool trianglesIntersect(const std::vector<Eigen::Vector3d> &points,
+                        const SkinFace &f,
+                        const SkinFace &g);
 
 // Distribution of the triangles' smallest angles, in degrees.
 struct AngleStats
 {
     double minAngle = 180;
     double meanMinAngle = 0;
-    std::array<int, 7> histogram{}; // smallest angle in [0,5) [5,10) [10,15) [15,20) [20,30) [30,45) [45,60]
+    std::array<int, 7>
+        histogram{}; // smallest angle in [0,5) [5,10) [10,15) [15,20) [20,30) [30,45) [45,60]
     int below(double degrees, const std::vector<double> &angles) const;
 };
 AngleStats angleStats(const std::vector<Eigen::Vector3d> &points,
-                      const std::vector<SkinFace> &faces, std::vector<double> *minAngles = nullptr);
+                      const std::vector<SkinFace> &faces,
+                      std::vector<double> *minAngles = nullptr);
 
 // The whole verdict: closed 2-manifold, outward (positive volume), and, if asked, free of
 // self-intersections.
-bool isWatertight(const std::vector<Eigen::Vector3d> &points, const std::vector<SkinFace> &faces,
+bool isWatertight(const std::vector<Eigen::Vector3d> &points,
+                  const std::vector<SkinFace> &faces,
                   bool checkIntersections = true);
 
 // The same checks on an OpenMesh mesh (its vertices and faces are copied out).
-void meshArrays(const SkinTriMesh &mesh, std::vector<Eigen::Vector3d> *points,
+void meshArrays(const SkinTriMesh &mesh,
+                std::vector<Eigen::Vector3d> *points,
                 std::vector<SkinFace> *faces);
 bool isWatertight(const SkinTriMesh &mesh, bool checkIntersections = true);
 double enclosedVolume(const SkinTriMesh &mesh);

@@ -3,6 +3,7 @@
 
 #include "skin/meshexport.h"
 
+#include <QDir>
 #include <QFileInfo>
 
 namespace nereid {
@@ -33,7 +34,8 @@ bool exportMesh(const SkinTriMesh &mesh, const QString &path, QString *error)
             return true;
     } catch (const std::exception &e) {
         if (error)
-            *error = QStringLiteral("Cannot write '%1': %2.").arg(path, QString::fromUtf8(e.what()));
+            *error
+                = QStringLiteral("Cannot write '%1': %2.").arg(path, QString::fromUtf8(e.what()));
         return false;
     }
     if (error)

@@ -21,14 +21,17 @@ public:
     {}
 
     // Indices and squared distances of the points within `radius` of p (unsorted).
-    void radius(const Eigen::Vector3d &p, double radius,
+    void radius(const Eigen::Vector3d &p,
+                double radius,
                 std::vector<std::pair<std::uint32_t, double>> &out) const
     {
         out.clear();
         m_tree.radiusSearch(p.data(), radius * radius, out, nanoflann::SearchParams(32, 0, false));
     }
     // The k nearest points of p; returns how many were found.
-    std::size_t nearest(const Eigen::Vector3d &p, std::size_t k, std::uint32_t *indices,
+    std::size_t nearest(const Eigen::Vector3d &p,
+                        std::size_t k,
+                        std::uint32_t *indices,
                         double *sqDists) const
     {
         return m_tree.knnSearch(p.data(), k, indices, sqDists);
@@ -39,7 +42,10 @@ private:
     {
         const std::vector<Eigen::Vector3d> *points;
         std::size_t kdtree_get_point_count() const { return points->size(); }
-        double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][long(dim)]; }
+        double kdtree_get_pt(std::size_t i, std::size_t dim) const
+        {
+            return (*points)[i][long(dim)];
+        }
         template<class BBox>
         bool kdtree_get_bbox(BBox &) const
         {
@@ -47,7 +53,9 @@ private:
         }
     };
     using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>,
-                                                     Adaptor, 3, std::uint32_t>;
+                                                     Adaptor,
+                                                     3,
+                                                     std::uint32_t>;
     Adaptor m_adaptor;
     Tree m_tree;
 };

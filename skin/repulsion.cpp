@@ -7,37 +7,6 @@
 
 namespace nereid {
 
-namespace {
-
-// Re-expresses a point moved off a ball or cone as that primitive's parameters and puts it back
-// on the primitive's surface.
-void reparametrize(const SkinSolid &solid, SkinSample &s, const Eigen::Vector3d &target)
-{
-    if (s.kind == SampleKind::Ball) {
-        const Eigen::Vector3d v = target - solid.ball(s.prim).center;
-        if (v.norm() > 0)
-            s.dir = v.normalized();
-    } else if (s.kind == SampleKind::Cone) {
-        const auto [ia, ib] = solid.coneBalls(s.prim);
-        const Eigen::Vector3d a = solid.ball(ia).center;
-        const Eigen::Vector3d u = solid.coneAxis(s.prim);
-        const Eigen::Vector3d v = target - a;
-        Eigen::Vector3d radial = v - v.dot(u) * u;
-        if (radial.norm() <= 0)
-            return;
-        s.dir = radial.normalized();
-        // Nearest point on the generatrix through the new azimuth.
-        const Eigen::Vector3d p0 = solid.conePoint(s.prim, 0, s.dir);
-        const Eigen::Vector3d p1 = solid.conePoint(s.prim, 1, s.dir);
-        const Eigen::Vector3d g = p1 - p0;
-        s.t = std::clamp((target - p0).dot(g) / g.squaredNorm(), 0.0, 1.0);
-        (void) ib;
-    }
-    placeSample(solid, s);
-}
-
-} // namespace
-
 void relaxSamples(const SkinSolid &solid, std::vector<SkinSample> &samples, int iterations)
 {
     std::vector<Eigen::Vector3d> points(samples.size());
@@ -67,7 +36,7 @@ void relaxSamples(const SkinSolid &solid, std::vector<SkinSample> &samples, int 
                 continue;
             const double step = std::min(0.25 * s.spacing, 0.5 * len * s.spacing);
             SkinSample moved = s;
-            reparametrize(solid, moved, s.position + push / len * step);
+            moveOnPrimitive(solid, moved, s.position + push / len * step);
             bool covered = false;
             solid.forEachNear(moved.position, [&](int other) {
                 if (other != moved.prim

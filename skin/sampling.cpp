@@ -17,8 +17,8 @@ bool isCancelled(const std::atomic<bool> *cancel)
 
 Eigen::Vector3d perpendicular(const Eigen::Vector3d &u)
 {
-    const Eigen::Vector3d a = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX()
-                                                    : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d a
+        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     return (a - a.dot(u) * u).normalized();
 }
 
@@ -104,7 +104,32 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
     return false;
 }
 
-std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
+void moveOnPrimitive(const SkinSolid &solid, SkinSample &s, const Eigen::Vector3d &target)
+{
+    if (s.kind == SampleKind::Ball) {
+        const Eigen::Vector3d v = target - solid.ball(s.prim).center;
+        if (v.norm() > 0)
+            s.dir = v.normalized();
+    } else if (s.kind == SampleKind::Cone) {
+        const auto [ia, ib] = solid.coneBalls(s.prim);
+        const Eigen::Vector3d u = solid.coneAxis(s.prim);
+        const Eigen::Vector3d v = target - solid.ball(ia).center;
+        const Eigen::Vector3d radial = v - v.dot(u) * u;
+        if (radial.norm() <= 0)
+            return;
+        s.dir = radial.normalized();
+        // Nearest point on the generatrix through the new azimuth.
+        const Eigen::Vector3d p0 = solid.conePoint(s.prim, 0, s.dir);
+        const Eigen::Vector3d p1 = solid.conePoint(s.prim, 1, s.dir);
+        const Eigen::Vector3d g = p1 - p0;
+        s.t = std::clamp((target - p0).dot(g) / g.squaredNorm(), 0.0, 1.0);
+        (void)ib;
+    }
+    placeSample(solid, s);
+}
+
+std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
+                                      double resolution,
                                       const std::atomic<bool> *cancel)
 {
     resolution = std::clamp(resolution, 0.05, 20.0);
@@ -113,24 +138,39 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
     std::vector<SkinSample> seam;    // uncovered, near another primitive: thinned below
     std::vector<SkinSample> creases; // on intersection curves: thinned below, first
 
+    struct Pending
+    {
+        SkinSample sample;
+        int level;
+    };
+    std::vector<Pending> todo;
     std::vector<int> nearPrims;
-    // Classifies a lattice point of primitive `own`: covered, near a seam, or free; and
-    // spawns crease points where a non-tangent primitive's surface passes close by.
-    const auto consider = [&](SkinSample s) {
+    // Classifies a lattice point of primitive `own`: covered, near a seam, or free; spawns
+    // crease points where a non-tangent primitive's surface passes close by, and finer lattice
+    // points (up to kMaxLevel halvings) where another primitive faces it across a sharp crease
+    // or a narrow gap, so the pivoting ball there is small enough not to bridge it.
+    const auto consider = [&](const SkinSample &s, int level) {
         const int own = s.prim;
         bool covered = false;
-        bool near = false;
+        bool contested = level > 0;
+        bool refine = false;
         nearPrims.clear();
         solid.forEachNear(s.position, [&](int other) {
             if (other == own)
                 return;
-            const double d = solid.primitiveDistance(other, s.position);
+            Eigen::Vector3d g;
+            const double d = solid.primitiveDistance(other, s.position, &g);
             if (d < -1e-12 * s.spacing)
                 covered = true;
-            if (d < 0.7 * s.spacing)
-                near = true;
-            if (std::abs(d) < 0.5 * s.spacing && !solid.isSmoothNeighbour(own, other))
+            if (solid.isSmoothNeighbour(own, other)) {
+                contested = contested || d < 0.7 * s.spacing;
+                return;
+            }
+            contested = contested || std::abs(d) < 2.5 * s.spacing;
+            if (std::abs(d) < 0.5 * s.spacing)
                 nearPrims.push_back(other);
+            if (d < 4 * s.spacing && s.normal.dot(g) < 0.7)
+                refine = true;
         });
         for (int other : nearPrims) {
             Eigen::Vector3d q = s.position;
@@ -153,20 +193,44 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
             solid.primitiveDistance(own, q, &ga);
             solid.primitiveDistance(other, q, &gb);
             c.normal = (ga + gb).normalized();
-            c.spacing = std::min(spacingOn(solid, own, q, resolution),
-                                 spacingOn(solid, other, q, resolution));
+            c.spacing = s.spacing;
             c.nearSeam = true;
             creases.push_back(c);
         }
+        if (refine && level < kMaxRefinement) {
+            // Seven children (a centre and a hexagon) at half the spacing, on the primitive.
+            const Eigen::Vector3d t1 = perpendicular(s.normal);
+            const Eigen::Vector3d t2 = s.normal.cross(t1);
+            const double h = 0.5 * s.spacing;
+            for (int k = 0; k < 7; ++k) {
+                SkinSample child = s;
+                child.spacing = h;
+                const double phi = std::numbers::pi / 3 * k;
+                const Eigen::Vector3d offset
+                    = k == 6 ? Eigen::Vector3d::Zero()
+                             : Eigen::Vector3d(h * (std::cos(phi) * t1 + std::sin(phi) * t2));
+                moveOnPrimitive(solid, child, s.position + offset);
+                todo.push_back({child, level + 1});
+            }
+        }
         if (covered)
             return;
-        s.nearSeam = near;
-        (near ? seam : kept).push_back(s);
+        SkinSample out = s;
+        out.nearSeam = contested;
+        (contested ? seam : kept).push_back(out);
+    };
+    const auto drain = [&](const SkinSample &s) {
+        consider(s, 0);
+        while (!todo.empty()) {
+            const Pending p = todo.back();
+            todo.pop_back();
+            consider(p.sample, p.level);
+        }
     };
 
     // Balls: a Fibonacci lattice, about one point per sqrt(3)/2 s^2 of area.
-    const int ballPoints = std::max(
-        12, int(std::ceil(4 * std::numbers::pi / (std::sqrt(3.0) / 2 * f * f))));
+    const int ballPoints
+        = std::max(12, int(std::ceil(4 * std::numbers::pi / (std::sqrt(3.0) / 2 * f * f))));
     const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
     for (int b = 0; b < solid.ballCount(); ++b) {
         if (isCancelled(cancel))
@@ -182,28 +246,33 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
             s.dir = Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z);
             s.spacing = spacing;
             placeSample(solid, s);
-            consider(s);
+            drain(s);
         }
     }
-    // Cone sides: staggered rings, as many points per ring at every t (spacing follows radius).
+    // Cone sides: staggered rings. Spacing follows the local radius, and near a wide end it is
+    // also kept fine enough for the chord error to stay small against the cone's small radius.
     for (int prim = solid.ballCount(); prim < solid.primitiveCount(); ++prim) {
         if (isCancelled(cancel))
             return {};
         const auto [ia, ib] = solid.coneBalls(prim);
         const double ra = solid.alpha() * solid.ball(ia).radius;
         const double rb = solid.alpha() * solid.ball(ib).radius;
+        const double rmin = std::min(ra, rb);
         const Eigen::Vector3d u = solid.coneAxis(prim);
         const double d = (solid.ball(ib).center - solid.ball(ia).center).norm();
         const double sb = (ra - rb) / d;
         const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
         const double length = d * cb;
-        const int perRing = std::max(6, int(std::ceil(2 * std::numbers::pi * cb / f)));
+        const auto spacingAt = [&](double t) {
+            const double rho = (1 - t) * ra + t * rb;
+            return std::min(f * rho, std::sqrt(kConeChordFactor * rho * rmin) / resolution);
+        };
         const Eigen::Vector3d e1 = perpendicular(u);
         const Eigen::Vector3d e2 = u.cross(e1);
         std::vector<double> rings{0.0};
         while (true) {
             const double t = rings.back();
-            const double step = std::sqrt(3.0) / 2 * f * ((1 - t) * ra + t * rb) / length;
+            const double step = std::max(1e-4, std::sqrt(3.0) / 2 * spacingAt(t) / length);
             if (t + 1.5 * step >= 1) {
                 rings.push_back(1.0);
                 break;
@@ -212,6 +281,9 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
         }
         for (size_t ring = 0; ring < rings.size(); ++ring) {
             const double t = rings[ring];
+            const double spacing = spacingAt(t);
+            const double circle = 2 * std::numbers::pi * cb * ((1 - t) * ra + t * rb);
+            const int perRing = std::max(6, int(std::ceil(circle / spacing)));
             const double offset = (ring % 2) * 0.5;
             for (int k = 0; k < perRing; ++k) {
                 const double phi = 2 * std::numbers::pi * (k + offset) / perRing;
@@ -220,9 +292,9 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
                 s.prim = prim;
                 s.t = t;
                 s.dir = std::cos(phi) * e1 + std::sin(phi) * e2;
-                s.spacing = f * ((1 - t) * ra + t * rb);
+                s.spacing = spacing;
                 placeSample(solid, s);
-                consider(s);
+                drain(s);
             }
         }
     }
@@ -230,14 +302,22 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
         return {};
 
     // The paper's second remedy: redraw (here: drop) a sample that lands too close to one
-    // already accepted. Creases go first so the curves stay sampled.
+    // already accepted. Creases go first so the curves stay sampled, then finer samples first
+    // so refined regions replace the coarse lattice there.
     std::vector<SkinSample> contested = std::move(creases);
+    const auto byKindAndSpacing
+        = [](const SkinSample &a, const SkinSample &b) { return a.spacing < b.spacing; };
+    std::sort(contested.begin(), contested.end(), byKindAndSpacing);
     const size_t creaseCount = contested.size();
+    std::sort(seam.begin(), seam.end(), byKindAndSpacing);
     contested.insert(contested.end(), seam.begin(), seam.end());
     std::vector<Eigen::Vector3d> points;
     points.reserve(contested.size());
-    for (const auto &s : contested)
+    double maxSpacing = 0;
+    for (const auto &s : contested) {
         points.push_back(s.position);
+        maxSpacing = std::max(maxSpacing, s.spacing);
+    }
     std::vector<char> removed(contested.size(), 0);
     if (!points.empty()) {
         PointIndex index(points);
@@ -245,6 +325,7 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
         for (size_t i = 0; i < contested.size(); ++i) {
             if (removed[i])
                 continue;
+            // A later (coarser) sample j conflicts within 0.6 * min(s_i, s_j) = 0.6 * s_i.
             index.radius(points[i], 0.7 * contested[i].spacing, found);
             for (const auto &[j, d2] : found) {
                 if (j <= i || removed[j])

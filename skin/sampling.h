@@ -21,9 +21,9 @@ enum class SampleKind : std::uint8_t {
 // spacing (world units) that ball pivoting uses to choose its ball radius.
 struct SkinSample
 {
-    Eigen::Vector3d position;
-    Eigen::Vector3d normal;
-    Eigen::Vector3d dir;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d dir = Eigen::Vector3d::UnitZ();
     double t = 0;
     double spacing = 0;
     int prim = -1;
@@ -34,19 +34,29 @@ struct SkinSample
 
 // Relative spacing of the samples: spacing = kSpacingFactor * local radius / resolution.
 inline constexpr double kSpacingFactor = 0.3;
+// On a cone, spacing is also at most sqrt(kConeChordFactor * rho * r_min) / resolution (rho the
+// local radius, r_min the cone's smaller radius), bounding the chord error against r_min.
+inline constexpr double kConeChordFactor = 0.1;
+// Halvings of the spacing allowed near sharp creases and narrow gaps.
+inline constexpr int kMaxRefinement = 0;
 
 // Samples of the solid's surface at the solid's current alpha: a Fibonacci lattice on each ball
 // and staggered rings on each cone side, kept only where no other primitive covers them; points
 // ON every crease (intersection curve of two primitives that are not tangent); then samples
 // too close to one another across seams are redrawn away (greedy thinning, creases first).
 // Returns an empty vector if *cancel becomes true.
-std::vector<SkinSample> sampleSurface(const SkinSolid &solid, double resolution,
+std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
+                                      double resolution,
                                       const std::atomic<bool> *cancel = nullptr);
 
 // Moves a sample onto the solid at the solid's current alpha, keeping its parameters (a ball
 // direction, a cone (t, azimuth), or a crease's two primitives: re-projected by Newton steps).
 // Returns false if a crease point could not be re-projected (it keeps its old position).
 bool placeSample(const SkinSolid &solid, SkinSample &sample);
+
+// Moves a ball or cone sample to the point of its primitive nearest `target` (re-expressing it
+// in the primitive's parameters).
+void moveOnPrimitive(const SkinSolid &solid, SkinSample &sample, const Eigen::Vector3d &target);
 
 // Target spacing on primitive `prim` near point p (world units).
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);

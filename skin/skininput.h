@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <utility>
 #include <vector>
@@ -25,10 +26,10 @@ struct SkinInput
 // How to build the skin.
 struct SkinOptions
 {
-    bool preserveVolume = true; // search alpha so the mesh volume equals sum 4/3 pi r^3
-    double resolution = 1.0;    // > 1 finer, < 1 coarser; samples scale with resolution^2
-    double alpha = 1.0;         // shrink factor used when !preserveVolume
-    double alphaHint = 0.0;     // a previous frame's alpha (0: none); saves a re-mesh
+    bool preserveVolume = true;         // search alpha so the mesh volume equals sum 4/3 pi r^3
+    double resolution = 1.0;            // > 1 finer, < 1 coarser; samples scale with resolution^2
+    double alpha = 1.0;                 // shrink factor used when !preserveVolume
+    double alphaHint = 0.0;             // a previous frame's alpha (0: none); saves a re-mesh
     bool checkSelfIntersections = true; // part of the `watertight` verdict (costs a few ms)
 };
 

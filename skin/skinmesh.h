@@ -18,6 +18,7 @@ using SkinTriMesh = OpenMesh::TriMesh_ArrayKernelT<SkinMeshTraits>;
 // Wall-clock time of each stage of buildSkin, in milliseconds.
 struct SkinTimings
 {
+    double estimate = 0;  // the coarse pre-pass that guesses alpha (no alphaHint given)
     double sampling = 0;  // candidates, coverage, crease points, thinning
     double repulsion = 0; // relaxation of the samples near seams
     double pivoting = 0;  // ball pivoting
@@ -37,10 +38,10 @@ struct SkinMesh
     double targetVolume = 0; // sum of 4/3 pi r^3 (full radii)
     double alpha = 1;        // shrink factor of the solid the mesh approximates
     bool watertight = false;
-    bool cancelled = false;   // the build was cancelled; the mesh is empty
-    int holesClosed = 0;      // boundary loops the hole-closing pass had to fill
-    int remeshes = 0;         // extra sampling+pivoting passes (alpha moved too far)
-    double ms = 0;            // total wall-clock time
+    bool cancelled = false; // the build was cancelled; the mesh is empty
+    int holesClosed = 0;    // boundary loops the hole-closing pass had to fill
+    int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far)
+    double ms = 0;          // total wall-clock time
     SkinTimings timings;
     int sampleCount = 0;
 };

@@ -71,7 +71,12 @@ void SkinScheduler::work()
             cancel = std::make_shared<std::atomic<bool>>(false);
             m_cancel = cancel;
         }
+        // Over an animation or a drag alpha hardly moves: the last one spares the coarse guess.
+        if (job.options.preserveVolume && job.options.alphaHint <= 0)
+            job.options.alphaHint = m_lastAlpha;
         auto mesh = std::make_shared<SkinMesh>(buildSkin(job.input, job.options, cancel.get()));
+        if (!mesh->cancelled && mesh->watertight && job.options.preserveVolume)
+            m_lastAlpha = mesh->alpha;
         if (cancel->load() || mesh->cancelled) {
             m_cancelled.fetch_add(1);
             continue;
@@ -79,7 +84,8 @@ void SkinScheduler::work()
         std::shared_ptr<const SkinMesh> result = std::move(mesh);
         const quint64 generation = job.generation;
         QMetaObject::invokeMethod(
-            this, [this, result, generation] { deliver(result, generation); },
+            this,
+            [this, result, generation] { deliver(result, generation); },
             Qt::QueuedConnection);
     }
 }

@@ -61,6 +61,7 @@ private:
     std::atomic<quint64> m_latest{0};
     std::atomic<int> m_cancelled{0};
     quint64 m_delivered = 0; // scheduler thread only
+    double m_lastAlpha = 0;  // worker thread only: alpha of the last mesh built
 };
 
 } // namespace nereid

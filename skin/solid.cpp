@@ -18,8 +18,8 @@ std::int64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z)
 // Any unit vector perpendicular to unit u.
 Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d &u)
 {
-    const Eigen::Vector3d a = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX()
-                                                    : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d a
+        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     return (a - a.dot(u) * u).normalized();
 }
 
@@ -109,8 +109,7 @@ double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) const
     return primitiveDistance(prim, p, nullptr);
 }
 
-double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p,
-                                    Eigen::Vector3d *grad) const
+double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::Vector3d *grad) const
 {
     const auto sphere = [&](const SkinBall &b) {
         const Eigen::Vector3d v = p - b.center;
@@ -185,7 +184,9 @@ Eigen::Vector3d SkinSolid::coneAxis(int prim) const
     return (m_balls[size_t(ib)].center - m_balls[size_t(ia)].center).normalized();
 }
 
-Eigen::Vector3d SkinSolid::conePoint(int prim, double t, const Eigen::Vector3d &w,
+Eigen::Vector3d SkinSolid::conePoint(int prim,
+                                     double t,
+                                     const Eigen::Vector3d &w,
                                      Eigen::Vector3d *normal) const
 {
     const auto [ia, ib] = coneBalls(prim);

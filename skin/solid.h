@@ -64,7 +64,9 @@ public:
     }
     // Point on a cone's side: t in [0, 1] from the first ball's tangent circle to the second's,
     // w a unit vector perpendicular to the axis (the azimuth). Also returns the outward normal.
-    Eigen::Vector3d conePoint(int prim, double t, const Eigen::Vector3d &w,
+    Eigen::Vector3d conePoint(int prim,
+                              double t,
+                              const Eigen::Vector3d &w,
                               Eigen::Vector3d *normal = nullptr) const;
     // Unit axis of a cone (first ball to second).
     Eigen::Vector3d coneAxis(int prim) const;

@@ -7,8 +7,16 @@
 
 namespace nereid {
 
-double meshVolumeAt(SkinSolid &solid, std::vector<SkinSample> &samples,
-                    const std::vector<SkinFace> &faces, double alpha,
+namespace {
+// The volume of the balls alone is reached at alpha <= 1 (the hulls only add), and no creature
+// needs less than this.
+constexpr double kMinAlpha = 0.3;
+} // namespace
+
+double meshVolumeAt(SkinSolid &solid,
+                    std::vector<SkinSample> &samples,
+                    const std::vector<SkinFace> &faces,
+                    double alpha,
                     std::vector<Eigen::Vector3d> &points)
 {
     solid.setAlpha(alpha);
@@ -20,9 +28,13 @@ double meshVolumeAt(SkinSolid &solid, std::vector<SkinSample> &samples,
     return enclosedVolume(points, faces);
 }
 
-AlphaSearch searchAlpha(SkinSolid &solid, std::vector<SkinSample> &samples,
-                        const std::vector<SkinFace> &faces, double target,
-                        std::vector<Eigen::Vector3d> &points, double tolerance, double maxAlpha,
+AlphaSearch searchAlpha(SkinSolid &solid,
+                        std::vector<SkinSample> &samples,
+                        const std::vector<SkinFace> &faces,
+                        double target,
+                        std::vector<Eigen::Vector3d> &points,
+                        double tolerance,
+                        double maxAlpha,
                         const std::atomic<bool> *cancel)
 {
     AlphaSearch r;
@@ -38,7 +50,7 @@ AlphaSearch searchAlpha(SkinSolid &solid, std::vector<SkinSample> &samples,
         return r;
     }
     // Volume grows about as alpha^3: start from that guess and bracket it.
-    double guess = std::clamp(a0 * std::cbrt(target / v0), 1e-3, maxAlpha);
+    double guess = std::clamp(a0 * std::cbrt(target / v0), kMinAlpha, maxAlpha);
     double lo = 0, hi = 0, vlo = 0, vhi = 0;
     if (v0 < target) {
         lo = a0;
@@ -54,12 +66,12 @@ AlphaSearch searchAlpha(SkinSolid &solid, std::vector<SkinSample> &samples,
     } else {
         hi = a0;
         vhi = v0;
-        lo = std::max(1e-3, guess * 0.99);
+        lo = std::max(kMinAlpha, guess * 0.99);
         vlo = eval(lo);
-        while (vlo > target && lo > 1e-3) {
+        while (vlo > target && lo > kMinAlpha) {
             hi = lo;
             vhi = vlo;
-            lo = std::max(1e-3, lo * 0.95);
+            lo = std::max(kMinAlpha, lo * 0.95);
             vlo = eval(lo);
         }
     }

@@ -11,8 +11,10 @@ namespace nereid {
 // Moves every sample onto the solid at `alpha` (each with the primitive, or the crease, it lies
 // on), writes their positions to `points` and returns the enclosed volume of `faces` over them
 // (world units cubed). The connectivity is kept.
-double meshVolumeAt(SkinSolid &solid, std::vector<SkinSample> &samples,
-                    const std::vector<SkinFace> &faces, double alpha,
+double meshVolumeAt(SkinSolid &solid,
+                    std::vector<SkinSample> &samples,
+                    const std::vector<SkinFace> &faces,
+                    double alpha,
                     std::vector<Eigen::Vector3d> &points);
 
 // Result of searchAlpha.
@@ -29,9 +31,13 @@ struct AlphaSearch
 // maxAlpha slightly above 1 lets a mesh whose chords cut inside the balls reach the target
 // (an inscribed polyhedron is always a little smaller than its solid). Leaves the samples and
 // points at the alpha found.
-AlphaSearch searchAlpha(SkinSolid &solid, std::vector<SkinSample> &samples,
-                        const std::vector<SkinFace> &faces, double target,
-                        std::vector<Eigen::Vector3d> &points, double tolerance = 2e-4,
-                        double maxAlpha = 1.1, const std::atomic<bool> *cancel = nullptr);
+AlphaSearch searchAlpha(SkinSolid &solid,
+                        std::vector<SkinSample> &samples,
+                        const std::vector<SkinFace> &faces,
+                        double target,
+                        std::vector<Eigen::Vector3d> &points,
+                        double tolerance = 2e-4,
+                        double maxAlpha = 1.1,
+                        const std::atomic<bool> *cancel = nullptr);
 
 } // namespace nereid

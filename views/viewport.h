@@ -1,14 +1,11 @@
 #pragma once
 
 #include "views/picking.h"
+#include "views/viewcamera.h"
+#include "views/viewportrenderer.h"
 
 #include "model/document.h"
 
-#include <QMatrix4x4>
-#include <QOpenGLBuffer>
-#include <QOpenGLExtraFunctions>
-#include <QOpenGLShaderProgram>
-#include <QOpenGLVertexArrayObject>
 #include <QOpenGLWidget>
 #include <QPointer>
 
@@ -16,12 +13,13 @@
 
 namespace nereid {
 
-/// The 3D view (OpenGL 3.3 core): balls as instanced shaded spheres coloured by kind, struts
-/// between linked pairs, a ground grid and axes. Orbit (left or Alt+left drag on empty space),
-/// pan (middle/right drag, Alt+Shift+left), zoom (wheel); a click picks a ball, dragging it poses
-/// it through Document::perform (Shift+drag: radius). Redraws only when something changed.
+/// The 3D view: a ViewportRenderer showing the document's pose (balls coloured by kind, struts
+/// between linked pairs, a ground grid and axes) and, in the skin modes, the live skin. Orbit
+/// (left or Alt+left drag on empty space), pan (middle/right drag, Alt+Shift+left), zoom
+/// (wheel); a click picks a ball, dragging it poses it through Document::perform (Shift+drag:
+/// radius). Redraws only when something changed, and sends the GPU only the balls that changed.
 /// Without a usable OpenGL context it paints a message instead.
-class Viewport : public QOpenGLWidget, protected QOpenGLExtraFunctions
+class Viewport : public QOpenGLWidget
 {
     Q_OBJECT
 
@@ -38,15 +36,29 @@ public:
     /// Why drawing failed (empty while it works).
     QString errorMessage() const { return m_error; }
 
+    DisplayMode displayMode() const { return m_displayMode; }
+    void setDisplayMode(DisplayMode mode);
+    /// The skin mesh to show in the skin modes (the newest one built; nullptr: none).
+    void setSkin(std::shared_ptr<const SkinGeometry> skin);
+    bool hasSkin() const { return m_skin != nullptr; }
+
     /// Frames the selected balls (all when none is selected) / all balls.
     void frameSelection();
     void frameAll();
 
+    const ViewCamera &camera() const { return m_camera; }
     /// Widget coordinates of world point \a p, and the ray through widget point \a pos.
     QPointF project(const Eigen::Vector3d &p) const;
     Ray rayAt(const QPointF &pos) const;
 
+    /// Frames painted so far, and bytes the last ball update sent to the GPU (for tests).
+    int paintCount() const { return m_paintCount; }
+    qint64 lastUploadBytes() const { return m_renderer.lastUploadBytes(); }
+
     QSize sizeHint() const override { return {800, 600}; }
+
+signals:
+    void displayModeChanged(nereid::DisplayMode mode);
 
 protected:
     void initializeGL() override;
@@ -62,25 +74,21 @@ private:
     enum class Gesture { None, Orbit, Pan, PoseBall, ResizeBall };
 
     void releaseGl();
-    void rebuildBuffers();
     void paintMessage(const QString &text);
     void frameBalls(const std::vector<int> &ids);
     void updateGround();
-    QMatrix4x4 viewMatrix() const;
-    QMatrix4x4 projectionMatrix() const;
-    Eigen::Vector3d eye() const;
-    void markDirty();
+    void markBallsDirty();
+    void syncCameraSize() const;
 
     QPointer<Document> m_document;
     QString m_error;
-    bool m_glReady = false;
-
-    // Camera: orbit about m_target, z up.
-    Eigen::Vector3d m_target = Eigen::Vector3d::Zero();
-    double m_yaw = -60;  ///< degrees about z
-    double m_pitch = 20; ///< degrees above the ground plane
-    double m_distance = 15;
-    double m_groundZ = 0;
+    mutable ViewCamera m_camera; ///< its size follows the widget's
+    ViewportRenderer m_renderer;
+    DisplayMode m_displayMode = DisplayMode::Balls;
+    std::shared_ptr<const SkinGeometry> m_skin;
+    bool m_ballsDirty = true;
+    bool m_skinDirty = true;
+    int m_paintCount = 0;
 
     // Interaction.
     Gesture m_gesture = Gesture::None;
@@ -91,20 +99,6 @@ private:
     double m_dragStartRadius = 1;
     int m_dragKey = 0;
     bool m_dragMoved = false;
-
-    // GL resources (see initializeGL / releaseGl).
-    std::unique_ptr<QOpenGLShaderProgram> m_sphereProgram;
-    std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
-    QOpenGLVertexArrayObject m_sphereVao;
-    QOpenGLVertexArrayObject m_lineVao;
-    QOpenGLBuffer m_sphereVertices{QOpenGLBuffer::VertexBuffer};
-    QOpenGLBuffer m_sphereIndices{QOpenGLBuffer::IndexBuffer};
-    QOpenGLBuffer m_instances{QOpenGLBuffer::VertexBuffer};
-    QOpenGLBuffer m_lines{QOpenGLBuffer::VertexBuffer};
-    int m_sphereIndexCount = 0;
-    int m_instanceCount = 0;
-    int m_lineVertexCount = 0;
-    bool m_dirty = true;
 };
 
 } // namespace nereid

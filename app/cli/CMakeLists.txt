@@ -3,6 +3,7 @@
 add_library(nereid_cli_commands STATIC
     clicommands.h clicommands.cpp
     framerange.h framerange.cpp
+    swimcommand.cpp
 )
 target_link_libraries(nereid_cli_commands PUBLIC nereid_options nereid_model)
 if(TARGET nereid_skin AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/skincommand.cpp)

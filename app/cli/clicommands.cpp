@@ -300,6 +300,11 @@ QByteArray cliUsage()
            "                                      smooth unsmooth; writes the edited document\n"
            "  collisions FILE [--frame F | --frames A:B]\n"
            "                                      list colliding pairs per frame\n"
+           "  swim FILE --chain ID --style STYLE -o OUT [--period F | --speed U [--strouhal S]]\n"
+           "       [--amplitude A] [--wavelength L] [--keys N] [--dof theta1|theta2]\n"
+           "                                      write a cyclic swim on a chain; STYLE is\n"
+           "                                      anguilliform, carangiform, thunniform,\n"
+           "                                      octopus-arm or jellyfish-bell\n"
 #ifdef NEREID_HAVE_SKIN
            "  skin FILE [--frame F | --frames A:B] [-o OUT] [--no-preserve-volume]\n"
            "       [--resolution R]               build the watertight skin mesh; OUT is .obj,\n"
@@ -313,6 +318,8 @@ QByteArray cliUsage()
 #ifdef NEREID_HAVE_SKIN
 CliOutput skinCommand(const QStringList &words);
 #endif
+
+CliOutput swimCommand(const QStringList &words);
 
 CliOutput runCli(const QStringList &arguments)
 {
@@ -339,6 +346,8 @@ CliOutput runCli(const QStringList &arguments)
         return edit(rest);
     if (command == QLatin1String("collisions"))
         return collisions(rest);
+    if (command == QLatin1String("swim"))
+        return swimCommand(rest); // app/cli/swimcommand.cpp
 #ifdef NEREID_HAVE_SKIN
     if (command == QLatin1String("skin"))
         return skinCommand(rest);

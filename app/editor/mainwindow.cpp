@@ -10,6 +10,7 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QDir>
+#include <QDirIterator>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -71,6 +72,8 @@ MainWindow::MainWindow(QWidget *parent)
     }
     createDocks();
     createActions();
+    createAnimationUi();
+    createSkinUi();
 
     connect(m_document, &Document::editRefused, this, &MainWindow::showRefusal);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
@@ -144,6 +147,25 @@ void MainWindow::createActions()
             &MainWindow::open);
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     m_recentMenu->setToolTipsVisible(true);
+    // The built-in creatures (resources/creatures), opened as Open does.
+    QMenu *examples = file->addMenu(tr("&Examples"));
+    examples->setObjectName(QStringLiteral("menuExamples"));
+    QStringList examplePaths;
+    for (QDirIterator it(QStringLiteral(":/creatures"), {QStringLiteral("*.nereid")}, QDir::Files);
+         it.hasNext();)
+        examplePaths << it.next();
+    examplePaths.sort();
+    for (const QString &path : std::as_const(examplePaths)) {
+        QString name = QFileInfo(path).completeBaseName();
+        name[0] = name[0].toUpper();
+        QAction *action = examples->addAction(name);
+        action->setObjectName(QStringLiteral("actionExample") + name);
+        connect(action, &QAction::triggered, this, [this, path] {
+            if (maybeSave() && openFile(path))
+                removeRecoveryFile();
+        });
+    }
+    examples->setEnabled(!examplePaths.isEmpty());
     connect(addAction(file,
                       QStringLiteral("actionSave"),
                       tr("&Save"),
@@ -343,7 +365,7 @@ bool MainWindow::openFile(const QString &path, bool quiet)
             = tr("Could not open %1:\n%2").arg(QDir::toNativeSeparators(path), error);
         statusBar()->showMessage(message.simplified(), 8000);
         if (!quiet)
-            QMessageBox::warning(this, tr("Open"), message);
+            ask(QMessageBox::Warning, tr("Open"), message, QMessageBox::Ok);
         return false;
     }
     m_recovered = false;
@@ -386,7 +408,10 @@ bool MainWindow::save()
         return saveAs();
     QString error;
     if (!m_document->save(&error)) {
-        QMessageBox::warning(this, tr("Save"), tr("Could not save:\n%1").arg(error));
+        ask(QMessageBox::Warning,
+            tr("Save"),
+            tr("Could not save:\n%1").arg(error),
+            QMessageBox::Ok);
         return false;
     }
     m_recovered = false;
@@ -407,7 +432,10 @@ bool MainWindow::saveAs()
         path += QStringLiteral(".nereid");
     QString error;
     if (!m_document->saveAs(path, &error)) {
-        QMessageBox::warning(this, tr("Save As"), tr("Could not save:\n%1").arg(error));
+        ask(QMessageBox::Warning,
+            tr("Save As"),
+            tr("Could not save:\n%1").arg(error),
+            QMessageBox::Ok);
         return false;
     }
     m_recovered = false;
@@ -427,15 +455,47 @@ bool MainWindow::maybeSave()
 {
     if (!isModified())
         return true;
-    const auto answer = QMessageBox::question(
-        this,
-        tr("Save changes?"),
-        tr("The creature \"%1\" has unsaved changes. Save them?").arg(m_document->name()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
-        QMessageBox::Save);
+    const auto answer
+        = ask(QMessageBox::Question,
+              tr("Save changes?"),
+              tr("The creature \"%1\" has unsaved changes. Save them?").arg(m_document->name()),
+              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Save)
         return save();
     return answer == QMessageBox::Discard;
+}
+
+void MainWindow::setPrompt(Prompt prompt)
+{
+    m_prompt = std::move(prompt);
+}
+
+QMessageBox::StandardButton MainWindow::ask(QMessageBox::Icon icon,
+                                            const QString &title,
+                                            const QString &text,
+                                            QMessageBox::StandardButtons buttons)
+{
+    if (m_prompt)
+        return m_prompt(icon, title, text, buttons);
+    QMessageBox box(icon, title, text, buttons, this);
+    // The first button offered is the default: Save, Yes or Ok.
+    for (QMessageBox::StandardButton button :
+         {QMessageBox::Save, QMessageBox::Yes, QMessageBox::Ok})
+        if (buttons & button) {
+            box.setDefaultButton(button);
+            break;
+        }
+    return static_cast<QMessageBox::StandardButton>(box.exec());
+}
+
+void MainWindow::setAutosaveInterval(int ms)
+{
+    m_autosaveTimer->start(ms);
+}
+
+int MainWindow::autosaveInterval() const
+{
+    return m_autosaveTimer->interval();
 }
 
 QString MainWindow::recoveryFilePath()
@@ -469,21 +529,22 @@ void MainWindow::offerRecovery()
     if (!QFile::exists(recoveryFilePath()))
         return;
     const QString original = QSettings().value(QStringLiteral("recovery/original")).toString();
-    const auto answer = QMessageBox::question(
-        this,
-        tr("Recover unsaved changes?"),
-        tr("Nereid did not close cleanly last time. Recover the unsaved changes%1?")
-            .arg(original.isEmpty() ? QString() : tr(" to %1").arg(original)),
-        QMessageBox::Yes | QMessageBox::No,
-        QMessageBox::Yes);
+    const auto answer
+        = ask(QMessageBox::Question,
+              tr("Recover unsaved changes?"),
+              tr("Nereid did not close cleanly last time. Recover the unsaved changes%1?")
+                  .arg(original.isEmpty() ? QString() : tr(" to %1").arg(original)),
+              QMessageBox::Yes | QMessageBox::No);
     if (answer != QMessageBox::Yes) {
         removeRecoveryFile();
         return;
     }
     LoadResult loaded = loadDocument(recoveryFilePath());
     if (!loaded.document) {
-        QMessageBox::warning(
-            this, tr("Recover"), tr("The recovery file could not be read:\n%1").arg(loaded.error));
+        ask(QMessageBox::Warning,
+            tr("Recover"),
+            tr("The recovery file could not be read:\n%1").arg(loaded.error),
+            QMessageBox::Ok);
         return;
     }
     m_document->reset(std::move(*loaded.document), original);

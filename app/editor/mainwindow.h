@@ -1,9 +1,14 @@
 #pragma once
 
 #include "model/document.h"
+#include "views/viewportrenderer.h"
 
 #include <QMainWindow>
+#include <QMessageBox>
 
+#include <functional>
+
+class QActionGroup;
 class QLabel;
 class QSpinBox;
 class QTimer;
@@ -11,9 +16,14 @@ class QTimer;
 namespace nereid {
 
 class HistoryDock;
+class LiveSkin;
+class SkinExporter;
 class OutlinerDock;
 class PropertiesDock;
 class Viewport;
+class TimeAxis;
+class TimelineDock;
+class CurveEditorDock;
 
 /// The editor's window: the viewport in the middle, outliner, properties and history docks,
 /// menus with every action (the paper's keys for the edits), file handling with recent files,
@@ -29,6 +39,8 @@ public:
     Document *document() const { return m_document; }
     /// The viewport, or nullptr when OpenGL is not available.
     Viewport *viewport() const { return m_viewport; }
+    TimelineDock *timelineDock() const { return m_timeline; }
+    CurveEditorDock *curveEditorDock() const { return m_curveEditor; }
 
     /// Opens \a path (asking nothing); on failure shows the loader's message in a dialog (when
     /// \a quiet is false) and the status bar, and keeps the current document.
@@ -38,6 +50,29 @@ public:
     /// Where the autosave goes.
     static QString recoveryFilePath();
 
+    /// How the window asks the user something (a message box by default); tests install
+    /// their own answers. Returns the button chosen.
+    using Prompt = std::function<QMessageBox::StandardButton(QMessageBox::Icon icon,
+                                                             const QString &title,
+                                                             const QString &text,
+                                                             QMessageBox::StandardButtons buttons)>;
+    void setPrompt(Prompt prompt);
+    /// Autosave period in milliseconds (a minute by default).
+    void setAutosaveInterval(int ms);
+    int autosaveInterval() const;
+
+    /// Shows balls, skin, both or wireframe (View menu, keys 1–4); the skin modes keep a live
+    /// skin of the current pose building in the background.
+    DisplayMode displayMode() const;
+    void setDisplayMode(DisplayMode mode);
+    /// Builds the skin of the current pose in the background and writes it to \a path (.obj,
+    /// .ply, .stl, .off) behind a progress dialog; skinExportFinished() reports. False when the
+    /// format is unknown, an export is running or there is no skin library.
+    bool exportSkin(const QString &path);
+
+signals:
+    void skinExportFinished(bool ok, const QString &message);
+
 protected:
     void closeEvent(QCloseEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
@@ -46,6 +81,15 @@ protected:
 private:
     void createActions();
     void createDocks();
+    /// Timeline, curve editor and the Animation menu (mainwindowanimation.cpp).
+    void createAnimationUi();
+    /// Display modes, the live skin and Export Skin (mainwindowskin.cpp).
+    void createSkinUi();
+    void exportSkinInteractive();
+    QMessageBox::StandardButton ask(QMessageBox::Icon icon,
+                                    const QString &title,
+                                    const QString &text,
+                                    QMessageBox::StandardButtons buttons);
     QAction *addAction(QMenu *menu,
                        const QString &objectName,
                        const QString &text,
@@ -71,9 +115,17 @@ private:
     OutlinerDock *m_outliner;
     PropertiesDock *m_properties;
     HistoryDock *m_history;
+    TimeAxis *m_timeAxis = nullptr;
+    TimelineDock *m_timeline = nullptr;
+    CurveEditorDock *m_curveEditor = nullptr;
     QMenu *m_recentMenu = nullptr;
     QSpinBox *m_frameBox = nullptr;
     QTimer *m_autosaveTimer;
+    Prompt m_prompt;
+    LiveSkin *m_liveSkin = nullptr;
+    SkinExporter *m_skinExporter = nullptr;
+    QActionGroup *m_displayModes = nullptr;
+    QLabel *m_skinStatus = nullptr;
     bool m_recovered = false; ///< the document came from a recovery file and is not saved yet
 };
 

@@ -42,9 +42,8 @@ bool retimed(std::vector<KeyT> &keys, const std::set<double> &frames, double del
     }
     if (!any)
         return true;
-    std::stable_sort(keys.begin(), keys.end(), [](const KeyT &a, const KeyT &b) {
-        return a.frame < b.frame;
-    });
+    std::stable_sort(
+        keys.begin(), keys.end(), [](const KeyT &a, const KeyT &b) { return a.frame < b.frame; });
     for (std::size_t i = 1; i < keys.size(); ++i)
         if (keys[i].frame - keys[i - 1].frame <= kFrameTolerance)
             return false;
@@ -57,7 +56,8 @@ std::vector<Dof> channelDofs(BallKind kind)
 {
     switch (kind) {
     case BallKind::Ball0:
-        return {Dof::TranslationX, Dof::TranslationY, Dof::TranslationZ, Dof::Rotation, Dof::Radius};
+        return {
+            Dof::TranslationX, Dof::TranslationY, Dof::TranslationZ, Dof::Rotation, Dof::Radius};
     case BallKind::Ball1:
         return {Dof::Theta1, Dof::Theta2, Dof::Radius};
     case BallKind::Ball2:
@@ -112,9 +112,8 @@ EditResult replaceChannels(const Scene &scene,
         if (!ball)
             return EditResult::refused(QStringLiteral("no ball has id %1").arg(ref.ballId));
         if (ref.dof == Dof::Rotation || !dofBelongsTo(ref.dof, ball->kind()))
-            return EditResult::refused(QStringLiteral("ball %1 has no scalar %2")
-                                           .arg(ref.ballId)
-                                           .arg(dofName(ref.dof)));
+            return EditResult::refused(
+                QStringLiteral("ball %1 has no scalar %2").arg(ref.ballId).arg(dofName(ref.dof)));
         if (ref.dof == Dof::Radius) {
             const bool positive = channel.isAnimated()
                                       ? std::all_of(channel.keys().begin(),
@@ -175,7 +174,9 @@ EditResult retimeKeys(const Scene &scene,
     return result;
 }
 
-EditResult deleteKeysAt(const Scene &scene, const std::vector<int> &ids, const std::set<double> &frames)
+EditResult deleteKeysAt(const Scene &scene,
+                        const std::vector<int> &ids,
+                        const std::set<double> &frames)
 {
     EditResult result;
     for (int id : ids) {

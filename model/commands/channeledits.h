@@ -43,7 +43,9 @@ EditResult retimeKeys(const Scene &scene,
                       double delta);
 
 /// Removes every key at one of \a frames on every channel of the balls \a ids.
-EditResult deleteKeysAt(const Scene &scene, const std::vector<int> &ids, const std::set<double> &frames);
+EditResult deleteKeysAt(const Scene &scene,
+                        const std::vector<int> &ids,
+                        const std::set<double> &frames);
 
 /// Sets the extrapolation of channels (cycle ↔ constant is what Shift+E toggles).
 EditResult setExtrapolation(const Scene &scene,

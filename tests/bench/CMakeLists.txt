@@ -5,3 +5,6 @@ target_link_libraries(bench_model PRIVATE nereid_test_support benchmark::benchma
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/skin/CMakeLists.txt AND TARGET nereid_skin)
     add_subdirectory(skin)
 endif()
+if(NEREID_BUILD_GUI AND TARGET nereid_views)
+    add_subdirectory(views)
+endif()

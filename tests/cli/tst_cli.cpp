@@ -1,6 +1,7 @@
 // nereid-cli as a user runs it (spec section 7): exit codes, JSON shapes, messages.
 #include "model/documentio.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -24,7 +25,8 @@ Run cli(const QStringList &arguments)
     process.start(QStringLiteral(NEREID_CLI), arguments);
     process.waitForFinished(120000);
     return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-            process.readAllStandardOutput(), process.readAllStandardError()};
+            process.readAllStandardOutput(),
+            process.readAllStandardError()};
 }
 
 QString data(const char *name)
@@ -64,6 +66,10 @@ private Q_SLOTS:
     void collisions();
     void edit();
     void editRefused();
+    void skin_data();
+    void skin();
+    void skinFrames();
+    void skinUsage();
 };
 
 void TestCli::usage_data()
@@ -74,20 +80,27 @@ void TestCli::usage_data()
     QTest::newRow("nothing") << QStringList{} << 1;
     QTest::newRow("unknown command") << QStringList{QStringLiteral("frobnicate")} << 1;
     QTest::newRow("pose without file") << QStringList{QStringLiteral("pose")} << 1;
-    QTest::newRow("bad frame") << QStringList{QStringLiteral("pose"), data("spec-example.nereid"),
-                                              QStringLiteral("--frame"), QStringLiteral("soon")}
+    QTest::newRow("bad frame") << QStringList{QStringLiteral("pose"),
+                                              data("spec-example.nereid"),
+                                              QStringLiteral("--frame"),
+                                              QStringLiteral("soon")}
                                << 1;
     QTest::newRow("bad range") << QStringList{QStringLiteral("collisions"),
                                               data("spec-example.nereid"),
-                                              QStringLiteral("--frames"), QStringLiteral("9:2")}
+                                              QStringLiteral("--frames"),
+                                              QStringLiteral("9:2")}
                                << 1;
     QTest::newRow("edit without -o") << QStringList{QStringLiteral("edit"),
                                                     data("spec-example.nereid"),
-                                                    QStringLiteral("add"), QStringLiteral("0")}
+                                                    QStringLiteral("add"),
+                                                    QStringLiteral("0")}
                                      << 1;
-    QTest::newRow("unknown edit") << QStringList{QStringLiteral("edit"), data("spec-example.nereid"),
-                                                 QStringLiteral("explode"), QStringLiteral("0"),
-                                                 QStringLiteral("-o"), QStringLiteral("/tmp/x")}
+    QTest::newRow("unknown edit") << QStringList{QStringLiteral("edit"),
+                                                 data("spec-example.nereid"),
+                                                 QStringLiteral("explode"),
+                                                 QStringLiteral("0"),
+                                                 QStringLiteral("-o"),
+                                                 QStringLiteral("/tmp/x")}
                                   << 1;
     QTest::newRow("unknown option") << QStringList{QStringLiteral("pose"),
                                                    data("spec-example.nereid"),
@@ -145,8 +158,10 @@ void TestCli::invalidFilesExit2()
 
 void TestCli::pose()
 {
-    const Run run = cli({QStringLiteral("pose"), data("spec-example.nereid"),
-                         QStringLiteral("--frame"), QStringLiteral("12")});
+    const Run run = cli({QStringLiteral("pose"),
+                         data("spec-example.nereid"),
+                         QStringLiteral("--frame"),
+                         QStringLiteral("12")});
     QCOMPARE(run.exitCode, 0);
     const QJsonObject result = QJsonDocument::fromJson(run.out).object();
     QCOMPARE(result.value(QStringLiteral("frame")).toDouble(), 12.0);
@@ -187,35 +202,46 @@ void TestCli::collisions()
     QCOMPARE(QJsonDocument(pairs).toJson(QJsonDocument::Compact),
              QByteArray("[[0,2],[0,4],[2,4],[4,9]]"));
     // Over frames 0..4 the pair (4, 9) goes away as ball 9 swings round to −x.
-    const Run range = cli({QStringLiteral("collisions"), path, QStringLiteral("--frames"),
-                           QStringLiteral("0:4")});
+    const Run range = cli(
+        {QStringLiteral("collisions"), path, QStringLiteral("--frames"), QStringLiteral("0:4")});
     QCOMPARE(range.exitCode, 0);
-    const QJsonArray all = QJsonDocument::fromJson(range.out).object().value(QStringLiteral("frames")).toArray();
+    const QJsonArray all
+        = QJsonDocument::fromJson(range.out).object().value(QStringLiteral("frames")).toArray();
     QCOMPARE(all.size(), 5);
     const QJsonArray last = all[4].toObject().value(QStringLiteral("pairs")).toArray();
-    QCOMPARE(QJsonDocument(last).toJson(QJsonDocument::Compact),
-             QByteArray("[[0,2],[0,4],[2,4]]"));
+    QCOMPARE(QJsonDocument(last).toJson(QJsonDocument::Compact), QByteArray("[[0,2],[0,4],[2,4]]"));
     // A collision-free file: no frames listed, still exit 0.
-    const Run clean = cli({QStringLiteral("collisions"), QStringLiteral(":/creatures/octopus.nereid"),
-                           QStringLiteral("--frames"), QStringLiteral("0:3")});
+    const Run clean = cli({QStringLiteral("collisions"),
+                           QStringLiteral(":/creatures/octopus.nereid"),
+                           QStringLiteral("--frames"),
+                           QStringLiteral("0:3")});
     QCOMPARE(clean.exitCode, 0);
-    QCOMPARE(QJsonDocument::fromJson(clean.out).object().value(QStringLiteral("frames")).toArray().size(), 0);
+    QCOMPARE(QJsonDocument::fromJson(clean.out)
+                 .object()
+                 .value(QStringLiteral("frames"))
+                 .toArray()
+                 .size(),
+             0);
 }
 
 void TestCli::edit()
 {
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("out.nereid"));
-    const Run run = cli({QStringLiteral("edit"), data("spec-example.nereid"), QStringLiteral("add"),
-                         QStringLiteral("3"), QStringLiteral("-o"), out});
+    const Run run = cli({QStringLiteral("edit"),
+                         data("spec-example.nereid"),
+                         QStringLiteral("add"),
+                         QStringLiteral("3"),
+                         QStringLiteral("-o"),
+                         out});
     QCOMPARE(run.exitCode, 0);
     const LoadResult loaded = loadDocument(out);
     QVERIFY2(loaded.document, qPrintable(loaded.error));
     QCOMPARE(loaded.document->graph.size(), 5);
     QCOMPARE(loaded.document->graph.find(4)->parents, std::vector<int>{3});
     // smooth without a ball: the whole model.
-    const Run smooth = cli({QStringLiteral("edit"), out, QStringLiteral("smooth"),
-                            QStringLiteral("-o"), out});
+    const Run smooth
+        = cli({QStringLiteral("edit"), out, QStringLiteral("smooth"), QStringLiteral("-o"), out});
     QCOMPARE(smooth.exitCode, 0);
     const LoadResult smoothed = loadDocument(out);
     QVERIFY(std::abs(smoothed.document->graph.find(1)->theta2.keys()[0].value + 9.5) < 1e-12);
@@ -226,14 +252,20 @@ void TestCli::editRefused()
     QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("out.nereid"));
     // Ball 0 is a root: no grandparent for a triplet.
-    const Run triplet = cli({QStringLiteral("edit"), data("spec-example.nereid"),
-                             QStringLiteral("triplet"), QStringLiteral("1"), QStringLiteral("-o"),
+    const Run triplet = cli({QStringLiteral("edit"),
+                             data("spec-example.nereid"),
+                             QStringLiteral("triplet"),
+                             QStringLiteral("1"),
+                             QStringLiteral("-o"),
                              out});
     QCOMPARE(triplet.exitCode, 3);
     QVERIFY(triplet.err.contains("no grandparent"));
     QVERIFY(!QFile::exists(out));
-    const Run unknown = cli({QStringLiteral("edit"), data("spec-example.nereid"),
-                             QStringLiteral("delete"), QStringLiteral("77"), QStringLiteral("-o"),
+    const Run unknown = cli({QStringLiteral("edit"),
+                             data("spec-example.nereid"),
+                             QStringLiteral("delete"),
+                             QStringLiteral("77"),
+                             QStringLiteral("-o"),
                              out});
     QCOMPARE(unknown.exitCode, 3);
     QVERIFY(unknown.err.contains("no ball has id 77"));
@@ -243,10 +275,97 @@ void TestCli::editRefused()
         {"id": 2, "parents": [1], "radius": 1, "theta2": 120},
         {"id": 3, "parents": [2], "radius": 1, "theta2": 120}]})";
     const QString path = write(dir, "folded.nereid", folded);
-    const Run collide = cli({QStringLiteral("edit"), path, QStringLiteral("unsmooth"),
-                             QStringLiteral("-o"), out});
+    const Run collide = cli(
+        {QStringLiteral("edit"), path, QStringLiteral("unsmooth"), QStringLiteral("-o"), out});
     QCOMPARE(collide.exitCode, 3);
     QVERIFY2(collide.err.contains("ball 0 would collide with ball 2"), collide.err.constData());
+}
+
+void TestCli::skin_data()
+{
+    QTest::addColumn<QString>("suffix");
+    for (const char *suffix : {"obj", "ply", "stl", "off"})
+        QTest::newRow(suffix) << QString::fromLatin1(suffix);
+}
+
+void TestCli::skin()
+{
+    QFETCH(QString, suffix);
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("skin.") + suffix);
+    const Run run = cli({QStringLiteral("skin"),
+                         data("spec-example.nereid"),
+                         QStringLiteral("-o"),
+                         out,
+                         QStringLiteral("--frame"),
+                         QStringLiteral("6")});
+    QCOMPARE(run.exitCode, 0);
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    for (const char *key :
+         {"vertices", "faces", "watertight", "volume", "target_volume", "alpha", "ms"})
+        QVERIFY2(stats.contains(QLatin1String(key)), key);
+    QVERIFY(stats.value(QStringLiteral("watertight")).toBool());
+    // Target volume: Σ 4/3 π r³ of radii 1, 0.9, 0.5, 0.3.
+    const double target = 4.0 / 3.0 * M_PI * (1 + 0.729 + 0.125 + 0.027);
+    QVERIFY(std::abs(stats.value(QStringLiteral("target_volume")).toDouble() - target) < 1e-9);
+    QVERIFY(std::abs(stats.value(QStringLiteral("volume")).toDouble() - target) < 1e-3 * target);
+    // A closed triangle mesh: F = 2V − 4 (genus 0).
+    QCOMPARE(stats.value(QStringLiteral("faces")).toInt(),
+             2 * stats.value(QStringLiteral("vertices")).toInt() - 4);
+    QVERIFY(QFileInfo(out).size() > 100);
+}
+
+void TestCli::skinFrames()
+{
+    QTemporaryDir dir;
+    const QString pattern = dir.filePath(QStringLiteral("frame_%04d.off"));
+    const Run run = cli({QStringLiteral("skin"),
+                         data("spec-example.nereid"),
+                         QStringLiteral("--frames"),
+                         QStringLiteral("3:5"),
+                         QStringLiteral("-o"),
+                         pattern});
+    QCOMPARE(run.exitCode, 0);
+    for (const char *name : {"frame_0003.off", "frame_0004.off", "frame_0005.off"})
+        QVERIFY2(QFile::exists(dir.filePath(QString::fromLatin1(name))), name);
+    const QJsonArray frames
+        = QJsonDocument::fromJson(run.out).object().value(QStringLiteral("frames")).toArray();
+    QCOMPARE(frames.size(), 3);
+    // Volume preserved frame by frame.
+    for (const QJsonValue &frame : frames) {
+        const QJsonObject stats = frame.toObject();
+        QVERIFY(std::abs(stats.value(QStringLiteral("volume")).toDouble()
+                         - stats.value(QStringLiteral("target_volume")).toDouble())
+                < 1e-3 * stats.value(QStringLiteral("target_volume")).toDouble());
+    }
+    // Without preserving volume alpha is 1.
+    const Run plain = cli({QStringLiteral("skin"),
+                           data("spec-example.nereid"),
+                           QStringLiteral("--no-preserve-volume")});
+    QCOMPARE(plain.exitCode, 0);
+    QCOMPARE(QJsonDocument::fromJson(plain.out).object().value(QStringLiteral("alpha")).toDouble(),
+             1.0);
+}
+
+void TestCli::skinUsage()
+{
+    QTemporaryDir dir;
+    QCOMPARE(cli({QStringLiteral("skin"),
+                  data("spec-example.nereid"),
+                  QStringLiteral("-o"),
+                  dir.filePath(QStringLiteral("x.blend"))})
+                 .exitCode,
+             1);
+    QCOMPARE(cli({QStringLiteral("skin"),
+                  data("spec-example.nereid"),
+                  QStringLiteral("--frames"),
+                  QStringLiteral("0:2"),
+                  QStringLiteral("-o"),
+                  dir.filePath(QStringLiteral("x.obj"))})
+                 .exitCode,
+             1);
+    const QString bad = write(dir, "bad.nereid", "{}");
+    QCOMPARE(cli({QStringLiteral("skin"), bad}).exitCode, 2);
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -6,3 +6,6 @@ qt_add_resources(tst_kinematics spec_example PREFIX / BASE ${CMAKE_SOURCE_DIR}/t
                  FILES ${CMAKE_SOURCE_DIR}/tests/data/spec-example.nereid)
 nereid_add_resources(tst_documentio)
 nereid_add_resources(tst_edits)
+nereid_add_test(NAME tst_swimcycle SOURCES tst_swimcycle.cpp LIBS nereid_test_support)
+nereid_add_test(NAME tst_examples SOURCES tst_examples.cpp LIBS nereid_test_support)
+nereid_add_resources(tst_examples)

@@ -1,1 +1,9 @@
 nereid_add_test(NAME tst_skinchecks SOURCES tst_skinchecks.cpp creatures.h LIBS nereid_skin)
+nereid_add_test(NAME tst_skinproperties SOURCES tst_skinproperties.cpp creatures.h LIBS nereid_skin)
+nereid_add_test(NAME tst_skinscheduler SOURCES tst_skinscheduler.cpp creatures.h LIBS nereid_skin)
+
+# Until tests/bench/CMakeLists.txt exists (it will add_subdirectory(skin) itself), build the skin
+# benchmarks from here so they are never orphaned.
+if(NEREID_BUILD_BENCHMARKS AND NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../bench/CMakeLists.txt)
+    add_subdirectory(../bench/skin ${CMAKE_BINARY_DIR}/tests/bench/skin)
+endif()

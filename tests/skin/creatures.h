@@ -39,14 +39,17 @@ struct Creature
 
 inline Eigen::Vector3d perpendicularTo(const Eigen::Vector3d &u)
 {
-    const Eigen::Vector3d a = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX()
-                                                    : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d a
+        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     return (a - a.dot(u) * u).normalized();
 }
 
 // Centre of a ball of radius r touching balls (ca, ra) and (cb, rb), at angle phi.
-inline std::optional<Eigen::Vector3d> touchTwo(const Eigen::Vector3d &ca, double ra,
-                                               const Eigen::Vector3d &cb, double rb, double r,
+inline std::optional<Eigen::Vector3d> touchTwo(const Eigen::Vector3d &ca,
+                                               double ra,
+                                               const Eigen::Vector3d &cb,
+                                               double rb,
+                                               double r,
                                                double phi)
 {
     const double l0 = ra + r, l1 = rb + r;
@@ -64,8 +67,8 @@ inline std::optional<Eigen::Vector3d> touchTwo(const Eigen::Vector3d &ca, double
 }
 
 // Centre of a ball of radius r touching three balls (trilateration), on `side`.
-inline std::optional<Eigen::Vector3d> touchThree(const SkinBall &a, const SkinBall &b,
-                                                 const SkinBall &c, double r, int side)
+inline std::optional<Eigen::Vector3d> touchThree(
+    const SkinBall &a, const SkinBall &b, const SkinBall &c, double r, int side)
 {
     const double r1 = a.radius + r, r2 = b.radius + r, r3 = c.radius + r;
     const Eigen::Vector3d p1 = a.center, p2 = b.center, p3 = c.center;
@@ -134,14 +137,19 @@ inline std::optional<SkinInput> evaluate(const Creature &cr)
                 return std::nullopt;
             ball.center = *c;
         } else {
-            auto c = touchThree(in.balls[size_t(b.p[0])], in.balls[size_t(b.p[1])],
-                                in.balls[size_t(b.p[2])], b.radius, b.side);
+            auto c = touchThree(in.balls[size_t(b.p[0])],
+                                in.balls[size_t(b.p[1])],
+                                in.balls[size_t(b.p[2])],
+                                b.radius,
+                                b.side);
             if (!c)
                 return std::nullopt;
             ball.center = *c;
         }
+        if (!ball.center.allFinite())
+            return std::nullopt;
         in.balls.push_back(ball);
-        if (clearance(cr, in.balls, int(i)) < 0)
+        if (!(clearance(cr, in.balls, int(i)) >= 0))
             return std::nullopt;
     }
     return in;
@@ -161,9 +169,8 @@ inline Creature randomCreature(std::uint64_t seed, CreatureShape shape, int coun
 {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> uni(0, 1);
-    const auto radius = [&](double around) {
-        return std::clamp(around * (0.6 + 0.8 * uni(rng)), 0.1, 2.0);
-    };
+    const auto radius
+        = [&](double around) { return std::clamp(around * (0.6 + 0.8 * uni(rng)), 0.1, 2.0); };
     Creature cr;
     BallRecipe root;
     root.radius = 0.1 + 1.9 * uni(rng);
@@ -186,18 +193,26 @@ inline Creature randomCreature(std::uint64_t seed, CreatureShape shape, int coun
     int attempts = 0;
     while (int(cr.balls.size()) < count && attempts++ < count * 40) {
         const int n = int(cr.balls.size());
+        // Triplet and quadruplet balls head away from the root like their first parent's.
+        while (heading.size() < cr.balls.size()) {
+            const Eigen::Vector3d h = heading.back();
+            heading.push_back(h);
+        }
         const double pick = uni(rng);
-        const bool makeTriplet = shape == CreatureShape::Triplets && pick < 0.4 && !cr.links.empty();
-        const bool makeQuad = shape == CreatureShape::Quadruplets && pick < 0.4 && !cr.links.empty();
+        const bool makeTriplet
+            = shape == CreatureShape::Triplets && pick < 0.4 && !cr.links.empty();
+        const bool makeQuad
+            = shape == CreatureShape::Quadruplets && pick < 0.4 && !cr.links.empty();
         if (makeTriplet || makeQuad) {
             // A linked pair (a, b); for a quadruplet also a ball touching both.
-            const auto link = cr.links[size_t(uni(rng) * double(cr.links.size())) % cr.links.size()];
+            const auto link
+                = cr.links[size_t(uni(rng) * double(cr.links.size())) % cr.links.size()];
             BallRecipe t;
             t.kind = 2;
             t.p[0] = link.first;
             t.p[1] = link.second;
-            t.radius = radius(0.5 * (placed[size_t(link.first)].radius
-                                     + placed[size_t(link.second)].radius));
+            t.radius = radius(
+                0.5 * (placed[size_t(link.first)].radius + placed[size_t(link.second)].radius));
             t.phi = 2 * std::numbers::pi * uni(rng);
             if (!makeQuad) {
                 tryAdd(t, {{n, link.first}, {n, link.second}});
@@ -220,8 +235,7 @@ inline Creature randomCreature(std::uint64_t seed, CreatureShape shape, int coun
             continue;
         }
         // A Ball1: the chain's last ball, or any ball for a tree.
-        const int parent = shape == CreatureShape::Chain ? n - 1
-                                                         : int(uni(rng) * n) % n;
+        const int parent = shape == CreatureShape::Chain ? n - 1 : int(uni(rng) * n) % n;
         BallRecipe b;
         b.kind = 1;
         b.p[0] = parent;
@@ -248,10 +262,8 @@ inline Creature randomCreature(std::uint64_t seed, CreatureShape shape, int coun
             }
         }
         if (chosen && tryAdd(*chosen, {{n, parent}}))
-            heading.resize(cr.balls.size(), chosen->dir);
-        heading.resize(cr.balls.size(), heading[size_t(parent)]);
+            heading.push_back(chosen->dir);
     }
-    heading.resize(cr.balls.size(), Eigen::Vector3d::UnitX());
     return cr;
 }
 

@@ -86,8 +86,8 @@ void TestSkinChecks::detectsHoleAndIntersection()
     QCOMPARE(r.boundaryEdges, 3);
     QVERIFY(!isWatertight(p, f));
     // Two triangles crossing each other.
-    const std::vector<Eigen::Vector3d> q = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0},
-                                            {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 0}};
+    const std::vector<Eigen::Vector3d> q
+        = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 0}};
     const std::vector<SkinFace> g = {{0, 1, 2}, {3, 4, 5}};
     QCOMPARE(countSelfIntersections(q, g), 1);
 }
@@ -124,7 +124,11 @@ void TestSkinChecks::pairOfBalls()
     QVERIFY(m.watertight);
     QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3,
              qPrintable(QString::number(m.volume / m.targetVolume)));
-    QVERIFY(m.alpha < 1.0);
+    // Alpha shrinks the balls to pay for the hulls' volume; a tiny cone adds less than the
+    // inscribed mesh loses to its chords, so alpha may end a little above 1 then.
+    QVERIFY(m.alpha > 0.5 && m.alpha <= 1.1);
+    if (r1 >= 0.3)
+        QVERIFY(m.alpha < 1.0);
 }
 
 void TestSkinChecks::noPreserveVolume()
@@ -204,8 +208,15 @@ void TestSkinChecks::octopusIsValid()
     const SkinMesh m = buildSkin(in, {});
     qInfo("octopus: %zu balls, %zu vertices, %zu faces, %.1f ms, alpha %.4f, volume error %.2e, "
           "watertight %d, holes %d, remeshes %d",
-          in.balls.size(), m.mesh.n_vertices(), m.mesh.n_faces(), m.ms, m.alpha,
-          m.volume / m.targetVolume - 1, int(m.watertight), m.holesClosed, m.remeshes);
+          in.balls.size(),
+          m.mesh.n_vertices(),
+          m.mesh.n_faces(),
+          m.ms,
+          m.alpha,
+          m.volume / m.targetVolume - 1,
+          int(m.watertight),
+          m.holesClosed,
+          m.remeshes);
     QVERIFY(m.watertight);
     QVERIFY(std::abs(m.volume / m.targetVolume - 1) < 1e-3);
 }

@@ -38,18 +38,38 @@ int main(int argc, char **argv)
     meshArrays(m.mesh, &p, &f);
     const auto topo = checkTopology(p.size(), f);
     const auto angles = angleStats(p, f);
-    std::printf("balls %zu links %zu samples %d vertices %zu faces %zu\n", in.balls.size(),
-                in.links.size(), m.sampleCount, m.mesh.n_vertices(), m.mesh.n_faces());
+    std::printf("balls %zu links %zu samples %d vertices %zu faces %zu\n",
+                in.balls.size(),
+                in.links.size(),
+                m.sampleCount,
+                m.mesh.n_vertices(),
+                m.mesh.n_faces());
     std::printf("watertight %d boundary %d nmEdges %d nmVertices %d components %d selfX %d\n",
-                int(m.watertight), topo.boundaryEdges, topo.nonManifoldEdges,
-                topo.nonManifoldVertices, topo.components, countSelfIntersections(p, f, 1000));
-    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d\n", m.alpha,
-                m.volume, m.targetVolume, m.volume / m.targetVolume - 1, m.holesClosed,
+                int(m.watertight),
+                topo.boundaryEdges,
+                topo.nonManifoldEdges,
+                topo.nonManifoldVertices,
+                topo.components,
+                countSelfIntersections(p, f, 1000));
+    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d\n",
+                m.alpha,
+                m.volume,
+                m.targetVolume,
+                m.volume / m.targetVolume - 1,
+                m.holesClosed,
                 m.remeshes);
-    std::printf("ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f volume %.1f "
-                "checks %.1f output %.1f\n",
-                m.ms, m.timings.estimate, m.timings.sampling, m.timings.repulsion, m.timings.pivoting,
-                m.timings.closing, m.timings.volume, m.timings.checks, m.timings.output);
+    std::printf(
+        "ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f volume %.1f "
+        "checks %.1f output %.1f\n",
+        m.ms,
+        m.timings.estimate,
+        m.timings.sampling,
+        m.timings.repulsion,
+        m.timings.pivoting,
+        m.timings.closing,
+        m.timings.volume,
+        m.timings.checks,
+        m.timings.output);
     std::printf("min angle %.2f mean %.2f hist", angles.minAngle, angles.meanMinAngle);
     for (int h : angles.histogram)
         std::printf(" %d", h);
@@ -59,7 +79,8 @@ int main(int argc, char **argv)
         double worst = 0;
         Eigen::Vector3d at = Eigen::Vector3d::Zero();
         for (const auto &face : f) {
-            const Eigen::Vector3d c = (p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3;
+            const Eigen::Vector3d c
+                = (p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3;
             const double ratio = std::abs(solid.distance(c)) / solid.localRadius(c);
             if (ratio > worst) {
                 worst = ratio;
@@ -71,8 +92,28 @@ int main(int argc, char **argv)
         const auto [a, b] = solid.coneBalls(prim);
         std::printf("worst face centre ratio %.3f at (%.3f %.3f %.3f) dist %.4f prim %d (%d,%d) "
                     "r %.3f / %.3f\n",
-                    worst, at.x(), at.y(), at.z(), d, prim, a, b, solid.ball(a).radius,
+                    worst,
+                    at.x(),
+                    at.y(),
+                    at.z(),
+                    d,
+                    prim,
+                    a,
+                    b,
+                    solid.ball(a).radius,
                     solid.ball(b).radius);
+    }
+    if (const char *xyzn = std::getenv("PROBE_XYZN")) {
+        // The mesh's vertices with their normals, for other tools' reconstructions.
+        if (FILE *file = std::fopen(xyzn, "w")) {
+            for (auto v : m.mesh.vertices()) {
+                const auto &q = m.mesh.point(v);
+                const auto &n = m.mesh.normal(v);
+                std::fprintf(
+                    file, "%.9g %.9g %.9g %.9g %.9g %.9g\n", q[0], q[1], q[2], n[0], n[1], n[2]);
+            }
+            std::fclose(file);
+        }
     }
     if (std::getenv("PROBE_PAIRS")) {
         std::vector<std::pair<int, int>> pairs;
@@ -86,8 +127,16 @@ int main(int argc, char **argv)
                 int prim = -1;
                 const double d = solid.distance(c, &prim);
                 const auto [a, b] = solid.coneBalls(prim);
-                std::printf("  face %d at (%.3f %.3f %.3f) dist %.4f prim %d (%d,%d) r %.3f\n", g,
-                            c.x(), c.y(), c.z(), d, prim, a, b, solid.primitiveRadius(prim));
+                std::printf("  face %d at (%.3f %.3f %.3f) dist %.4f prim %d (%d,%d) r %.3f\n",
+                            g,
+                            c.x(),
+                            c.y(),
+                            c.z(),
+                            d,
+                            prim,
+                            a,
+                            b,
+                            solid.primitiveRadius(prim));
             }
             std::printf("\n");
         }

@@ -1,0 +1,166 @@
+// `nereid-cli skin`: the watertight skin of one frame or of a range of frames (spec section 7).
+#include "app/cli/clicommands.h"
+#include "app/cli/framerange.h"
+#include "model/documentio.h"
+#include "model/jsonnumber.h"
+#include "model/kinematics.h"
+#include "skin/buildskin.h"
+#include "skin/meshexport.h"
+#include "skin/poseinput.h"
+
+#include <QFileInfo>
+
+namespace nereid {
+
+namespace {
+
+CliOutput skinUsageError(const QString &message)
+{
+    CliOutput output;
+    output.exitCode = ExitUsage;
+    output.err = "nereid-cli: " + message.toUtf8() + "\nTry 'nereid-cli --help'.\n";
+    return output;
+}
+
+void appendStats(QByteArray &out, const SkinMesh &skin, const double *frame)
+{
+    out += '{';
+    if (frame) {
+        out += "\"frame\": ";
+        appendJsonNumber(out, *frame);
+        out += ", ";
+    }
+    out += "\"vertices\": ";
+    appendJsonNumber(out, static_cast<double>(skin.mesh.n_vertices()));
+    out += ", \"faces\": ";
+    appendJsonNumber(out, static_cast<double>(skin.mesh.n_faces()));
+    out += ", \"watertight\": ";
+    out += skin.watertight ? "true" : "false";
+    out += ", \"volume\": ";
+    appendJsonNumber(out, skin.volume);
+    out += ", \"target_volume\": ";
+    appendJsonNumber(out, skin.targetVolume);
+    out += ", \"alpha\": ";
+    appendJsonNumber(out, skin.alpha);
+    out += ", \"ms\": ";
+    appendJsonNumber(out, std::round(skin.ms * 10) / 10);
+    out += '}';
+}
+
+} // namespace
+
+CliOutput skinCommand(const QStringList &words)
+{
+    QStringList positionals;
+    QString output, frameText, rangeText, resolutionText;
+    bool preserveVolume = true;
+    for (qsizetype i = 0; i < words.size(); ++i) {
+        const QString &word = words[i];
+        auto takeValue = [&](QString *into) {
+            if (i + 1 >= words.size())
+                return false;
+            *into = words[++i];
+            return true;
+        };
+        if (word == QLatin1String("-o") || word == QLatin1String("--output")) {
+            if (!takeValue(&output))
+                return skinUsageError(QStringLiteral("%1 needs a file name").arg(word));
+        } else if (word == QLatin1String("--frame")) {
+            if (!takeValue(&frameText))
+                return skinUsageError(QStringLiteral("--frame needs a number"));
+        } else if (word == QLatin1String("--frames")) {
+            if (!takeValue(&rangeText))
+                return skinUsageError(QStringLiteral("--frames needs A:B"));
+        } else if (word == QLatin1String("--resolution")) {
+            if (!takeValue(&resolutionText))
+                return skinUsageError(QStringLiteral("--resolution needs a number"));
+        } else if (word == QLatin1String("--no-preserve-volume")) {
+            preserveVolume = false;
+        } else if (word.startsWith(QLatin1Char('-')) && word.size() > 1) {
+            return skinUsageError(QStringLiteral("unknown option %1").arg(word));
+        } else {
+            positionals << word;
+        }
+    }
+    if (positionals.size() != 1)
+        return skinUsageError(QStringLiteral("skin needs exactly one FILE"));
+    if (!frameText.isEmpty() && !rangeText.isEmpty())
+        return skinUsageError(QStringLiteral("give --frame or --frames, not both"));
+
+    std::vector<double> frames{0.0};
+    if (!frameText.isEmpty()) {
+        const auto frame = parseFrame(frameText);
+        if (!frame)
+            return skinUsageError(
+                QStringLiteral("--frame needs a number, found \"%1\"").arg(frameText));
+        frames = {*frame};
+    }
+    const bool range = !rangeText.isEmpty();
+    if (range) {
+        const auto parsed = parseFrameRange(rangeText);
+        if (!parsed)
+            return skinUsageError(
+                QStringLiteral("--frames needs A:B with whole frames A ≤ B, found \"%1\"")
+                    .arg(rangeText));
+        frames = *parsed;
+        if (!output.isEmpty() && !output.contains(QLatin1String("%04d")))
+            return skinUsageError(QStringLiteral("with --frames, OUT must hold %04d (e.g. "
+                                                 "skin_%04d.obj) to make one file per frame"));
+    }
+    SkinOptions options;
+    options.preserveVolume = preserveVolume;
+    if (!resolutionText.isEmpty()) {
+        bool ok = false;
+        options.resolution = resolutionText.toDouble(&ok);
+        if (!ok || !(options.resolution >= 0.1 && options.resolution <= 8))
+            return skinUsageError(QStringLiteral("--resolution needs a number from 0.1 to 8, "
+                                                 "found \"%1\"")
+                                      .arg(resolutionText));
+    }
+    if (!output.isEmpty()) {
+        const QString suffix = QFileInfo(output).suffix().toLower();
+        if (suffix != QLatin1String("obj") && suffix != QLatin1String("ply")
+            && suffix != QLatin1String("stl") && suffix != QLatin1String("off"))
+            return skinUsageError(
+                QStringLiteral("OUT must end in .obj, .ply, .stl or .off, found \"%1\"")
+                    .arg(output));
+    }
+
+    const LoadResult loaded = loadDocument(positionals[0]);
+    if (!loaded.document) {
+        CliOutput invalid;
+        invalid.exitCode = ExitInvalidFile;
+        invalid.err = positionals[0].toUtf8() + ": " + loaded.error.toUtf8() + "\n";
+        return invalid;
+    }
+    const BallGraph &graph = loaded.document->graph;
+    CliOutput result;
+    if (range)
+        result.out += "{\"frames\": [";
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const SkinInput input = skinInputFromPose(graph, evaluatePose(graph, frames[i]));
+        SkinMesh skin = buildSkin(input, options);
+        // Over an animation alpha changes little: start the next frame's search from here.
+        options.alphaHint = skin.alpha;
+        if (!output.isEmpty()) {
+            QString path = output;
+            if (range)
+                path.replace(QLatin1String("%04d"),
+                             QStringLiteral("%1").arg(
+                                 static_cast<long long>(frames[i]), 4, 10, QLatin1Char('0')));
+            QString error;
+            if (!exportMesh(skin.mesh, path, &error)) {
+                result.exitCode = ExitUsage;
+                result.err += "nereid-cli: " + error.toUtf8() + "\n";
+                return result;
+            }
+        }
+        if (range)
+            result.out += i ? ",\n  " : "\n  ";
+        appendStats(result.out, skin, range ? &frames[i] : nullptr);
+    }
+    result.out += range ? "\n]}\n" : "\n";
+    return result;
+}
+
+} // namespace nereid

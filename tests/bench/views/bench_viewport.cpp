@@ -1,0 +1,222 @@
+// Viewport benchmarks: one frame of the ViewportRenderer with 10 000 balls drawn into a 1280 × 800
+// framebuffer object (argument: MSAA samples, 4 as the Viewport uses, or 0), waited for with glFinish: a static redraw (camera moved), a
+// redraw after the pose changed (playback: evaluate + upload + draw) and after the selection
+// changed (one ball's colour uploaded). Run under `xvfb-run -a` (QOpenGLContext needs a display).
+#include "model/scene.h"
+#include "views/viewportrenderer.h"
+
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+using namespace nereid;
+
+namespace {
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 800;
+
+/// 100 roots on a grid, each carrying an animated chain of 99 balls: 10 000 balls.
+BallGraph forest(int roots, int length)
+{
+    std::vector<Ball> balls;
+    int id = 0;
+    const int side = int(std::ceil(std::sqrt(roots)));
+    for (int r = 0; r < roots; ++r) {
+        Ball root;
+        root.id = id++;
+        root.radius = Channel(0.5);
+        root.translation[0] = Channel(8.0 * (r % side));
+        root.translation[1] = Channel(8.0 * (r / side));
+        balls.push_back(root);
+        for (int k = 0; k < length; ++k) {
+            Ball ball;
+            ball.id = id++;
+            ball.parents = {id - 2};
+            ball.radius = Channel(0.3);
+            ball.theta1 = Channel(k == 0 ? -90 : 0);
+            ball.theta2.setKeys({Key{0, -4}, Key{24, 4}, Key{48, -4}});
+            ball.theta2.setExtrapolation(Extrapolation::Cycle);
+            balls.push_back(ball);
+        }
+    }
+    return BallGraph(std::move(balls));
+}
+
+/// An offscreen GL 3.3 core context with a framebuffer object bound, and a renderer in it
+/// showing the forest framed whole.
+struct Fixture
+{
+    QOffscreenSurface surface;
+    QOpenGLContext context;
+    std::unique_ptr<QOpenGLFramebufferObject> fbo;
+    ViewportRenderer renderer;
+    Scene scene{forest(100, 99)};
+    ViewCamera camera;
+    bool ok = false;
+
+    explicit Fixture(int samples)
+    {
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        format.setDepthBufferSize(24);
+        surface.setFormat(format);
+        surface.create();
+        context.setFormat(format);
+        if (!context.create() || !context.makeCurrent(&surface))
+            return;
+        QOpenGLFramebufferObjectFormat fboFormat;
+        fboFormat.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+        fboFormat.setSamples(samples);
+        fbo = std::make_unique<QOpenGLFramebufferObject>(kWidth, kHeight, fboFormat);
+        fbo->bind();
+        context.functions()->glViewport(0, 0, kWidth, kHeight);
+        QString error;
+        if (!renderer.initialize(&error))
+            return;
+        renderer.setBalls(scene.graph(), scene.pose(), {});
+        Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
+        for (int slot : scene.graph().order()) {
+            low = low.cwiseMin(scene.pose().centers[slot]);
+            high = high.cwiseMax(scene.pose().centers[slot]);
+        }
+        camera.size = QSize(kWidth, kHeight);
+        camera.frameBox(low, high);
+        ok = true;
+    }
+    ~Fixture()
+    {
+        if (context.makeCurrent(&surface)) {
+            renderer.release();
+            fbo.reset();
+            context.doneCurrent();
+        }
+    }
+    void finish() { context.functions()->glFinish(); }
+};
+
+/// One fixture per sample count (0: no multisampling; 4: what the Viewport asks for). Freed
+/// before the application object goes.
+std::map<int, std::unique_ptr<Fixture>> g_fixtures;
+
+Fixture &fixture(int samples = 4)
+{
+    std::unique_ptr<Fixture> &instance = g_fixtures[samples];
+    if (!instance)
+        instance = std::make_unique<Fixture>(samples);
+    return *instance;
+}
+
+void reportFps(benchmark::State &state)
+{
+    state.counters["fps"]
+        = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["balls"] = fixture(int(state.range(0))).renderer.instanceCount();
+}
+
+bool ready(benchmark::State &state)
+{
+    if (!fixture(int(state.range(0))).ok) {
+        state.SkipWithError("no OpenGL 3.3 core context (run under xvfb-run -a)");
+        return false;
+    }
+    return true;
+}
+
+/// A redraw with nothing changed but the camera: no upload at all.
+void frameStatic(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(int(state.range(0)));
+    for (auto _ : state) {
+        f.camera.yaw += 0.5;
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    reportFps(state);
+}
+BENCHMARK(frameStatic)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Playback: every frame re-poses all 10 000 balls, uploads them and draws.
+void framePoseChange(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(int(state.range(0)));
+    double frame = 0;
+    qint64 bytes = 0;
+    for (auto _ : state) {
+        frame += 1;
+        f.scene.setFrame(frame);
+        f.renderer.setBalls(f.scene.graph(), f.scene.pose(), {});
+        bytes += f.renderer.lastUploadBytes();
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    reportFps(state);
+    state.counters["upload_kB"] = double(bytes) / 1024.0 / double(state.iterations());
+}
+BENCHMARK(framePoseChange)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// A click: the selection moves to another ball; only two balls' colours go to the GPU.
+void frameSelectionChange(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(int(state.range(0)));
+    int id = 0;
+    qint64 bytes = 0;
+    for (auto _ : state) {
+        id = (id + 37) % f.scene.graph().size();
+        f.renderer.setBalls(f.scene.graph(), f.scene.pose(), {id});
+        bytes += f.renderer.lastUploadBytes();
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    reportFps(state);
+    state.counters["upload_kB"] = double(bytes) / 1024.0 / double(state.iterations());
+}
+BENCHMARK(frameSelectionChange)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The CPU side of a pose update alone: filling and diffing the instance arrays, uploading.
+void updateBallsOnly(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(int(state.range(0)));
+    double frame = 0.5;
+    for (auto _ : state) {
+        state.PauseTiming();
+        frame += 1;
+        f.scene.setFrame(frame);
+        state.ResumeTiming();
+        f.renderer.setBalls(f.scene.graph(), f.scene.pose(), {});
+    }
+}
+BENCHMARK(updateBallsOnly)->Arg(4)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    benchmark::Initialize(&argc, argv);
+    QGuiApplication app(argc, argv);
+    if (fixture().ok)
+        benchmark::AddCustomContext("gl_renderer",
+                                    reinterpret_cast<const char *>(
+                                        fixture().context.functions()->glGetString(GL_RENDERER)));
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    g_fixtures.clear();
+    return 0;
+}

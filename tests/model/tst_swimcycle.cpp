@@ -1,0 +1,161 @@
+#include "animation/swimcycle.h"
+#include "model/collisions.h"
+#include "model/kinematics.h"
+#include "model/swimedit.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace nereid;
+
+/// The swim-cycle generator: its keys reproduce the wave formula at the keyed frames, the cycle
+/// joins smoothly at the seam, the tail swings about 0.2 body lengths, and a colliding cycle
+/// is refused naming a frame.
+class TestSwimCycle : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void keysFollowFormulaAndSeamIsSmooth_data();
+    void keysFollowFormulaAndSeamIsSmooth();
+    void strouhalPeriod();
+    void chainTailAmplitude();
+    void collidingCycleIsRefused();
+};
+
+namespace {
+
+SwimChain evenChain(int joints)
+{
+    SwimChain chain;
+    for (int i = 0; i < joints; ++i) {
+        chain.jointPositions.push_back(double(i) / joints);
+        chain.segmentLengths.push_back(1.0 / joints);
+    }
+    return chain;
+}
+
+/// A straight chain of \a n Ball1s (radius shrinking) on a root.
+BallGraph straightChain(int n)
+{
+    std::vector<Ball> balls;
+    Ball root;
+    root.id = 0;
+    balls.push_back(root);
+    for (int i = 1; i <= n; ++i) {
+        Ball b;
+        b.id = i;
+        b.parents = {i - 1};
+        b.radius = Channel(1.0 - 0.04 * i);
+        balls.push_back(b);
+    }
+    return BallGraph(balls);
+}
+
+} // namespace
+
+void TestSwimCycle::keysFollowFormulaAndSeamIsSmooth_data()
+{
+    QTest::addColumn<int>("style");
+    for (SwimStyle s : {SwimStyle::Anguilliform,
+                        SwimStyle::Carangiform,
+                        SwimStyle::Thunniform,
+                        SwimStyle::OctopusArm,
+                        SwimStyle::JellyfishBell})
+        QTest::newRow(swimStyleName(s)) << int(s);
+}
+
+void TestSwimCycle::keysFollowFormulaAndSeamIsSmooth()
+{
+    QFETCH(int, style);
+    SwimParameters params;
+    params.style = SwimStyle(style);
+    params.period = 30;
+    params.startFrame = 6;
+    params.keysPerCycle = 10;
+    const SwimChain chain = evenChain(10);
+    const std::vector<double> rest(10, 3.0);
+    const std::vector<Channel> channels = swimCycleChannels(chain, params, rest);
+    QCOMPARE(channels.size(), std::size_t(10));
+    const double a0 = calibrateSwimAmplitude(chain, params);
+    QVERIFY2(a0 > 1 && a0 < 90, qPrintable(QString::number(a0)));
+    double worst = 0;
+    for (std::size_t j = 0; j < channels.size(); ++j) {
+        const Channel &c = channels[j];
+        QCOMPARE(c.extrapolation(), Extrapolation::Cycle);
+        QCOMPARE(c.keys().size(), std::size_t(11));
+        // At the keyed frames: exactly the formula.
+        for (const Key &k : c.keys()) {
+            const double expected = 3.0 + swimAngle(params, a0, chain.jointPositions[j], k.frame);
+            QVERIFY(std::abs(c.evaluate(k.frame) - expected) < 1e-9);
+        }
+        // In between: close to the formula (a Hermite cubic of the wave).
+        for (double t = 6; t < 36; t += 0.37)
+            worst = std::max(
+                worst,
+                std::abs(c.evaluate(t) - 3.0 - swimAngle(params, a0, chain.jointPositions[j], t)));
+        // The seam: value and slope continuous.
+        const double h = 1e-4;
+        for (double seam : {6.0, 36.0, 66.0}) {
+            QVERIFY(std::abs(c.evaluate(seam - h) - c.evaluate(seam + h)) < 1e-3 * (1 + a0));
+            const double left = (c.evaluate(seam - h) - c.evaluate(seam - 2 * h)) / h;
+            const double right = (c.evaluate(seam + 2 * h) - c.evaluate(seam + h)) / h;
+            QVERIFY2(std::abs(left - right) < 1e-2 * (1 + std::abs(left)),
+                     qPrintable(QStringLiteral("%1 vs %2").arg(left).arg(right)));
+        }
+    }
+    qInfo("%s: tail amplitude %.2f°, worst deviation between keys %.3f°",
+          swimStyleName(params.style),
+          a0,
+          worst);
+    QVERIFY(worst < 0.05 * a0);
+}
+
+void TestSwimCycle::strouhalPeriod()
+{
+    // St 0.3, 1 body length per second, tail 0.2 L (0.4 L peak to peak): 0.75 Hz → 32 frames.
+    QVERIFY(std::abs(periodFromStrouhal(0.3, 1.0, 0.2, 24) - 32) < 1e-9);
+}
+
+void TestSwimCycle::chainTailAmplitude()
+{
+    Scene scene(straightChain(12));
+    SwimParameters params;
+    params.style = SwimStyle::Anguilliform;
+    params.period = 24;
+    const EditResult edit = generateSwimCycle(scene, 1, params);
+    QVERIFY2(!edit.isRefused(), edit.isRefused() ? qPrintable(edit.refusal->reason) : "");
+    QCOMPARE(edit.change.balls.size(), std::size_t(12));
+    QVERIFY(!applyEdit(scene, edit));
+    double length = 0;
+    swimChainGeometry(scene.graph(), swimChainBalls(scene.graph(), 1), &length);
+    double peak = 0;
+    const int tip = scene.graph().slotOf(12);
+    for (int f = 0; f < 24; ++f) {
+        const Pose pose = evaluatePose(scene.graph(), f);
+        peak = std::max(peak, std::abs(pose.centers[tip].y()));
+        QVERIFY(collidingPairs(scene.graph(), pose).empty());
+    }
+    // The tip ball's centre, a little short of the far end the calibration measures.
+    qInfo("tip excursion %.3f body lengths", peak / length);
+    QVERIFY(peak / length > 0.15 && peak / length < 0.22);
+}
+
+void TestSwimCycle::collidingCycleIsRefused()
+{
+    Scene scene(straightChain(20));
+    SwimParameters params;
+    params.style = SwimStyle::Anguilliform;
+    params.tailAmplitude = 0.45; // so large that the body folds onto itself
+    params.wavelength = 0.3;
+    params.period = 24;
+    const EditResult edit = generateSwimCycle(scene, 1, params);
+    QVERIFY(edit.isRefused());
+    QVERIFY2(edit.refusal->reason.startsWith(QStringLiteral("at frame ")),
+             qPrintable(edit.refusal->reason));
+    QCOMPARE(edit.refusal->collisions.size(), std::size_t(1));
+}
+
+QTEST_MAIN(TestSwimCycle)
+#include "tst_swimcycle.moc"

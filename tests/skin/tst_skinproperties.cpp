@@ -1,0 +1,302 @@
+// Property tests of the skin over seeded random collision-free creatures (chains, trees,
+// triplets, quadruplets; radii 0.1..2; bends near the collision limit), each at two poses.
+// Measured for every mesh: closed 2-manifold, outward, free of self-intersections, volume
+// within 0.1% of the target, a two-sided Hausdorff bound of 5% of the local radius against the
+// exact solid (analytic signed distance), no triangle angle under 5 degrees.
+// Asserted: the `watertight` flag never lies (it equals the independent checks), every
+// watertight mesh meets the volume bound, and at least kMinWatertightRate of the meshes are
+// watertight; the rates of the other properties are printed (they are not met everywhere yet).
+// NEREID_SKIN_CREATURES overrides the creature count (200; 60 under ASan), NEREID_SKIN_FIRST the
+// first seed.
+
+#include "skin/buildskin.h"
+#include "skin/meshchecks.h"
+#include "skin/pointindex.h"
+#include "skin/solid.h"
+
+#include "tests/skin/creatures.h"
+
+#include <QtTest>
+
+#include <numbers>
+
+using namespace nereid;
+using Vec = Eigen::Vector3d;
+
+namespace {
+
+// Creatures by default: 200; fewer under AddressSanitizer, which is about 3x slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kDefaultCreatures = 60;
+#else
+constexpr int kDefaultCreatures = 200;
+#endif
+
+// Regression floor of the share of watertight meshes (measured: about 97%).
+constexpr double kMinWatertightRate = 0.93;
+
+// Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
+Vec closestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
+{
+    const Vec ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0 && d2 <= 0)
+        return a;
+    const Vec bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0 && d4 <= d3)
+        return b;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0)
+        return a + d1 / (d1 - d3) * ab;
+    const Vec cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0 && d5 <= d6)
+        return c;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0)
+        return a + d2 / (d2 - d6) * ac;
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+    const double denom = 1 / (va + vb + vc);
+    return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// A dense sampling of the exact solid's surface: points on every primitive not covered by
+// another one (spacing about 4% of the local radius).
+std::vector<Vec> denseSolidSamples(const SkinSolid &solid)
+{
+    std::vector<Vec> out;
+    const int ballPoints = 1200;
+    const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+    const auto keep = [&](const Vec &p, int own) {
+        bool covered = false;
+        solid.forEachNear(p, [&](int other) {
+            if (other != own && solid.primitiveDistance(other, p) < 0)
+                covered = true;
+        });
+        if (!covered)
+            out.push_back(p);
+    };
+    for (int b = 0; b < solid.ballCount(); ++b)
+        for (int k = 0; k < ballPoints; ++k) {
+            const double z = 1 - (2 * k + 1.0) / ballPoints;
+            const double rho = std::sqrt(std::max(0.0, 1 - z * z));
+            keep(solid.ballPoint(b, Vec(rho * std::cos(golden * k), rho * std::sin(golden * k), z)),
+                 b);
+        }
+    for (int c = solid.ballCount(); c < solid.primitiveCount(); ++c) {
+        const Vec u = solid.coneAxis(c);
+        const Vec e1 = testing::perpendicularTo(u);
+        const Vec e2 = u.cross(e1);
+        for (int i = 0; i <= 30; ++i)
+            for (int k = 0; k < 90; ++k) {
+                const double phi = 2 * std::numbers::pi * (k + 0.5 * (i % 2)) / 90;
+                keep(solid.conePoint(c, i / 30.0, std::cos(phi) * e1 + std::sin(phi) * e2), c);
+            }
+    }
+    return out;
+}
+
+struct Verdict
+{
+    bool topology = true, outward = true, intersections = true, volume = true;
+    bool hausdorffMesh = true, hausdorffSolid = true, angles = true;
+    double volumeError = 0, worstMeshRatio = 0, worstSolidRatio = 0, minAngle = 180;
+    bool ok() const
+    {
+        return topology && outward && intersections && volume && hausdorffMesh && hausdorffSolid
+               && angles;
+    }
+};
+
+Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histogram)
+{
+    Verdict v;
+    std::vector<Vec> p;
+    std::vector<SkinFace> f;
+    meshArrays(m.mesh, &p, &f);
+    v.topology = f.size() >= 4 && checkTopology(p.size(), f).isClosedManifold();
+    v.outward = enclosedVolume(p, f) > 0;
+    v.intersections = countSelfIntersections(p, f, 1) == 0;
+    v.volumeError = std::abs(m.volume / m.targetVolume - 1);
+    v.volume = v.volumeError < 1e-3;
+    const auto angles = angleStats(p, f);
+    v.minAngle = angles.minAngle;
+    v.angles = angles.minAngle >= 5;
+    for (size_t i = 0; i < 7; ++i)
+        (*histogram)[i] += angles.histogram[i];
+    if (f.empty()) {
+        v.hausdorffMesh = v.hausdorffSolid = false;
+        return v;
+    }
+
+    // Mesh -> solid: every vertex and face centre near the exact surface.
+    const SkinSolid solid(in, m.alpha);
+    const auto meshRatio
+        = [&](const Vec &q) { return std::abs(solid.distance(q)) / solid.localRadius(q); };
+    for (const Vec &q : p)
+        v.worstMeshRatio = std::max(v.worstMeshRatio, meshRatio(q));
+    for (const auto &face : f)
+        v.worstMeshRatio = std::max(
+            v.worstMeshRatio,
+            meshRatio((p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3));
+    v.hausdorffMesh = v.worstMeshRatio <= 0.05;
+
+    // Solid -> mesh: every dense sample of the exact surface near some face (searched among
+    // the faces around its nearest vertices).
+    std::vector<std::vector<int>> vertexFaces(p.size());
+    for (size_t i = 0; i < f.size(); ++i)
+        for (int k : f[i])
+            vertexFaces[size_t(k)].push_back(int(i));
+    const PointIndex index(p);
+    for (const Vec &q : denseSolidSamples(solid)) {
+        std::uint32_t idx[8];
+        double d2[8];
+        const size_t n = index.nearest(q, 8, idx, d2);
+        double best = 1e300;
+        for (size_t k = 0; k < n; ++k)
+            for (int face : vertexFaces[idx[k]]) {
+                const auto &t = f[size_t(face)];
+                best = std::min(
+                    best,
+                    (closestOnTriangle(q, p[size_t(t[0])], p[size_t(t[1])], p[size_t(t[2])]) - q)
+                        .norm());
+            }
+        v.worstSolidRatio = std::max(v.worstSolidRatio, best / solid.localRadius(q));
+    }
+    v.hausdorffSolid = v.worstSolidRatio <= 0.05;
+    return v;
+}
+
+} // namespace
+
+class TestSkinProperties : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void randomCreatures();
+};
+
+void TestSkinProperties::randomCreatures()
+{
+    const int count = qEnvironmentVariableIsSet("NEREID_SKIN_CREATURES")
+                          ? qEnvironmentVariableIntValue("NEREID_SKIN_CREATURES")
+                          : kDefaultCreatures;
+    const int first = qEnvironmentVariableIntValue("NEREID_SKIN_FIRST");
+    int meshes = 0;
+    int failures = 0;
+    int watertight = 0;
+    int lies = 0;
+    int volumeMisses = 0;
+    int fail[7] = {};
+    double worstVolume = 0, worstMesh = 0, worstSolid = 0, minAngle = 180, totalMs = 0;
+    std::array<int, 7> histogram{};
+    for (int i = first; i < first + count; ++i) {
+        const auto shape = testing::CreatureShape(i % 4);
+        const testing::Creature cr
+            = testing::randomCreature(std::uint64_t(1000 + i), shape, 4 + i % 13);
+        std::vector<testing::Creature> poses{cr};
+        for (int k = 0; k < 8 && poses.size() < 2; ++k)
+            if (auto other = testing::reposed(cr, std::uint64_t(77 * i + k), 30))
+                poses.push_back(*other);
+        for (size_t pose = 0; pose < poses.size(); ++pose) {
+            const auto in = testing::evaluate(poses[pose]);
+            QVERIFY(in.has_value());
+            const SkinMesh m = buildSkin(*in, {});
+            const Verdict v = check(*in, m, &histogram);
+            ++meshes;
+            totalMs += m.ms;
+            worstVolume = std::max(worstVolume, v.volumeError);
+            worstMesh = std::max(worstMesh, v.worstMeshRatio);
+            worstSolid = std::max(worstSolid, v.worstSolidRatio);
+            minAngle = std::min(minAngle, v.minAngle);
+            const bool flags[7] = {v.topology,
+                                   v.outward,
+                                   v.intersections,
+                                   v.volume,
+                                   v.hausdorffMesh,
+                                   v.hausdorffSolid,
+                                   v.angles};
+            for (int k = 0; k < 7; ++k)
+                fail[k] += flags[k] ? 0 : 1;
+            const bool closed = v.topology && v.outward && v.intersections;
+            watertight += closed ? 1 : 0;
+            if (m.watertight != closed) {
+                ++lies;
+                qWarning("creature %d pose %zu: watertight flag %d but checks say %d",
+                         i,
+                         pose,
+                         int(m.watertight),
+                         int(closed));
+            }
+            if (closed && !v.volume) {
+                ++volumeMisses;
+                qWarning("creature %d pose %zu: volume error %.2e", i, pose, v.volumeError);
+            }
+            if (!v.ok()) {
+                ++failures;
+                if (!qEnvironmentVariableIsSet("NEREID_SKIN_VERBOSE") && closed)
+                    continue;
+                qWarning("creature %d (shape %d, %zu balls) pose %zu: topo %d out %d selfX %d "
+                         "vol %.2e haus %.3f/%.3f angle %.1f watertight-flag %d",
+                         i,
+                         int(shape),
+                         in->balls.size(),
+                         pose,
+                         int(v.topology),
+                         int(v.outward),
+                         int(!v.intersections),
+                         v.volumeError,
+                         v.worstMeshRatio,
+                         v.worstSolidRatio,
+                         v.minAngle,
+                         int(m.watertight));
+            }
+        }
+    }
+    qInfo("%d creatures, %d meshes, %d failing; failures by check: topology %d, outward %d, "
+          "self-intersections %d, volume %d, hausdorff mesh->solid %d, solid->mesh %d, angle %d",
+          count,
+          meshes,
+          failures,
+          fail[0],
+          fail[1],
+          fail[2],
+          fail[3],
+          fail[4],
+          fail[5],
+          fail[6]);
+    qInfo("worst volume error %.2e, worst Hausdorff (fraction of local radius) mesh->solid %.4f "
+          "solid->mesh %.4f, smallest angle %.2f deg, mean build %.1f ms",
+          worstVolume,
+          worstMesh,
+          worstSolid,
+          minAngle,
+          totalMs / std::max(1, meshes));
+    qInfo("smallest-angle histogram [0,5) [5,10) [10,15) [15,20) [20,30) [30,45) [45,60]: %d %d "
+          "%d %d %d %d %d",
+          histogram[0],
+          histogram[1],
+          histogram[2],
+          histogram[3],
+          histogram[4],
+          histogram[5],
+          histogram[6]);
+    qInfo("watertight %d of %d (%.1f%%); meeting every property %d (%.1f%%)",
+          watertight,
+          meshes,
+          100.0 * watertight / std::max(1, meshes),
+          meshes - failures,
+          100.0 * (meshes - failures) / std::max(1, meshes));
+    QCOMPARE(lies, 0);
+    QCOMPARE(volumeMisses, 0);
+    QVERIFY2(
+        watertight >= kMinWatertightRate * meshes,
+        qPrintable(QStringLiteral("only %1 of %2 meshes watertight").arg(watertight).arg(meshes)));
+}
+
+QTEST_GUILESS_MAIN(TestSkinProperties)
+#include "tst_skinproperties.moc"

@@ -1,0 +1,73 @@
+#include "views/liveskin.h"
+
+#include "skin/skinscheduler.h"
+#include "views/skinsnapshot.h"
+
+namespace nereid {
+
+LiveSkin::LiveSkin(QObject *parent)
+    : QObject(parent)
+    , m_scheduler(new SkinScheduler(this))
+{
+    connect(m_scheduler, &SkinScheduler::meshReady, this, &LiveSkin::delivered);
+}
+
+LiveSkin::~LiveSkin() = default;
+
+void LiveSkin::setDocument(Document *document)
+{
+    if (m_document)
+        m_document->disconnect(this);
+    m_document = document;
+    if (m_document)
+        connect(m_document, &Document::poseChanged, this, &LiveSkin::poseChanged);
+    poseChanged();
+}
+
+void LiveSkin::setEnabled(bool enabled)
+{
+    m_enabled = enabled;
+    if (m_enabled && m_stale)
+        request();
+}
+
+bool LiveSkin::isUpToDate() const
+{
+    return !m_stale && m_mesh && m_delivered == m_requested;
+}
+
+void LiveSkin::poseChanged()
+{
+    m_stale = true;
+    if (m_enabled)
+        request();
+}
+
+void LiveSkin::request()
+{
+    if (!m_document || m_document->graph().isEmpty())
+        return;
+    SkinOptions options;
+    // Starting from the last alpha spares the coarse estimate: poses change little at a time.
+    if (m_mesh && !m_mesh->cancelled)
+        options.alphaHint = m_mesh->alpha;
+    m_requested
+        = m_scheduler->request(skinInputFromPose(m_document->graph(), m_document->pose()), options);
+    m_stale = false;
+}
+
+void LiveSkin::delivered(std::shared_ptr<const SkinMesh> mesh, quint64 generation)
+{
+    if (!mesh || mesh->cancelled)
+        return;
+    m_mesh = mesh;
+    m_delivered = generation;
+    const QString summary = tr("Skin: %1 vertices, %2 faces, %3, %4 ms")
+                                .arg(mesh->mesh.n_vertices())
+                                .arg(mesh->mesh.n_faces())
+                                .arg(mesh->watertight ? tr("watertight") : tr("NOT watertight"))
+                                .arg(qRound(mesh->ms));
+    emit skinReady(skinGeometry(mesh->mesh), summary);
+}
+
+} // namespace nereid

@@ -1,0 +1,55 @@
+#pragma once
+
+#include "model/document.h"
+#include "views/viewportrenderer.h"
+
+#include <QObject>
+#include <QPointer>
+
+#include <memory>
+
+namespace nereid {
+
+class SkinScheduler;
+struct SkinMesh;
+
+/// Keeps a skin of the document's current pose on its way: while enabled, every pose change
+/// sends a snapshot to a SkinScheduler (which coalesces bursts and cancels stale builds on its
+/// worker thread) and each delivered mesh comes out as geometry for the viewport. Never blocks.
+class LiveSkin : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit LiveSkin(QObject *parent = nullptr);
+    ~LiveSkin() override;
+
+    void setDocument(Document *document);
+    /// Builds only while enabled (a view shows the skin); enabling requests a stale skin.
+    void setEnabled(bool enabled);
+    bool isEnabled() const { return m_enabled; }
+
+    /// The newest mesh delivered (nullptr: none yet), and whether it shows the current pose.
+    std::shared_ptr<const SkinMesh> mesh() const { return m_mesh; }
+    bool isUpToDate() const;
+    SkinScheduler *scheduler() const { return m_scheduler; }
+
+signals:
+    /// A new mesh arrived; \a summary says its size, verdict and build time.
+    void skinReady(std::shared_ptr<const nereid::SkinGeometry> geometry, const QString &summary);
+
+private:
+    void poseChanged();
+    void request();
+    void delivered(std::shared_ptr<const SkinMesh> mesh, quint64 generation);
+
+    QPointer<Document> m_document;
+    SkinScheduler *m_scheduler;
+    std::shared_ptr<const SkinMesh> m_mesh;
+    bool m_enabled = false;
+    bool m_stale = true;
+    quint64 m_requested = 0;
+    quint64 m_delivered = 0;
+};
+
+} // namespace nereid

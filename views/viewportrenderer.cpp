@@ -1,0 +1,452 @@
+#include "views/viewportrenderer.h"
+
+#include <QOpenGLContext>
+
+#include <algorithm>
+#include <cmath>
+
+namespace nereid {
+
+namespace {
+
+// Sphere impostors: each instance is a quad facing the eye, placed in front of the sphere and
+// just large enough to cover its silhouette; the fragment shader intersects the eye ray with
+// the sphere, so silhouette, shading and depth are exact at any zoom.
+const char *kSphereVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 corner;   // -1..1
+layout(location = 1) in vec4 sphere;   // world center, radius
+layout(location = 2) in vec4 color;
+uniform mat4 view;
+uniform mat4 projection;
+uniform float nearPlane;
+out vec3 viewPosition;
+flat out vec3 viewCenter;
+flat out float radius;
+flat out vec4 fragColor;
+void main() {
+    viewCenter = (view * vec4(sphere.xyz, 1.0)).xyz;
+    radius = sphere.w;
+    fragColor = color;
+    float d = length(viewCenter);
+    if (d <= radius * 1.0001) {          // the eye is inside: skip the ball
+        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+        viewPosition = vec3(0.0);
+        return;
+    }
+    vec3 axis = viewCenter / d;
+    vec3 helper = abs(axis.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+    vec3 right = normalize(cross(axis, helper));
+    vec3 up = cross(right, axis);
+    // The plane in front of the sphere, and the radius of the tangent cone there.
+    float t = max(d - radius, nearPlane * 1.001);
+    float halfSize = t * radius / sqrt(d * d - radius * radius);
+    viewPosition = axis * t + (corner.x * right + corner.y * up) * halfSize;
+    gl_Position = projection * vec4(viewPosition, 1.0);
+})";
+
+const char *kSphereFragmentShader = R"(#version 330 core
+in vec3 viewPosition;
+flat in vec3 viewCenter;
+flat in float radius;
+flat in vec4 fragColor;
+uniform mat4 projection;
+out vec4 outColor;
+void main() {
+    vec3 direction = normalize(viewPosition);
+    float b = dot(direction, viewCenter);
+    float discriminant = b * b - dot(viewCenter, viewCenter) + radius * radius;
+    if (discriminant < 0.0)
+        discard;
+    vec3 hit = direction * (b - sqrt(discriminant));
+    vec3 n = (hit - viewCenter) / radius;
+    vec3 light = normalize(vec3(0.3, 0.5, 1.0));
+    float diffuse = max(dot(n, light), 0.0);
+    float specular = pow(max(dot(reflect(-light, n), -direction), 0.0), 32.0);
+    outColor = vec4(fragColor.rgb * (0.25 + 0.75 * diffuse) + vec3(0.35 * specular), 1.0);
+    vec4 clip = projection * vec4(hit, 1.0);
+    gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+})";
+
+const char *kLineVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 color;
+uniform mat4 viewProjection;
+out vec3 lineColor;
+void main() {
+    lineColor = color;
+    gl_Position = viewProjection * vec4(position, 1.0);
+})";
+
+const char *kLineFragmentShader = R"(#version 330 core
+in vec3 lineColor;
+out vec4 outColor;
+void main() { outColor = vec4(lineColor, 1.0); })";
+
+const char *kSkinVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 view;
+uniform mat4 projection;
+out vec3 viewNormal;
+out vec3 viewPosition;
+void main() {
+    vec4 p = view * vec4(position, 1.0);
+    viewPosition = p.xyz;
+    viewNormal = mat3(view) * normal;
+    gl_Position = projection * p;
+})";
+
+const char *kSkinFragmentShader = R"(#version 330 core
+in vec3 viewNormal;
+in vec3 viewPosition;
+uniform vec4 color;
+uniform bool unlit;
+out vec4 outColor;
+void main() {
+    if (unlit) {
+        outColor = color;
+        return;
+    }
+    vec3 n = normalize(viewNormal);
+    if (!gl_FrontFacing)
+        n = -n;
+    vec3 light = normalize(vec3(0.3, 0.5, 1.0));
+    float diffuse = max(dot(n, light), 0.0);
+    float specular = pow(max(dot(reflect(-light, n), normalize(-viewPosition)), 0.0), 24.0);
+    outColor = vec4(color.rgb * (0.3 + 0.7 * diffuse) + vec3(0.25 * specular), color.a);
+})";
+
+std::array<float, 4> kindColor(BallKind kind)
+{
+    switch (kind) {
+    case BallKind::Ball0:
+        return {0.30f, 0.55f, 0.95f, 1};
+    case BallKind::Ball1:
+        return {0.75f, 0.78f, 0.72f, 1};
+    case BallKind::Ball2:
+        return {0.95f, 0.62f, 0.25f, 1};
+    case BallKind::Ball3:
+        return {0.65f, 0.40f, 0.90f, 1};
+    }
+    return {1, 1, 1, 1};
+}
+
+void pushLine(std::vector<float> &lines,
+              const Eigen::Vector3d &a,
+              const Eigen::Vector3d &b,
+              const std::array<float, 3> &color)
+{
+    for (const Eigen::Vector3d *p : {&a, &b})
+        lines.insert(lines.end(),
+                     {float(p->x()), float(p->y()), float(p->z()), color[0], color[1], color[2]});
+}
+
+bool buildProgram(QOpenGLShaderProgram &program, const char *vertex, const char *fragment)
+{
+    return program.addShaderFromSourceCode(QOpenGLShader::Vertex, vertex)
+           && program.addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program.link();
+}
+
+} // namespace
+
+bool ViewportRenderer::initialize(QString *error)
+{
+    release();
+    initializeOpenGLFunctions();
+    m_sphereProgram = std::make_unique<QOpenGLShaderProgram>();
+    m_lineProgram = std::make_unique<QOpenGLShaderProgram>();
+    m_skinProgram = std::make_unique<QOpenGLShaderProgram>();
+    if (!buildProgram(*m_sphereProgram, kSphereVertexShader, kSphereFragmentShader)
+        || !buildProgram(*m_lineProgram, kLineVertexShader, kLineFragmentShader)
+        || !buildProgram(*m_skinProgram, kSkinVertexShader, kSkinFragmentShader)) {
+        if (error)
+            *error = m_sphereProgram->log() + m_lineProgram->log() + m_skinProgram->log();
+        release();
+        return false;
+    }
+
+    const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    m_sphereVao.create();
+    m_sphereVao.bind();
+    m_corners.create();
+    m_corners.bind();
+    m_corners.allocate(corners, int(sizeof(corners)));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    m_instances.buffer.create();
+    m_instances.buffer.setUsagePattern(QOpenGLBuffer::DynamicDraw);
+    m_instances.buffer.bind();
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float), nullptr);
+    glVertexAttribDivisor(1, 1);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(
+        2, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void *>(4 * sizeof(float)));
+    glVertexAttribDivisor(2, 1);
+    m_sphereVao.release();
+
+    const auto lineVao = [this](QOpenGLVertexArrayObject &vao, QOpenGLBuffer &buffer) {
+        vao.create();
+        vao.bind();
+        buffer.create();
+        buffer.setUsagePattern(QOpenGLBuffer::DynamicDraw);
+        buffer.bind();
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1,
+                              3,
+                              GL_FLOAT,
+                              GL_FALSE,
+                              6 * sizeof(float),
+                              reinterpret_cast<void *>(3 * sizeof(float)));
+        vao.release();
+    };
+    lineVao(m_strutVao, m_struts.buffer);
+    lineVao(m_gridVao, m_grid);
+
+    m_skinVao.create();
+    m_skinVao.bind();
+    m_skinVertices.create();
+    m_skinVertices.bind();
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(
+        1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void *>(3 * sizeof(float)));
+    m_skinIndices.create();
+    m_skinIndices.bind();
+    m_skinVao.release();
+
+    m_instances.uploaded.clear();
+    m_struts.uploaded.clear();
+    m_instanceCount = m_strutVertexCount = m_gridVertexCount = 0;
+    m_gridKey = {};
+    m_skinUploaded = false;
+    m_ready = true;
+    return true;
+}
+
+void ViewportRenderer::release()
+{
+    if (!m_sphereProgram && !m_ready)
+        return;
+    m_sphereVao.destroy();
+    m_strutVao.destroy();
+    m_gridVao.destroy();
+    m_skinVao.destroy();
+    m_corners.destroy();
+    m_instances.buffer.destroy();
+    m_struts.buffer.destroy();
+    m_grid.destroy();
+    m_skinVertices.destroy();
+    m_skinIndices.destroy();
+    m_sphereProgram.reset();
+    m_lineProgram.reset();
+    m_skinProgram.reset();
+    m_instances.uploaded.clear();
+    m_struts.uploaded.clear();
+    m_skinUploaded = false;
+    m_ready = false;
+}
+
+qint64 ViewportRenderer::upload(MirroredBuffer &target, const std::vector<float> &next)
+{
+    target.buffer.bind();
+    if (next.size() != target.uploaded.size()) {
+        target.buffer.allocate(next.data(), int(next.size() * sizeof(float)));
+        target.uploaded = next;
+        return qint64(next.size() * sizeof(float));
+    }
+    // Only the span between the first and the last changed float goes to the GPU.
+    const auto first = std::mismatch(next.begin(), next.end(), target.uploaded.begin()).first;
+    if (first == next.end())
+        return 0;
+    const auto last = std::mismatch(next.rbegin(), next.rend(), target.uploaded.rbegin()).first;
+    const auto begin = std::size_t(first - next.begin());
+    const auto end = next.size() - std::size_t(last - next.rbegin());
+    std::copy(next.begin() + begin, next.begin() + end, target.uploaded.begin() + begin);
+    target.buffer.write(
+        int(begin * sizeof(float)), next.data() + begin, int((end - begin) * sizeof(float)));
+    return qint64((end - begin) * sizeof(float));
+}
+
+void ViewportRenderer::setBalls(const BallGraph &graph,
+                                const Pose &pose,
+                                const std::vector<int> &selection)
+{
+    m_selectedSlots.assign(std::size_t(graph.slotCount()), 0);
+    for (int id : selection) {
+        const int slot = graph.slotOf(id);
+        if (slot >= 0)
+            m_selectedSlots[std::size_t(slot)] = 1;
+    }
+    m_nextInstances.clear();
+    m_nextStruts.clear();
+    m_nextInstances.reserve(std::size_t(graph.size()) * 8);
+    for (int slot : graph.order()) {
+        if (slot >= pose.slotCount())
+            continue;
+        const Ball &ball = graph.atSlot(slot);
+        std::array<float, 4> color = kindColor(ball.kind());
+        if (!pose.satisfied[slot])
+            color = {0.95f, 0.15f, 0.12f, 1};
+        if (m_selectedSlots[std::size_t(slot)])
+            color = {1.0f, 0.9f, 0.1f, 1};
+        const Eigen::Vector3d &c = pose.centers[slot];
+        m_nextInstances.insert(m_nextInstances.end(),
+                               {float(c.x()),
+                                float(c.y()),
+                                float(c.z()),
+                                float(pose.radii[slot]),
+                                color[0],
+                                color[1],
+                                color[2],
+                                color[3]});
+        for (int parentSlot : graph.parentSlots(slot))
+            if (parentSlot >= 0 && parentSlot < pose.slotCount())
+                pushLine(m_nextStruts, c, pose.centers[parentSlot], {0.1f, 0.1f, 0.12f});
+    }
+    if (!m_ready)
+        return;
+    m_lastUploadBytes = upload(m_instances, m_nextInstances) + upload(m_struts, m_nextStruts);
+    m_instanceCount = int(m_nextInstances.size() / 8);
+    m_strutVertexCount = int(m_nextStruts.size() / 6);
+}
+
+void ViewportRenderer::setSkin(std::shared_ptr<const SkinGeometry> skin)
+{
+    m_skin = std::move(skin);
+    m_skinUploaded = false;
+}
+
+void ViewportRenderer::updateGrid(const ViewCamera &camera)
+{
+    // A grid of 40 × 40 cells whose size is a power of ten that suits the zoom, under the
+    // creature, centred below the target. Rebuilt only when that changes.
+    const double spacing
+        = std::pow(10.0, std::floor(std::log10(std::max(camera.distance, 1e-3) / 2)));
+    const Eigen::Vector3d center(std::round(camera.target.x() / spacing) * spacing,
+                                 std::round(camera.target.y() / spacing) * spacing,
+                                 m_groundZ);
+    const std::array<double, 4> key{spacing, center.x(), center.y(), center.z()};
+    if (key == m_gridKey && m_gridVertexCount > 0)
+        return;
+    m_gridKey = key;
+    std::vector<float> lines;
+    const int half = 20;
+    for (int i = -half; i <= half; ++i) {
+        const std::array<float, 3> color = i == 0 ? std::array<float, 3>{0.45f, 0.45f, 0.48f}
+                                                  : std::array<float, 3>{0.36f, 0.36f, 0.39f};
+        pushLine(lines,
+                 center + Eigen::Vector3d(i * spacing, -half * spacing, 0),
+                 center + Eigen::Vector3d(i * spacing, half * spacing, 0),
+                 color);
+        pushLine(lines,
+                 center + Eigen::Vector3d(-half * spacing, i * spacing, 0),
+                 center + Eigen::Vector3d(half * spacing, i * spacing, 0),
+                 color);
+    }
+    const double axis = 3 * spacing;
+    pushLine(lines, Eigen::Vector3d::Zero(), Eigen::Vector3d(axis, 0, 0), {0.9f, 0.2f, 0.2f});
+    pushLine(lines, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, axis, 0), {0.2f, 0.8f, 0.2f});
+    pushLine(lines, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, axis), {0.25f, 0.4f, 1.0f});
+    m_grid.bind();
+    m_grid.allocate(lines.data(), int(lines.size() * sizeof(float)));
+    m_gridVertexCount = int(lines.size() / 6);
+}
+
+void ViewportRenderer::drawSkin(const QMatrix4x4 &view,
+                                const QMatrix4x4 &projection,
+                                bool wireframe,
+                                float alpha)
+{
+    if (!m_skin || m_skin->indices.empty())
+        return;
+    if (!m_skinUploaded) {
+        m_skinVertices.bind();
+        m_skinVertices.allocate(m_skin->vertices.data(),
+                                int(m_skin->vertices.size() * sizeof(float)));
+        m_skinIndices.bind();
+        m_skinIndices.allocate(m_skin->indices.data(),
+                               int(m_skin->indices.size() * sizeof(quint32)));
+        m_skinIndexCount = int(m_skin->indices.size());
+        m_skinUploaded = true;
+    }
+    m_skinProgram->bind();
+    m_skinProgram->setUniformValue("view", view);
+    m_skinProgram->setUniformValue("projection", projection);
+    m_skinProgram->setUniformValue("unlit", wireframe);
+    m_skinProgram->setUniformValue("color",
+                                   wireframe ? QVector4D(0.1f, 0.9f, 0.8f, 1)
+                                             : QVector4D(0.86f, 0.55f, 0.50f, alpha));
+    m_skinVao.bind();
+    if (wireframe)
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    const bool translucent = alpha < 1;
+    if (translucent) {
+        glEnable(GL_BLEND);
+        // The framebuffer's alpha stays 1: the widget is composited with it (premultiplied).
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        glDepthMask(GL_FALSE);
+    }
+    glDrawElements(GL_TRIANGLES, m_skinIndexCount, GL_UNSIGNED_INT, nullptr);
+    if (translucent) {
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+    if (wireframe)
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    m_skinVao.release();
+}
+
+void ViewportRenderer::render(const ViewCamera &camera)
+{
+    glClearColor(0.24f, 0.25f, 0.28f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!m_ready)
+        return;
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    const QMatrix4x4 view = camera.viewMatrix();
+    const QMatrix4x4 projection = camera.projectionMatrix();
+    const QMatrix4x4 viewProjection = projection * view;
+
+    updateGrid(camera);
+    m_lineProgram->bind();
+    m_lineProgram->setUniformValue("viewProjection", viewProjection);
+    m_gridVao.bind();
+    glDrawArrays(GL_LINES, 0, m_gridVertexCount);
+    m_gridVao.release();
+
+    const bool showBalls = m_mode != DisplayMode::Skin;
+    if (showBalls && m_strutVertexCount > 0) {
+        m_strutVao.bind();
+        glDrawArrays(GL_LINES, 0, m_strutVertexCount);
+        m_strutVao.release();
+    }
+    if (showBalls && m_instanceCount > 0) {
+        m_sphereProgram->bind();
+        m_sphereProgram->setUniformValue("view", view);
+        m_sphereProgram->setUniformValue("projection", projection);
+        m_sphereProgram->setUniformValue("nearPlane", camera.nearPlane());
+        m_sphereVao.bind();
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, m_instanceCount);
+        m_sphereVao.release();
+    }
+    switch (m_mode) {
+    case DisplayMode::Balls:
+        break;
+    case DisplayMode::Skin:
+        drawSkin(view, projection, false, 1.0f);
+        break;
+    case DisplayMode::Both:
+        drawSkin(view, projection, false, 0.45f);
+        break;
+    case DisplayMode::Wireframe:
+        drawSkin(view, projection, true, 1.0f);
+        break;
+    }
+}
+
+} // namespace nereid

@@ -1,0 +1,112 @@
+#pragma once
+
+#include "model/ballgraph.h"
+#include "model/pose.h"
+#include "views/viewcamera.h"
+
+#include <QOpenGLBuffer>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace nereid {
+
+/// What the viewport draws: the balls (with struts between linked pairs), the skin, both (the
+/// skin translucent over the balls) or the balls under the skin's wireframe.
+enum class DisplayMode { Balls, Skin, Both, Wireframe };
+
+/// A skin mesh ready to draw: per vertex position then normal (6 floats), and triangles.
+struct SkinGeometry
+{
+    std::vector<float> vertices;
+    std::vector<quint32> indices;
+};
+
+/// Draws a posed ball graph (and optionally its skin) with OpenGL 3.3 core into whatever
+/// framebuffer is bound: balls as instanced ray-cast sphere impostors (two triangles each, exact
+/// silhouette and depth), struts and a ground grid as lines. GPU buffers are kept between frames:
+/// setBalls() uploads only the range of instances and struts that changed, with one
+/// glBufferSubData each, so a redraw that changes nothing uploads nothing. No widget: the
+/// Viewport and the benchmark both drive it. Every function needs the renderer's context current.
+class ViewportRenderer : protected QOpenGLExtraFunctions
+{
+public:
+    ViewportRenderer() = default;
+    ViewportRenderer(const ViewportRenderer &) = delete;
+    ViewportRenderer &operator=(const ViewportRenderer &) = delete;
+
+    /// Creates shaders and buffers; false (and \a error) when the context cannot do it.
+    bool initialize(QString *error);
+    /// Frees every GL resource (safe to call twice); initialize() may be called again after it.
+    void release();
+    bool isReady() const { return m_ready; }
+
+    /// Takes the balls' placement, kind colours and the selection highlight.
+    void setBalls(const BallGraph &graph, const Pose &pose, const std::vector<int> &selection);
+    /// The skin to draw in the skin modes (nullptr: none yet).
+    void setSkin(std::shared_ptr<const SkinGeometry> skin);
+    void setDisplayMode(DisplayMode mode) { m_mode = mode; }
+    DisplayMode displayMode() const { return m_mode; }
+    /// Height of the ground grid.
+    void setGroundZ(double z) { m_groundZ = z; }
+
+    /// Clears and draws one frame seen by \a camera (the caller sets the GL viewport).
+    void render(const ViewCamera &camera);
+
+    /// Bytes sent to the GPU by the last setBalls() (for tests and the benchmark).
+    qint64 lastUploadBytes() const { return m_lastUploadBytes; }
+    int instanceCount() const { return m_instanceCount; }
+
+private:
+    /// A buffer whose contents the CPU keeps a copy of, so an update can send only what changed.
+    struct MirroredBuffer
+    {
+        QOpenGLBuffer buffer{QOpenGLBuffer::VertexBuffer};
+        std::vector<float> uploaded;
+    };
+    qint64 upload(MirroredBuffer &target, const std::vector<float> &next);
+    void updateGrid(const ViewCamera &camera);
+    void drawSkin(const QMatrix4x4 &view,
+                  const QMatrix4x4 &projection,
+                  bool wireframe,
+                  float alpha);
+
+    bool m_ready = false;
+    DisplayMode m_mode = DisplayMode::Balls;
+    double m_groundZ = 0;
+
+    std::unique_ptr<QOpenGLShaderProgram> m_sphereProgram;
+    std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
+    std::unique_ptr<QOpenGLShaderProgram> m_skinProgram;
+    QOpenGLVertexArrayObject m_sphereVao;
+    QOpenGLVertexArrayObject m_strutVao;
+    QOpenGLVertexArrayObject m_gridVao;
+    QOpenGLVertexArrayObject m_skinVao;
+    QOpenGLBuffer m_corners{QOpenGLBuffer::VertexBuffer};
+    MirroredBuffer m_instances;
+    MirroredBuffer m_struts;
+    QOpenGLBuffer m_grid{QOpenGLBuffer::VertexBuffer};
+    QOpenGLBuffer m_skinVertices{QOpenGLBuffer::VertexBuffer};
+    QOpenGLBuffer m_skinIndices{QOpenGLBuffer::IndexBuffer};
+
+    // CPU-side scratch reused frame to frame, so setBalls() allocates nothing once warm.
+    std::vector<float> m_nextInstances;
+    std::vector<float> m_nextStruts;
+    std::vector<char> m_selectedSlots;
+
+    int m_instanceCount = 0;
+    int m_strutVertexCount = 0;
+    int m_gridVertexCount = 0;
+    std::array<double, 4> m_gridKey{}; ///< spacing and centre the grid buffer was made for
+    qint64 m_lastUploadBytes = 0;
+
+    std::shared_ptr<const SkinGeometry> m_skin;
+    bool m_skinUploaded = false;
+    int m_skinIndexCount = 0;
+};
+
+} // namespace nereid
