@@ -42,8 +42,12 @@ const Eigen::Matrix3d &axesOf(const Scene &scene, int id)
 void neutralizeForeignDofs(Ball &ball)
 {
     const BallKind kind = ball.kind();
-    for (Dof dof : {Dof::TranslationX, Dof::TranslationY, Dof::TranslationZ, Dof::Theta1,
-                    Dof::Theta2, Dof::Phi}) {
+    for (Dof dof : {Dof::TranslationX,
+                    Dof::TranslationY,
+                    Dof::TranslationZ,
+                    Dof::Theta1,
+                    Dof::Theta2,
+                    Dof::Phi}) {
         if (!dofBelongsTo(dof, kind))
             *ball.channel(dof) = Channel();
     }
@@ -69,7 +73,9 @@ void aimBall1(Ball &ball, const Scene &scene, const Eigen::Vector3d &direction)
 
 /// Turns \a ball, whose parents are being cut to \a newParents (at least one), into the kind
 /// that fits, keeping it as close as it can to \a oldCenter.
-void reattach(Ball &ball, const Scene &scene, std::vector<int> newParents,
+void reattach(Ball &ball,
+              const Scene &scene,
+              std::vector<int> newParents,
               const Eigen::Vector3d &oldCenter)
 {
     const BallKind oldKind = ball.kind();
@@ -105,7 +111,8 @@ Eigen::Vector3d freeDirection(const Scene &scene, int parentId, double radius, b
                               : std::max(6, static_cast<int>(std::round(72 * std::sin(polar))));
         for (int step = 0; step < steps; ++step) {
             const double azimuth = 2 * std::numbers::pi * step / steps;
-            const Eigen::Vector3d local(std::cos(polar), std::sin(polar) * std::cos(azimuth),
+            const Eigen::Vector3d local(std::cos(polar),
+                                        std::sin(polar) * std::cos(azimuth),
                                         std::sin(polar) * std::sin(azimuth));
             const Eigen::Vector3d direction = axes * local;
             if (!scene.collidesWithOthers(center + distance * direction, radius, {parentId})) {
@@ -188,8 +195,8 @@ EditResult insertBall(const Scene &scene, int selectedId)
         Ball inserted;
         inserted.id = graph.nextId();
         inserted.parents = {selected.id};
-        inserted.radius = Channel((selected.radius.evaluate(frame) + child->radius.evaluate(frame))
-                                  / 2);
+        inserted.radius
+            = Channel((selected.radius.evaluate(frame) + child->radius.evaluate(frame)) / 2);
         inserted.theta1 = child->theta1;
         inserted.theta2 = child->theta2;
         Ball moved = *child;
@@ -268,8 +275,7 @@ EditResult makeTriplet(const Scene &scene, int selectedId)
                 QStringLiteral("ball %1 has no grandparent to make a triplet with")
                     .arg(selected.id));
         Ball changed = selected;
-        reattach(changed, scene, {parent.id, parent.primaryParent()},
-                 centerOf(scene, selected.id));
+        reattach(changed, scene, {parent.id, parent.primaryParent()}, centerOf(scene, selected.id));
         EditResult result;
         result.change.replace(selected, changed);
         return result;
@@ -350,7 +356,8 @@ EditResult setDof(const Scene &scene, int id, Dof dof, double value, bool autoKe
                                            .arg(id)
                                            .arg(kindName(ball.kind()), dofName(dof)));
         if (!std::isfinite(value))
-            return EditResult::refused(QStringLiteral("%1 must be a finite number").arg(dofName(dof)));
+            return EditResult::refused(
+                QStringLiteral("%1 must be a finite number").arg(dofName(dof)));
         if (dof == Dof::Radius && value <= 0)
             return EditResult::refused(QStringLiteral("a radius must be greater than 0"));
         Ball changed = ball;
@@ -426,8 +433,11 @@ EditResult moveTowardPoint(const Scene &scene, int id, const Eigen::Vector3d &ta
             return result;
         }
         case BallKind::Ball2:
-            return setDof(scene, id, Dof::Phi,
-                          phiNearest(target, placementsOf(scene, ball.parents)), autoKey);
+            return setDof(scene,
+                          id,
+                          Dof::Phi,
+                          phiNearest(target, placementsOf(scene, ball.parents)),
+                          autoKey);
         case BallKind::Ball3:
             break;
         }
@@ -477,9 +487,13 @@ std::optional<Refusal> applyEdit(Scene &scene, const EditResult &edit)
 
 std::optional<EditOperation> editOperationFromName(const QString &name)
 {
-    for (EditOperation operation :
-         {EditOperation::Add, EditOperation::Insert, EditOperation::Delete, EditOperation::Triplet,
-          EditOperation::Quadruplet, EditOperation::Smooth, EditOperation::Unsmooth}) {
+    for (EditOperation operation : {EditOperation::Add,
+                                    EditOperation::Insert,
+                                    EditOperation::Delete,
+                                    EditOperation::Triplet,
+                                    EditOperation::Quadruplet,
+                                    EditOperation::Smooth,
+                                    EditOperation::Unsmooth}) {
         if (editOperationName(operation) == name)
             return operation;
     }

@@ -163,10 +163,8 @@ CliOutput pose(const QStringList &words)
 
 CliOutput edit(const QStringList &words)
 {
-    const Arguments arguments = splitArguments(words,
-                                               {QStringLiteral("--frame"), QStringLiteral("-o"),
-                                                QStringLiteral("--output")},
-                                               {});
+    const Arguments arguments = splitArguments(
+        words, {QStringLiteral("--frame"), QStringLiteral("-o"), QStringLiteral("--output")}, {});
     if (!arguments.error.isEmpty())
         return usageError(arguments.error);
     const QStringList &positionals = arguments.positionals;
@@ -182,8 +180,8 @@ CliOutput edit(const QStringList &words)
         bool ok = false;
         const int id = positionals[2].toInt(&ok);
         if (!ok)
-            return usageError(QStringLiteral("BALL_ID must be a whole number, found \"%1\"")
-                                  .arg(positionals[2]));
+            return usageError(
+                QStringLiteral("BALL_ID must be a whole number, found \"%1\"").arg(positionals[2]));
         ballId = id;
     } else if (*operation != EditOperation::Smooth && *operation != EditOperation::Unsmooth) {
         return usageError(QStringLiteral("%1 needs a BALL_ID").arg(positionals[1]));
@@ -210,8 +208,8 @@ CliOutput edit(const QStringList &words)
     if (const auto refusal = applyEdit(scene, result)) {
         CliOutput refused;
         refused.exitCode = ExitRefused;
-        refused.err = "nereid-cli: " + positionals[1].toUtf8() + " refused: "
-                      + refusal->reason.toUtf8() + "\n";
+        refused.err = "nereid-cli: " + positionals[1].toUtf8()
+                      + " refused: " + refusal->reason.toUtf8() + "\n";
         return refused;
     }
     document.graph = scene.takeGraph();
@@ -226,10 +224,8 @@ CliOutput edit(const QStringList &words)
 
 CliOutput collisions(const QStringList &words)
 {
-    const Arguments arguments = splitArguments(words,
-                                               {QStringLiteral("--frame"),
-                                                QStringLiteral("--frames")},
-                                               {});
+    const Arguments arguments
+        = splitArguments(words, {QStringLiteral("--frame"), QStringLiteral("--frames")}, {});
     if (!arguments.error.isEmpty())
         return usageError(arguments.error);
     if (arguments.positionals.size() != 1)
