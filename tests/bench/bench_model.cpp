@@ -10,32 +10,10 @@ using namespace nereid;
 
 namespace {
 
-/// `rows × rows` roots in a grid, each with a chain of `length` balls: a big collision-free
-/// model where one edit moves only one chain's tip.
+/// Ten-ball chains on a grid of roots, gently bent: one edit moves part of one chain.
 BallGraph forest(int roots, int length)
 {
-    std::vector<Ball> balls;
-    balls.reserve(roots * (length + 1));
-    int id = 0;
-    const int side = static_cast<int>(std::ceil(std::sqrt(roots)));
-    for (int r = 0; r < roots; ++r) {
-        Ball root;
-        root.id = id++;
-        root.radius = Channel(0.5);
-        root.translation[0] = Channel(4.0 * (r % side));
-        root.translation[1] = Channel(4.0 * (r / side));
-        balls.push_back(root);
-        // Chains rise along z, bending gently.
-        for (int k = 0; k < length; ++k) {
-            Ball ball;
-            ball.id = id++;
-            ball.parents = {id - 2};
-            ball.radius = Channel(0.3);
-            ball.theta1 = Channel(k == 0 ? -90 : 2);
-            balls.push_back(ball);
-        }
-    }
-    return BallGraph(std::move(balls));
+    return test::forest(roots, length, {4.0, 2.0, false});
 }
 
 void evaluatePoseAnimated(benchmark::State &state)
@@ -49,9 +27,9 @@ void evaluatePoseAnimated(benchmark::State &state)
         frame += 0.7;
     }
     state.SetItemsProcessed(state.iterations() * graph.size());
-    state.counters["ns_per_ball"] = benchmark::Counter(
-        static_cast<double>(state.iterations() * graph.size()),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_ball"]
+        = benchmark::Counter(static_cast<double>(state.iterations() * graph.size()),
+                             benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(evaluatePoseAnimated)->Arg(100000)->Unit(benchmark::kMillisecond);
 

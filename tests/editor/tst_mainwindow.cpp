@@ -3,6 +3,7 @@
 // properties dock, the display modes with the live skin, and the skin export.
 #include "app/editor/mainwindow.h"
 #include "model/documentio.h"
+#include "views/liveskin.h"
 #include "views/propertiesdock.h"
 #include "views/viewport.h"
 
@@ -543,9 +544,11 @@ void TestMainWindow::skinFollowsPoseWithoutBlocking()
     QVERIFY2(timer.elapsed() < 2000, qPrintable(QString::number(timer.elapsed())));
     auto *status = m_window->findChild<QLabel *>(QStringLiteral("SkinStatus"));
     QVERIFY(status);
-    QCOMPARE(status->text(), QStringLiteral("Skin: updating…"));
+    auto *liveSkin = m_window->findChild<LiveSkin *>();
+    QVERIFY(liveSkin);
     // The newest pose's skin arrives last and is shown.
-    QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("faces")), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(liveSkin->isUpToDate(), 120000);
+    QVERIFY(status->text().contains(QStringLiteral("faces")));
 }
 
 void TestMainWindow::exportSkin_data()

@@ -3,6 +3,7 @@
 #include "model/edits.h"
 #include "model/scene.h"
 
+#include <cmath>
 #include <random>
 #include <unordered_map>
 
@@ -62,9 +63,8 @@ BallGraph randomGraph(std::uint32_t seed, const RandomGraphOptions &options)
             int current = static_cast<int>(random() % i);
             while (static_cast<int>(parents.size()) < kind && current >= 0) {
                 parents.push_back(balls[current].id);
-                current = balls[current].parents.empty()
-                              ? -1
-                              : indexOfId[balls[current].parents[0]];
+                current
+                    = balls[current].parents.empty() ? -1 : indexOfId[balls[current].parents[0]];
             }
             while (static_cast<int>(parents.size()) < kind) {
                 const int other = balls[random() % i].id;
@@ -110,14 +110,18 @@ BallGraph randomCreature(std::uint32_t seed, int balls)
             break;
         case 3: {
             std::uniform_real_distribution<double> angle(-60, 60);
-            edit = setDof(scene, id, random() % 2 ? Dof::Theta1 : Dof::Theta2, angle(random), false);
+            edit
+                = setDof(scene, id, random() % 2 ? Dof::Theta1 : Dof::Theta2, angle(random), false);
             break;
         }
         case 4: {
             std::uniform_real_distribution<double> factor(0.5, 1.3);
             const Ball &ball = *scene.graph().find(id);
-            edit = setDof(scene, id, Dof::Radius,
-                          std::clamp(ball.radius.staticValue() * factor(random), 0.1, 2.0), false);
+            edit = setDof(scene,
+                          id,
+                          Dof::Radius,
+                          std::clamp(ball.radius.staticValue() * factor(random), 0.1, 2.0),
+                          false);
             break;
         }
         default:
@@ -150,11 +154,41 @@ BallGraph chain(int length, bool animate)
             ball.theta1.setExtrapolation(Extrapolation::Cycle);
             ball.theta2.setKeys(keys);
             ball.theta2.setExtrapolation(Extrapolation::Cycle);
-            ball.radius.setKeys({{0, 0.5, Interpolation::Linear}, {24, 0.45, Interpolation::Linear}});
+            ball.radius.setKeys(
+                {{0, 0.5, Interpolation::Linear}, {24, 0.45, Interpolation::Linear}});
         } else {
             ball.theta2 = Channel(1.0);
         }
         balls.push_back(std::move(ball));
+    }
+    return BallGraph(std::move(balls));
+}
+
+BallGraph forest(int roots, int length, const ForestOptions &options)
+{
+    std::vector<Ball> balls;
+    balls.reserve(static_cast<std::size_t>(roots) * (length + 1));
+    int id = 0;
+    const int side = static_cast<int>(std::ceil(std::sqrt(roots)));
+    for (int r = 0; r < roots; ++r) {
+        Ball root;
+        root.id = id++;
+        root.radius = Channel(0.5);
+        root.translation[0] = Channel(options.spacing * (r % side));
+        root.translation[1] = Channel(options.spacing * (r / side));
+        balls.push_back(root);
+        for (int k = 0; k < length; ++k) {
+            Ball ball;
+            ball.id = id++;
+            ball.parents = {id - 2};
+            ball.radius = Channel(0.3);
+            ball.theta1 = Channel(k == 0 ? -90 : options.bend);
+            if (options.animate) {
+                ball.theta2.setKeys({Key{0, -4}, Key{24, 4}, Key{48, -4}});
+                ball.theta2.setExtrapolation(Extrapolation::Cycle);
+            }
+            balls.push_back(std::move(ball));
+        }
     }
     return BallGraph(std::move(balls));
 }

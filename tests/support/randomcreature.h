@@ -10,7 +10,7 @@ namespace nereid::test {
 struct RandomGraphOptions
 {
     int balls = 50;
-    bool animate = true;  ///< make roughly half the angles animated
+    bool animate = true; ///< make roughly half the angles animated
     double minRadius = 0.1;
     double maxRadius = 2.0;
 };
@@ -24,5 +24,17 @@ BallGraph randomCreature(std::uint32_t seed, int balls);
 
 /// A chain of \a length Ball1s below one root, with every angle animated when \a animate.
 BallGraph chain(int length, bool animate);
+
+/// How forest() lays its chains out.
+struct ForestOptions
+{
+    double spacing = 4;   ///< distance between neighbouring roots on the grid
+    double bend = 0;      ///< theta1 of every ball above a chain's first (degrees)
+    bool animate = false; ///< theta2 swings ±4° with a 48-frame cycle
+};
+
+/// \a roots roots on a square grid in the z = 0 plane, each carrying a chain of \a length balls
+/// rising along z: a big collision-free model where one edit moves only part of one chain.
+BallGraph forest(int roots, int length, const ForestOptions &options = {});
 
 } // namespace nereid::test

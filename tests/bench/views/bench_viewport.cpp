@@ -1,8 +1,9 @@
-// Viewport benchmarks: one frame of the ViewportRenderer with 10 000 balls drawn into a 1280 × 800
-// framebuffer object (argument: MSAA samples, 4 as the Viewport uses, or 0), waited for with glFinish: a static redraw (camera moved), a
-// redraw after the pose changed (playback: evaluate + upload + draw) and after the selection
+// Viewport benchmarks: one frame of the ViewportRenderer with 10 000 balls drawn into a
+// 1280 × 800 framebuffer object (argument: MSAA samples, 4 as the Viewport uses, or 0), waited
+// for with glFinish: a static redraw (camera moved), a redraw after the pose changed (playback: evaluate + upload + draw) and after the selection
 // changed (one ball's colour uploaded). Run under `xvfb-run -a` (QOpenGLContext needs a display).
 #include "model/scene.h"
+#include "tests/support/randomcreature.h"
 #include "views/viewportrenderer.h"
 
 #include <QGuiApplication>
@@ -27,28 +28,7 @@ constexpr int kHeight = 800;
 /// 100 roots on a grid, each carrying an animated chain of 99 balls: 10 000 balls.
 BallGraph forest(int roots, int length)
 {
-    std::vector<Ball> balls;
-    int id = 0;
-    const int side = int(std::ceil(std::sqrt(roots)));
-    for (int r = 0; r < roots; ++r) {
-        Ball root;
-        root.id = id++;
-        root.radius = Channel(0.5);
-        root.translation[0] = Channel(8.0 * (r % side));
-        root.translation[1] = Channel(8.0 * (r / side));
-        balls.push_back(root);
-        for (int k = 0; k < length; ++k) {
-            Ball ball;
-            ball.id = id++;
-            ball.parents = {id - 2};
-            ball.radius = Channel(0.3);
-            ball.theta1 = Channel(k == 0 ? -90 : 0);
-            ball.theta2.setKeys({Key{0, -4}, Key{24, 4}, Key{48, -4}});
-            ball.theta2.setExtrapolation(Extrapolation::Cycle);
-            balls.push_back(ball);
-        }
-    }
-    return BallGraph(std::move(balls));
+    return test::forest(roots, length, {8.0, 0.0, true});
 }
 
 /// An offscreen GL 3.3 core context with a framebuffer object bound, and a renderer in it
