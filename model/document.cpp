@@ -22,7 +22,9 @@ Document::Document(DocumentData data, QObject *parent)
 
 Document::~Document()
 {
-    // The commands point back at this document; drop them while it is still whole.
+    // The commands point back at this document; drop them while it is still whole, without
+    // telling listeners (they may be half destroyed themselves, e.g. the window that owns us).
+    m_undoStack.blockSignals(true);
     m_undoStack.clear();
 }
 

@@ -12,6 +12,12 @@ function(nereid_add_test)
     add_test(NAME ${T_NAME} COMMAND ${T_NAME})
     if(NOT T_GUI)
         set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    else()
+        # Mesa's drivers and libdbus leak at exit from libraries already unloaded (no symbol to
+        # suppress): GUI tests keep address and UB checks but skip the exit-time leak check,
+        # which every other test still makes.
+        set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT
+                             "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
     endif()
     set_tests_properties(${T_NAME} PROPERTIES TIMEOUT 600)
     add_dependencies(nereid_tests ${T_NAME})

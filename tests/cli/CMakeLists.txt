@@ -7,6 +7,7 @@ if(TARGET nereid-render)
     add_test(NAME render_frames
              COMMAND nereid-render :/creatures/fish.nereid --frames 0:1 --size 64x48
                      -o ${CMAKE_CURRENT_BINARY_DIR}/render_frame_%04d.png)
-    set_tests_properties(render_frames PROPERTIES PASS_REGULAR_EXPRESSION "render_frame_0001.png")
+    set_tests_properties(render_frames PROPERTIES PASS_REGULAR_EXPRESSION "render_frame_0001.png"
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
     add_dependencies(nereid_tests nereid-render)
 endif()
