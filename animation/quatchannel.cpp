@@ -17,7 +17,6 @@ Eigen::Quaterniond unitQuaternion(const Eigen::Quaterniond &q)
 }
 } // namespace
 
-
 namespace {
 
 using Quat = Eigen::Quaterniond;

@@ -169,8 +169,7 @@ void BallGraph::unlink(int slot)
         if (parent < 0)
             continue;
         auto &dependents = m_dependents[parent];
-        dependents.erase(std::remove(dependents.begin(), dependents.end(), slot),
-                         dependents.end());
+        dependents.erase(std::remove(dependents.begin(), dependents.end(), slot), dependents.end());
     }
     m_parentSlots[slot] = {-1, -1, -1};
 }

@@ -357,15 +357,15 @@ void requirePositive(const Path &path, const Channel &radius)
 const std::unordered_set<std::string_view> &knownBallMembers()
 {
     static const std::unordered_set<std::string_view> known{"id",
-                                                       "name",
-                                                       "parents",
-                                                       "radius",
-                                                       "translation",
-                                                       "rotation",
-                                                       "theta1",
-                                                       "theta2",
-                                                       "phi",
-                                                       "side"};
+                                                            "name",
+                                                            "parents",
+                                                            "radius",
+                                                            "translation",
+                                                            "rotation",
+                                                            "theta1",
+                                                            "theta2",
+                                                            "phi",
+                                                            "side"};
     return known;
 }
 

@@ -80,10 +80,7 @@ private:
 };
 
 template<typename WriteValue>
-void keys(Writer &w,
-          std::size_t count,
-          Extrapolation extrapolation,
-          const WriteValue &writeKeyBody)
+void keys(Writer &w, std::size_t count, Extrapolation extrapolation, const WriteValue &writeKeyBody)
 {
     w.raw("{\"keys\": [");
     for (std::size_t i = 0; i < count; ++i) {

@@ -20,8 +20,8 @@ Eigen::Vector3d orthogonalizedOr(const Eigen::Vector3d &v,
     if (orthogonalize(fallback, u, &result))
         return result;
     // u is parallel to both: any unit vector orthogonal to u.
-    const Eigen::Vector3d other = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX()
-                                                        : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d other
+        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     orthogonalize(other, u, &result);
     return result;
 }
@@ -82,8 +82,8 @@ Placement placeBall2(const Ball &ball, const ParentPlacements &parents, double f
     }
     Eigen::Vector3d e1 = placement.center - c0;
     e1 = e1.norm() < kDegenerate ? axes0.col(0) : Eigen::Vector3d(e1.normalized());
-    const Eigen::Vector3d e2 = orthogonalizedOr(d < kDegenerate ? axes0.col(1) : u, e1,
-                                                axes0.col(1));
+    const Eigen::Vector3d e2
+        = orthogonalizedOr(d < kDegenerate ? axes0.col(1) : u, e1, axes0.col(1));
     placement.axes = frameFrom(e1, e2);
     return placement;
 }

@@ -14,7 +14,7 @@ struct Pose
     std::vector<Eigen::Vector3d> centers;
     std::vector<Eigen::Matrix3d> axes; ///< columns are the ball's local x, y, z axes
     std::vector<double> radii;
-    std::vector<char> satisfied;       ///< 0 where a Ball2/Ball3 cannot touch all its parents
+    std::vector<char> satisfied; ///< 0 where a Ball2/Ball3 cannot touch all its parents
 
     int slotCount() const { return static_cast<int>(centers.size()); }
     void resize(int slotList)

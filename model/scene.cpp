@@ -119,8 +119,7 @@ std::optional<Refusal> Scene::tryApply(const GraphChange &change)
     auto check = [&](int a, int b) {
         if (newCollisions.size() >= kMaxReportedPairs)
             return;
-        if (!spheresCollide(m_pose.centers[a], m_pose.radii[a], m_pose.centers[b],
-                            m_pose.radii[b]))
+        if (!spheresCollide(m_pose.centers[a], m_pose.radii[a], m_pose.centers[b], m_pose.radii[b]))
             return;
         const Ball &ballA = m_graph.atSlot(a);
         const Ball &ballB = m_graph.atSlot(b);
@@ -128,9 +127,9 @@ std::optional<Refusal> Scene::tryApply(const GraphChange &change)
             return;
         const SavedPlacement oldA = oldPlacement(a, ballA);
         const SavedPlacement oldB = oldPlacement(b, ballB);
-        const bool collidedBefore = oldA.existed && oldB.existed && !linkedBefore(ballA, ballB)
-                                    && spheresCollide(oldA.center, oldA.radius, oldB.center,
-                                                      oldB.radius);
+        const bool collidedBefore
+            = oldA.existed && oldB.existed && !linkedBefore(ballA, ballB)
+              && spheresCollide(oldA.center, oldA.radius, oldB.center, oldB.radius);
         if (!collidedBefore)
             newCollisions.emplace_back(std::min(ballA.id, ballB.id), std::max(ballA.id, ballB.id));
     };
@@ -188,12 +187,13 @@ std::optional<Refusal> Scene::tryApply(const GraphChange &change)
                         newCollisions.end());
     Refusal refusal;
     const auto [first, second] = newCollisions.front();
-    refusal.reason = newCollisions.size() == 1
-                         ? QStringLiteral("ball %1 would collide with ball %2").arg(first).arg(second)
-                         : QStringLiteral("ball %1 would collide with ball %2 (and %3 more pairs)")
-                               .arg(first)
-                               .arg(second)
-                               .arg(newCollisions.size() - 1);
+    refusal.reason
+        = newCollisions.size() == 1
+              ? QStringLiteral("ball %1 would collide with ball %2").arg(first).arg(second)
+              : QStringLiteral("ball %1 would collide with ball %2 (and %3 more pairs)")
+                    .arg(first)
+                    .arg(second)
+                    .arg(newCollisions.size() - 1);
     refusal.collisions = std::move(newCollisions);
     return refusal;
 }

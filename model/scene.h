@@ -57,7 +57,7 @@ public:
 private:
     struct Moved
     {
-        std::vector<int> slotList;        ///< parents first
+        std::vector<int> slotList;     ///< parents first
         std::vector<int> removedSlots; ///< slotList of balls the change removed (already freed)
     };
     Moved applyToGraphAndPose(const GraphChange &change);

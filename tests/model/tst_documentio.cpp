@@ -47,13 +47,15 @@ void TestDocumentIo::refusesBadFiles_data()
     QTest::addColumn<QString>("message");
 
     QTest::newRow("not JSON") << QByteArray("{\"format\": \"nereid\",\n  \"version\": }")
-                              << QStringLiteral("line 2, column 14: not valid JSON (unexpected character)");
-    QTest::newRow("not an object") << QByteArray("[1, 2]")
-                                   << QStringLiteral("a document is a JSON object");
+                              << QStringLiteral(
+                                     "line 2, column 14: not valid JSON (unexpected character)");
+    QTest::newRow("not an object")
+        << QByteArray("[1, 2]") << QStringLiteral("a document is a JSON object");
     QTest::newRow("wrong format") << QByteArray(R"({"format": "blender", "version": 1})")
-                                  << QStringLiteral("format: expected \"nereid\", found \"blender\"");
-    QTest::newRow("missing format") << QByteArray(R"({"version": 1})")
-                                    << QStringLiteral("format: missing");
+                                  << QStringLiteral(
+                                         "format: expected \"nereid\", found \"blender\"");
+    QTest::newRow("missing format")
+        << QByteArray(R"({"version": 1})") << QStringLiteral("format: missing");
     QTest::newRow("newer version") << QByteArray(R"({"format": "nereid", "version": 2})")
                                    << QStringLiteral("version: version 2 is newer");
     QTest::newRow("version not a number")
@@ -69,7 +71,8 @@ void TestDocumentIo::refusesBadFiles_data()
     QTest::newRow("fractional id") << withBalls(R"({"id": 1.5, "radius": 1})")
                                    << QStringLiteral("balls[0].id: expected a whole number");
     QTest::newRow("duplicate id") << withBalls(kRoot + R"(, {"id": 0, "radius": 1})")
-                                  << QStringLiteral("balls[1].id: id 0 is already used by balls[0]");
+                                  << QStringLiteral(
+                                         "balls[1].id: id 0 is already used by balls[0]");
     QTest::newRow("unknown parent")
         << withBalls(kRoot + R"(, {"id": 1, "radius": 1}, {"id": 2, "radius": 1},)"
                      + R"({"id": 3, "parents": [0, 42], "radius": 1})")
@@ -79,17 +82,18 @@ void TestDocumentIo::refusesBadFiles_data()
         << QStringLiteral("balls[1].parents[1]: ball 0 is already listed as parents[0]");
     QTest::newRow("own parent") << withBalls(R"({"id": 5, "parents": [5], "radius": 1})")
                                 << QStringLiteral("balls[0].parents[0]: ball 5 cannot be its own");
-    QTest::newRow("cycle")
-        << withBalls(kRoot + R"(, {"id": 1, "parents": [2], "radius": 1},)"
-                     + R"({"id": 2, "parents": [1], "radius": 1})")
-        << QStringLiteral("balls[1].parents: the parents form a cycle: 1 → 2 → 1");
+    QTest::newRow("cycle") << withBalls(kRoot + R"(, {"id": 1, "parents": [2], "radius": 1},)"
+                                        + R"({"id": 2, "parents": [1], "radius": 1})")
+                           << QStringLiteral(
+                                  "balls[1].parents: the parents form a cycle: 1 → 2 → 1");
     QTest::newRow("four parents")
         << withBalls(kRoot + R"(, {"id": 1, "parents": [0, 2, 3, 4], "radius": 1})")
         << QStringLiteral("balls[1].parents: a ball has at most 3 parents, found 4");
-    QTest::newRow("missing radius") << withBalls(R"({"id": 0})")
-                                    << QStringLiteral("balls[0]: every ball needs a \"radius\"");
+    QTest::newRow("missing radius")
+        << withBalls(R"({"id": 0})") << QStringLiteral("balls[0]: every ball needs a \"radius\"");
     QTest::newRow("zero radius") << withBalls(R"({"id": 0, "radius": 0})")
-                                 << QStringLiteral("balls[0].radius: a radius must be greater than 0");
+                                 << QStringLiteral(
+                                        "balls[0].radius: a radius must be greater than 0");
     QTest::newRow("negative radius key")
         << withBalls(R"({"id": 0, "radius": {"keys": [{"frame": 0, "value": 1}, )"
                      R"({"frame": 5, "value": -1}]}})")
@@ -119,23 +123,23 @@ void TestDocumentIo::refusesBadFiles_data()
     QTest::newRow("no keys")
         << withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 1, "theta2": {"keys": []}})")
         << QStringLiteral("balls[1].theta2.keys: an animated channel needs at least one key");
-    QTest::newRow("foreign DOF")
-        << withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 1, "phi": 30})")
-        << QStringLiteral("balls[1].phi: a Ball1 has no phi");
+    QTest::newRow("foreign DOF") << withBalls(
+        kRoot + R"(, {"id": 1, "parents": [0], "radius": 1, "phi": 30})")
+                                 << QStringLiteral("balls[1].phi: a Ball1 has no phi");
     QTest::newRow("translation on a Ball1")
         << withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 1, "translation": [0,0,0]})")
         << QStringLiteral("balls[1].translation: a Ball1 has no translation");
     QTest::newRow("side on a root") << withBalls(R"({"id": 0, "radius": 1, "side": 1})")
                                     << QStringLiteral("balls[0].side: a Ball0 has no side");
-    QTest::newRow("bad side")
-        << withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 1}, )"
-                     + R"({"id": 2, "parents": [1, 0], "radius": 1}, )"
-                     + R"({"id": 3, "parents": [2, 1, 0], "radius": 1, "side": 0})")
-        << QStringLiteral("balls[3].side: side must be 1 or -1, found 0");
-    QTest::newRow("wrong type theta") << withBalls(
-        kRoot + R"(, {"id": 1, "parents": [0], "radius": 1, "theta1": "ninety"})")
-                                      << QStringLiteral("balls[1].theta1: expected a number or an "
-                                                        "animated channel object, found a string");
+    QTest::newRow("bad side") << withBalls(
+        kRoot + R"(, {"id": 1, "parents": [0], "radius": 1}, )"
+        + R"({"id": 2, "parents": [1, 0], "radius": 1}, )"
+        + R"({"id": 3, "parents": [2, 1, 0], "radius": 1, "side": 0})")
+                              << QStringLiteral("balls[3].side: side must be 1 or -1, found 0");
+    QTest::newRow("wrong type theta")
+        << withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 1, "theta1": "ninety"})")
+        << QStringLiteral("balls[1].theta1: expected a number or an "
+                          "animated channel object, found a string");
     QTest::newRow("wrong type name") << withBalls(R"({"id": 0, "name": 7, "radius": 1})")
                                      << QStringLiteral("balls[0].name: expected a string");
     QTest::newRow("short translation")
@@ -179,20 +183,20 @@ void TestDocumentIo::acceptsGoodFiles_data()
     QTest::newRow("empty") << QByteArray(R"({"format": "nereid", "version": 1})") << 0;
     QTest::newRow("parents listed after children")
         << withBalls(R"({"id": 1, "parents": [0], "radius": 1}, {"id": 0, "radius": 2})") << 2;
-    QTest::newRow("animated translation (per axis)")
-        << withBalls(R"({"id": 0, "radius": 1, "translation": [{"keys": [{"frame": 0, "value": 1}]}, 0, 0]})")
-        << 1;
-    QTest::newRow("animated translation (vector keys)")
-        << withBalls(R"({"id": 0, "radius": 1, "translation": {"keys": [{"frame": 0, "value": [1, 2, 3]}, {"frame": 9, "value": [3, 2, 1]}]}})")
-        << 1;
-    QTest::newRow("animated rotation")
-        << withBalls(R"({"id": 0, "radius": 1, "rotation": {"keys": [{"frame": 0, "value": [1, 0, 0, 0]}, {"frame": 9, "value": [0, 0, 0, 1], "interp": "catmull-rom"}], "extrapolation": "cycle"}})")
-        << 1;
-    QTest::newRow("side -1")
-        << withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 1}, )"
-                     + R"({"id": 2, "parents": [1, 0], "radius": 1}, )"
-                     + R"({"id": 3, "parents": [2, 1, 0], "radius": 1, "side": -1})")
-        << 4;
+    QTest::newRow("animated translation (per axis)") << withBalls(
+        R"({"id": 0, "radius": 1, "translation": [{"keys": [{"frame": 0, "value": 1}]}, 0, 0]})")
+                                                     << 1;
+    QTest::newRow("animated translation (vector keys)") << withBalls(
+        R"({"id": 0, "radius": 1, "translation": {"keys": [{"frame": 0, "value": [1, 2, 3]}, {"frame": 9, "value": [3, 2, 1]}]}})")
+                                                        << 1;
+    QTest::newRow("animated rotation") << withBalls(
+        R"({"id": 0, "radius": 1, "rotation": {"keys": [{"frame": 0, "value": [1, 0, 0, 0]}, {"frame": 9, "value": [0, 0, 0, 1], "interp": "catmull-rom"}], "extrapolation": "cycle"}})")
+                                       << 1;
+    QTest::newRow("side -1") << withBalls(
+        kRoot + R"(, {"id": 1, "parents": [0], "radius": 1}, )"
+        + R"({"id": 2, "parents": [1, 0], "radius": 1}, )"
+        + R"({"id": 3, "parents": [2, 1, 0], "radius": 1, "side": -1})")
+                             << 4;
 }
 
 void TestDocumentIo::acceptsGoodFiles()
@@ -206,8 +210,9 @@ void TestDocumentIo::acceptsGoodFiles()
 
 void TestDocumentIo::defaults()
 {
-    const LoadResult result = parseDocument(
-        withBalls(kRoot + R"(, {"id": 1, "parents": [0], "radius": 0.5}, {"id": 2, "parents": [1, 0], "radius": 0.5}, {"id": 3, "parents": [2, 1, 0], "radius": 0.2})"));
+    const LoadResult result = parseDocument(withBalls(
+        kRoot
+        + R"(, {"id": 1, "parents": [0], "radius": 0.5}, {"id": 2, "parents": [1, 0], "radius": 0.5}, {"id": 3, "parents": [2, 1, 0], "radius": 0.2})"));
     QVERIFY2(result.document, qPrintable(result.error));
     const BallGraph &graph = result.document->graph;
     const Ball &rootBall = *graph.find(0);
@@ -297,8 +302,8 @@ void TestDocumentIo::failedSaveKeepsOldFile()
     QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner);
     document.name = QStringLiteral("changed");
     const bool saved = saveDocument(document, path, &error);
-    QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner
-                                          | QFileDevice::ExeOwner);
+    QFile::setPermissions(dir.path(),
+                          QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
     QVERIFY(file.open(QIODevice::ReadOnly));
     if (!saved)
         QCOMPARE(file.readAll(), before);

@@ -165,11 +165,13 @@ void TestEdits::addRefusedWhenSurrounded()
         }
     // Turn the icosahedron so that one vertex points along −x, towards ball 0.
     const Eigen::Vector3d first = vertices.front().normalized();
-    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(first, -Eigen::Vector3d::UnitX());
+    const Eigen::Quaterniond turn
+        = Eigen::Quaterniond::FromTwoVectors(first, -Eigen::Vector3d::UnitX());
     std::vector<Ball> balls{root(0, 1), ball1(1, 0, 1)};
     for (std::size_t i = 1; i < vertices.size(); ++i)
         balls.push_back(root(10 + static_cast<int>(i),
-                             1, Eigen::Vector3d(2, 0, 0) + 2.0 * (turn * vertices[i].normalized())));
+                             1,
+                             Eigen::Vector3d(2, 0, 0) + 2.0 * (turn * vertices[i].normalized())));
     Scene scene(BallGraph(balls), 0);
     QVERIFY(scene.collidingPairs().empty());
     const QByteArray before = bytes(scene);
@@ -278,10 +280,11 @@ void TestEdits::deleteTurnsDependentsDown()
 void TestEdits::deleteRootPromotesFirstChild()
 {
     Ball rootBall = root(0, 1, {5, 0, 0});
-    rootBall.rotation = QuatChannel(Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ())));
-    Scene scene(BallGraph({rootBall, ball1(1, 0, 1, 0, 10), ball1(2, 0, 0.5, 0, 120),
-                           ball1(3, 1, 0.5)}),
-                0);
+    rootBall.rotation
+        = QuatChannel(Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ())));
+    Scene scene(
+        BallGraph({rootBall, ball1(1, 0, 1, 0, 10), ball1(2, 0, 0.5, 0, 120), ball1(3, 1, 0.5)}),
+        0);
     const Eigen::Vector3d c1 = centerOf(scene, 1), c2 = centerOf(scene, 2), c3 = centerOf(scene, 3);
     const Eigen::Matrix3d axes1 = scene.pose().axes[scene.graph().slotOf(1)];
     QVERIFY(!applyEdit(scene, deleteBall(scene, 0)));
@@ -317,7 +320,8 @@ void TestEdits::tripletRefusals_data()
     QTest::addColumn<int>("ball");
     QTest::addColumn<QString>("reason");
     QTest::newRow("no grandparent") << 1 << QStringLiteral("ball 1 has no grandparent");
-    QTest::newRow("a root") << 0 << QStringLiteral("ball 0 is a Ball0; a triplet is made from a Ball1");
+    QTest::newRow("a root") << 0
+                            << QStringLiteral("ball 0 is a Ball0; a triplet is made from a Ball1");
 }
 
 void TestEdits::tripletRefusals()
@@ -334,9 +338,8 @@ void TestEdits::quadruplet()
 {
     // A bent chain 0 - 1 - 2 - 3, each turned 60°: balls 0, 1, 2 have circumradius 2, so a ball
     // of radius 1.2 (reach 2.2) touches all three at height √(2.2² − 4) above (1, √3, 0).
-    Scene scene(BallGraph({root(0, 1), ball1(1, 0, 1), ball1(2, 1, 1, 0, 60),
-                           ball1(3, 2, 1.2, 0, 60)}),
-                0);
+    Scene scene(
+        BallGraph({root(0, 1), ball1(1, 0, 1), ball1(2, 1, 1, 0, 60), ball1(3, 2, 1.2, 0, 60)}), 0);
     const Eigen::Vector3d old = centerOf(scene, 3);
     QVERIFY(!applyEdit(scene, makeQuadruplet(scene, 3)));
     const Ball &b = *scene.graph().find(3);
@@ -393,11 +396,10 @@ void TestEdits::smoothAndUnsmooth()
     Key free{0, 20, Interpolation::Bezier, HandleType::Free, {-2, -4}, {2, 6}};
     theta1.setKeys({free, {10, -10, Interpolation::Linear}});
     animated.theta1 = theta1;
-    Scene scene(BallGraph({root(0, 1), ball1(1, 0, 1, 10, 20), ball1(2, 1, 0.5, -30, 40),
-                           animated}),
-                0);
-    const EditResult edit = runEdit(scene, smooth ? EditOperation::Smooth : EditOperation::Unsmooth,
-                                    1);
+    Scene scene(
+        BallGraph({root(0, 1), ball1(1, 0, 1, 10, 20), ball1(2, 1, 0.5, -30, 40), animated}), 0);
+    const EditResult edit
+        = runEdit(scene, smooth ? EditOperation::Smooth : EditOperation::Unsmooth, 1);
     QVERIFY(!applyEdit(scene, edit));
     const BallGraph &graph = scene.graph();
     QCOMPARE(graph.find(1)->theta1.staticValue(), 10 * factor);
@@ -406,8 +408,9 @@ void TestEdits::smoothAndUnsmooth()
     // Ball 3 is not in ball 1's subtree.
     QCOMPARE(graph.find(3)->theta1.keys()[0].value, 20.0);
     // The whole model: every key value and handle.
-    QVERIFY(!applyEdit(scene, runEdit(scene, smooth ? EditOperation::Smooth : EditOperation::Unsmooth,
-                                      std::nullopt)));
+    QVERIFY(!applyEdit(
+        scene,
+        runEdit(scene, smooth ? EditOperation::Smooth : EditOperation::Unsmooth, std::nullopt)));
     const Key &key = scene.graph().find(3)->theta1.keys()[0];
     QVERIFY(std::abs(key.value - 20 * factor) < 1e-12);
     QVERIFY(std::abs(key.right.y() - 6 * factor) < 1e-12);
@@ -447,10 +450,10 @@ void TestEdits::setDofRefusals_data()
     QTest::addColumn<int>("dof");
     QTest::addColumn<double>("value");
     QTest::addColumn<QString>("reason");
-    QTest::newRow("phi on a Ball1") << 1 << int(Dof::Phi) << 3.0
-                                    << QStringLiteral("ball 1 is a Ball1 and has no phi");
-    QTest::newRow("theta on a root") << 0 << int(Dof::Theta1) << 3.0
-                                     << QStringLiteral("ball 0 is a Ball0 and has no theta1");
+    QTest::newRow("phi on a Ball1")
+        << 1 << int(Dof::Phi) << 3.0 << QStringLiteral("ball 1 is a Ball1 and has no phi");
+    QTest::newRow("theta on a root")
+        << 0 << int(Dof::Theta1) << 3.0 << QStringLiteral("ball 0 is a Ball0 and has no theta1");
     QTest::newRow("zero radius") << 1 << int(Dof::Radius) << 0.0
                                  << QStringLiteral("a radius must be greater than 0");
     QTest::newRow("NaN") << 1 << int(Dof::Theta1) << std::nan("")
@@ -553,9 +556,13 @@ void TestEdits::existingOverlapDoesNotBlock()
 void TestEdits::unknownIdIsRefused_data()
 {
     QTest::addColumn<int>("operation");
-    for (EditOperation op : {EditOperation::Add, EditOperation::Insert, EditOperation::Delete,
-                             EditOperation::Triplet, EditOperation::Quadruplet,
-                             EditOperation::Smooth, EditOperation::Unsmooth})
+    for (EditOperation op : {EditOperation::Add,
+                             EditOperation::Insert,
+                             EditOperation::Delete,
+                             EditOperation::Triplet,
+                             EditOperation::Quadruplet,
+                             EditOperation::Smooth,
+                             EditOperation::Unsmooth})
         QTest::newRow(qPrintable(editOperationName(op))) << int(op);
 }
 
@@ -589,10 +596,10 @@ void TestEdits::randomEditSequences()
         const std::vector<int> &order = scene.graph().order();
         const int id = scene.graph().atSlot(order[random() % order.size()]).id;
         const auto operation = EditOperation(random() % 7);
-        EditResult edit = random() % 3 == 0
-                              ? nereid::setDof(scene, id, Dof::Radius,
-                                               0.1 + (random() % 100) / 50.0, false)
-                              : runEdit(scene, operation, id);
+        EditResult edit
+            = random() % 3 == 0
+                  ? nereid::setDof(scene, id, Dof::Radius, 0.1 + (random() % 100) / 50.0, false)
+                  : runEdit(scene, operation, id);
         const QByteArray before = bytes(scene);
         const auto refusal = applyEdit(scene, edit);
         if (refusal)

@@ -15,7 +15,9 @@ namespace {
 
 constexpr double kTolerance = 1e-9;
 
-Ball root(int id, double r, Eigen::Vector3d at = Eigen::Vector3d::Zero(),
+Ball root(int id,
+          double r,
+          Eigen::Vector3d at = Eigen::Vector3d::Zero(),
           Eigen::Quaterniond q = Eigen::Quaterniond::Identity())
 {
     Ball ball;
@@ -47,7 +49,7 @@ QByteArray show(const Eigen::Vector3d &v)
            + QByteArray::number(v.z(), 'g', 12);
 }
 
-#define COMPARE_VEC(actual, expected)                                                            \
+#define COMPARE_VEC(actual, expected) \
     QVERIFY2(near((actual), (expected)), show(actual) + " != " + show(expected))
 
 } // namespace
@@ -89,8 +91,8 @@ void TestKinematics::ball0_data()
     QTest::newRow("90 about x") << Eigen::Quaterniond(h, h, 0, 0) << Eigen::Vector3d(1, 0, 0)
                                 << Eigen::Vector3d(0, 0, 1);
     // Not normalized in the file: the spec normalizes.
-    QTest::newRow("unnormalized 90 about y") << Eigen::Quaterniond(2, 0, 2, 0)
-                                             << Eigen::Vector3d(0, 0, -1) << Eigen::Vector3d(0, 1, 0);
+    QTest::newRow("unnormalized 90 about y")
+        << Eigen::Quaterniond(2, 0, 2, 0) << Eigen::Vector3d(0, 0, -1) << Eigen::Vector3d(0, 1, 0);
 }
 
 void TestKinematics::ball0()
@@ -116,8 +118,8 @@ void TestKinematics::ball1_data()
     QTest::addColumn<Eigen::Vector3d>("ex");
     QTest::addColumn<Eigen::Vector3d>("ey");
     // Parent: unit ball at the origin; child radius 0.5, so the distance is 1.5.
-    QTest::newRow("straight") << 0.0 << 0.0 << Eigen::Vector3d(1.5, 0, 0) << Eigen::Vector3d(1, 0, 0)
-                              << Eigen::Vector3d(0, 1, 0);
+    QTest::newRow("straight") << 0.0 << 0.0 << Eigen::Vector3d(1.5, 0, 0)
+                              << Eigen::Vector3d(1, 0, 0) << Eigen::Vector3d(0, 1, 0);
     // Ry(90)·e_x = (0, 0, −1).
     QTest::newRow("theta1 90") << 90.0 << 0.0 << Eigen::Vector3d(0, 0, -1.5)
                                << Eigen::Vector3d(0, 0, -1) << Eigen::Vector3d(0, 1, 0);
@@ -153,8 +155,8 @@ void TestKinematics::ball1()
 
     // Turning the parent turns the child's axes: a root turned 90° about z carries it along.
     const double h = std::sqrt(0.5);
-    const BallGraph turned({root(0, 1.0, Eigen::Vector3d::Zero(), Eigen::Quaterniond(h, 0, 0, h)),
-                            b});
+    const BallGraph turned(
+        {root(0, 1.0, Eigen::Vector3d::Zero(), Eigen::Quaterniond(h, 0, 0, h)), b});
     const Pose turnedPose = evaluatePose(turned, 0);
     const Eigen::Matrix3d rz90 = rotationZ(90);
     COMPARE_VEC(turnedPose.centers[turned.slotOf(1)], Eigen::Vector3d(rz90 * center));
