@@ -530,22 +530,20 @@ void TestMainWindow::skinFollowsPoseWithoutBlocking()
     m_window->setDisplayMode(DisplayMode::Skin);
     QTRY_VERIFY_WITH_TIMEOUT(viewport->hasSkin(), 120000);
     Document *document = m_window->document();
-    // A burst of pose edits, as a drag makes: each returns at once although every one of them
-    // asks for a new skin.
-    QElapsedTimer timer;
-    timer.start();
+    auto *liveSkin = m_window->findChild<LiveSkin *>();
+    QVERIFY(liveSkin);
+    // A burst of pose edits, as a drag makes. Each returns before its skin exists: the build runs
+    // on the worker and its result can only arrive later, through the event loop.
     double theta = 0;
     for (int step = 0; step < 20; ++step) {
         theta += 1;
         QVERIFY(!document->perform(
             setDof(document->scene(), 1, Dof::Theta1, theta, false), QStringLiteral("Drag"), 7));
+        QVERIFY(!liveSkin->isUpToDate());
         QCoreApplication::processEvents();
     }
-    QVERIFY2(timer.elapsed() < 2000, qPrintable(QString::number(timer.elapsed())));
     auto *status = m_window->findChild<QLabel *>(QStringLiteral("SkinStatus"));
     QVERIFY(status);
-    auto *liveSkin = m_window->findChild<LiveSkin *>();
-    QVERIFY(liveSkin);
     // The newest pose's skin arrives last and is shown.
     QTRY_VERIFY_WITH_TIMEOUT(liveSkin->isUpToDate(), 120000);
     QVERIFY(status->text().contains(QStringLiteral("faces")));
