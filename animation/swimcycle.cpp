@@ -27,10 +27,10 @@ double tipExcursion(const SwimChain &chain, const SwimParameters &params, double
     const int samples = 48;
     for (int k = 0; k < samples; ++k) {
         const double t = params.startFrame + params.period * k / samples;
-        double heading = 0, x = 0, y = 0;
+        // Only the sideways coordinate matters for the excursion.
+        double heading = 0, y = 0;
         for (std::size_t j = 0; j < chain.jointPositions.size(); ++j) {
             heading += swimAngle(params, a0, chain.jointPositions[j], t) * std::numbers::pi / 180;
-            x += chain.segmentLengths[j] * std::cos(heading);
             y += chain.segmentLengths[j] * std::sin(heading);
             // Any point of the rear half: with λ near one body length the turns of a fixed-head
             // chain cancel at the very tip, and the rear body carries the swing.
