@@ -63,22 +63,6 @@ Arguments splitArguments(const QStringList &arguments,
     return result;
 }
 
-CliOutput usageError(const QString &message)
-{
-    CliOutput output;
-    output.exitCode = ExitUsage;
-    output.err = "nereid-cli: " + message.toUtf8() + "\nTry 'nereid-cli --help'.\n";
-    return output;
-}
-
-CliOutput invalidFile(const QString &file, const QString &message)
-{
-    CliOutput output;
-    output.exitCode = ExitInvalidFile;
-    output.err = file.toUtf8() + ": " + message.toUtf8() + "\n";
-    return output;
-}
-
 void appendVector(QByteArray &out, const Eigen::Vector3d &v)
 {
     out += '[';
@@ -282,6 +266,22 @@ CliOutput collisions(const QStringList &words)
 }
 
 } // namespace
+
+CliOutput usageError(const QString &message)
+{
+    CliOutput output;
+    output.exitCode = ExitUsage;
+    output.err = "nereid-cli: " + message.toUtf8() + "\nTry 'nereid-cli --help'.\n";
+    return output;
+}
+
+CliOutput invalidFile(const QString &file, const QString &message)
+{
+    CliOutput output;
+    output.exitCode = ExitInvalidFile;
+    output.err = file.toUtf8() + ": " + message.toUtf8() + "\n";
+    return output;
+}
 
 QByteArray cliUsage()
 {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QString>
 #include <QStringList>
 
 namespace nereid {
@@ -18,6 +19,11 @@ struct CliOutput
 
 /// Runs `nereid-cli` with \a arguments (without the program name).
 CliOutput runCli(const QStringList &arguments);
+
+/// Exit 1 with \a message and a pointer to --help.
+CliOutput usageError(const QString &message);
+/// Exit 2: \a file could not be read as a document, for \a message.
+CliOutput invalidFile(const QString &file, const QString &message);
 
 /// The --help text.
 QByteArray cliUsage();

@@ -14,14 +14,6 @@ namespace nereid {
 
 namespace {
 
-CliOutput skinUsageError(const QString &message)
-{
-    CliOutput output;
-    output.exitCode = ExitUsage;
-    output.err = "nereid-cli: " + message.toUtf8() + "\nTry 'nereid-cli --help'.\n";
-    return output;
-}
-
 void appendStats(QByteArray &out, const SkinMesh &skin, const double *frame)
 {
     out += '{';
@@ -64,34 +56,34 @@ CliOutput skinCommand(const QStringList &words)
         };
         if (word == QLatin1String("-o") || word == QLatin1String("--output")) {
             if (!takeValue(&output))
-                return skinUsageError(QStringLiteral("%1 needs a file name").arg(word));
+                return usageError(QStringLiteral("%1 needs a file name").arg(word));
         } else if (word == QLatin1String("--frame")) {
             if (!takeValue(&frameText))
-                return skinUsageError(QStringLiteral("--frame needs a number"));
+                return usageError(QStringLiteral("--frame needs a number"));
         } else if (word == QLatin1String("--frames")) {
             if (!takeValue(&rangeText))
-                return skinUsageError(QStringLiteral("--frames needs A:B"));
+                return usageError(QStringLiteral("--frames needs A:B"));
         } else if (word == QLatin1String("--resolution")) {
             if (!takeValue(&resolutionText))
-                return skinUsageError(QStringLiteral("--resolution needs a number"));
+                return usageError(QStringLiteral("--resolution needs a number"));
         } else if (word == QLatin1String("--no-preserve-volume")) {
             preserveVolume = false;
         } else if (word.startsWith(QLatin1Char('-')) && word.size() > 1) {
-            return skinUsageError(QStringLiteral("unknown option %1").arg(word));
+            return usageError(QStringLiteral("unknown option %1").arg(word));
         } else {
             positionals << word;
         }
     }
     if (positionals.size() != 1)
-        return skinUsageError(QStringLiteral("skin needs exactly one FILE"));
+        return usageError(QStringLiteral("skin needs exactly one FILE"));
     if (!frameText.isEmpty() && !rangeText.isEmpty())
-        return skinUsageError(QStringLiteral("give --frame or --frames, not both"));
+        return usageError(QStringLiteral("give --frame or --frames, not both"));
 
     std::vector<double> frames{0.0};
     if (!frameText.isEmpty()) {
         const auto frame = parseFrame(frameText);
         if (!frame)
-            return skinUsageError(
+            return usageError(
                 QStringLiteral("--frame needs a number, found \"%1\"").arg(frameText));
         frames = {*frame};
     }
@@ -99,13 +91,13 @@ CliOutput skinCommand(const QStringList &words)
     if (range) {
         const auto parsed = parseFrameRange(rangeText);
         if (!parsed)
-            return skinUsageError(
+            return usageError(
                 QStringLiteral("--frames needs A:B with whole frames A ≤ B, found \"%1\"")
                     .arg(rangeText));
         frames = *parsed;
         if (!output.isEmpty() && !output.contains(QLatin1String("%04d")))
-            return skinUsageError(QStringLiteral("with --frames, OUT must hold %04d (e.g. "
-                                                 "skin_%04d.obj) to make one file per frame"));
+            return usageError(QStringLiteral("with --frames, OUT must hold %04d (e.g. "
+                                             "skin_%04d.obj) to make one file per frame"));
     }
     SkinOptions options;
     options.preserveVolume = preserveVolume;
@@ -113,26 +105,22 @@ CliOutput skinCommand(const QStringList &words)
         bool ok = false;
         options.resolution = resolutionText.toDouble(&ok);
         if (!ok || !(options.resolution >= 0.1 && options.resolution <= 8))
-            return skinUsageError(QStringLiteral("--resolution needs a number from 0.1 to 8, "
-                                                 "found \"%1\"")
-                                      .arg(resolutionText));
+            return usageError(QStringLiteral("--resolution needs a number from 0.1 to 8, "
+                                             "found \"%1\"")
+                                  .arg(resolutionText));
     }
     if (!output.isEmpty()) {
         const QString suffix = QFileInfo(output).suffix().toLower();
         if (suffix != QLatin1String("obj") && suffix != QLatin1String("ply")
             && suffix != QLatin1String("stl") && suffix != QLatin1String("off"))
-            return skinUsageError(
+            return usageError(
                 QStringLiteral("OUT must end in .obj, .ply, .stl or .off, found \"%1\"")
                     .arg(output));
     }
 
     const LoadResult loaded = loadDocument(positionals[0]);
-    if (!loaded.document) {
-        CliOutput invalid;
-        invalid.exitCode = ExitInvalidFile;
-        invalid.err = positionals[0].toUtf8() + ": " + loaded.error.toUtf8() + "\n";
-        return invalid;
-    }
+    if (!loaded.document)
+        return invalidFile(positionals[0], loaded.error);
     const BallGraph &graph = loaded.document->graph;
     CliOutput result;
     if (range)
