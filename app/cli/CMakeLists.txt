@@ -12,6 +12,13 @@ if(TARGET nereid_skin AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/skincommand.cpp)
     target_compile_definitions(nereid_cli_commands PUBLIC NEREID_HAVE_SKIN)
 endif()
 
+# `render` draws with the viewport's renderer, when the views are built.
+if(TARGET nereid_views)
+    target_sources(nereid_cli_commands PRIVATE rendercommand.h rendercommand.cpp)
+    target_link_libraries(nereid_cli_commands PUBLIC nereid_views Qt6::OpenGL)
+    target_compile_definitions(nereid_cli_commands PUBLIC NEREID_HAVE_RENDER)
+endif()
+
 add_executable(nereid-cli main.cpp)
 target_link_libraries(nereid-cli PRIVATE nereid_cli_commands)
 nereid_add_resources(nereid-cli)

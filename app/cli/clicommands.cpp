@@ -8,6 +8,10 @@
 #include "model/kinematics.h"
 #include "model/scene.h"
 
+#ifdef NEREID_HAVE_RENDER
+#include "app/cli/rendercommand.h"
+#endif
+
 #include <map>
 #include <optional>
 
@@ -306,6 +310,12 @@ QByteArray cliUsage()
            "       [--resolution R]               build the watertight skin mesh; OUT is .obj,\n"
            "                                      .ply, .stl or .off (with %04d for --frames)\n"
 #endif
+#ifdef NEREID_HAVE_RENDER
+           "  render FILE [--frame F | --frames A:B] -o OUT [--size WxH] [--skin]\n"
+           "                                      draw frames as images (OUT e.g. "
+           "frame_%04d.png);\n"
+           "                                      needs a display with OpenGL 3.3 (xvfb-run -a)\n"
+#endif
            "\n"
            "FILE may be a Qt resource, e.g. :/creatures/octopus.nereid (built in).\n"
            "Exit codes: 0 done, 1 bad usage, 2 invalid input file, 3 edit refused.\n";
@@ -347,6 +357,10 @@ CliOutput runCli(const QStringList &arguments)
 #ifdef NEREID_HAVE_SKIN
     if (command == QLatin1String("skin"))
         return skinCommand(rest);
+#endif
+#ifdef NEREID_HAVE_RENDER
+    if (command == QLatin1String("render"))
+        return renderCommand(rest);
 #endif
     return usageError(QStringLiteral("unknown command \"%1\"").arg(command));
 }

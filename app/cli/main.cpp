@@ -1,13 +1,37 @@
-// nereid-cli: validate, pose, edit, check and skin Nereid documents from the command line.
+// nereid-cli: validate, pose, edit, check, skin and render Nereid documents from the command
+// line.
 #include "app/cli/clicommands.h"
+
+#ifdef NEREID_HAVE_RENDER
+#include "app/cli/rendercommand.h"
+
+#include <QGuiApplication>
+#endif
 
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
+
+namespace {
+
+// Only `render` needs a GUI application (for OpenGL); every other command runs without a
+// display, and `render` without one reports what it needs instead of aborting in Qt.
+std::unique_ptr<QCoreApplication> makeApplication(int &argc, char **argv)
+{
+#ifdef NEREID_HAVE_RENDER
+    if (argc > 1 && std::strcmp(argv[1], "render") == 0 && nereid::renderDisplayAvailable())
+        return std::make_unique<QGuiApplication>(argc, argv);
+#endif
+    return std::make_unique<QCoreApplication>(argc, argv);
+}
+
+} // namespace
 
 int main(int argc, char **argv)
 {
-    QCoreApplication app(argc, argv);
+    const std::unique_ptr<QCoreApplication> app = makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("nereid-cli"));
     QStringList arguments = QCoreApplication::arguments();
     arguments.removeFirst();

@@ -100,7 +100,6 @@ CliOutput skinCommand(const QStringList &words)
                                              "skin_%04d.obj) to make one file per frame"));
     }
     SkinOptions options;
-    options.preserveVolume = preserveVolume;
     if (!resolutionText.isEmpty()) {
         bool ok = false;
         options.resolution = resolutionText.toDouble(&ok);
@@ -122,6 +121,8 @@ CliOutput skinCommand(const QStringList &words)
     if (!loaded.document)
         return invalidFile(positionals[0], loaded.error);
     const BallGraph &graph = loaded.document->graph;
+    // The document's "skin": {"preserve_volume": false} turns the search off as the flag does.
+    options.preserveVolume = preserveVolume && loaded.document->preserveVolume;
     CliOutput result;
     if (range)
         result.out += "{\"frames\": [";

@@ -70,6 +70,7 @@ private Q_SLOTS:
     void skin();
     void skinFrames();
     void skinUsage();
+    void skinFollowsDocumentPreserveVolume();
 };
 
 void TestCli::usage_data()
@@ -366,6 +367,29 @@ void TestCli::skinUsage()
              1);
     const QString bad = write(dir, "bad.nereid", "{}");
     QCOMPARE(cli({QStringLiteral("skin"), bad}).exitCode, 2);
+}
+
+void TestCli::skinFollowsDocumentPreserveVolume()
+{
+    // "skin": {"preserve_volume": false} in the file turns the alpha search off (spec 3, 6).
+    QTemporaryDir dir;
+    const QString path = write(dir, "plain.nereid", R"({"format": "nereid", "version": 1,
+        "skin": {"preserve_volume": false},
+        "balls": [{"id": 0, "radius": 1}, {"id": 1, "parents": [0], "radius": 0.6}]})");
+    const Run run = cli({QStringLiteral("skin"), path});
+    QCOMPARE(run.exitCode, 0);
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QCOMPARE(stats.value(QStringLiteral("alpha")).toDouble(), 1.0);
+    QVERIFY(stats.value(QStringLiteral("watertight")).toBool());
+    // The same balls with the default (preserve) meet the target volume instead.
+    const QString preserved = write(dir, "preserved.nereid", R"({"format": "nereid", "version": 1,
+        "balls": [{"id": 0, "radius": 1}, {"id": 1, "parents": [0], "radius": 0.6}]})");
+    const QJsonObject kept
+        = QJsonDocument::fromJson(cli({QStringLiteral("skin"), preserved}).out).object();
+    QVERIFY(kept.value(QStringLiteral("alpha")).toDouble() < 1.0);
+    QVERIFY(std::abs(kept.value(QStringLiteral("volume")).toDouble()
+                     - kept.value(QStringLiteral("target_volume")).toDouble())
+            < 1e-3 * kept.value(QStringLiteral("target_volume")).toDouble());
 }
 
 QTEST_GUILESS_MAIN(TestCli)
