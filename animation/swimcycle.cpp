@@ -89,6 +89,17 @@ double presetWavelength(SwimStyle style)
     return 1.0;
 }
 
+SwimParameters swimPreset(SwimStyle style)
+{
+    SwimParameters params;
+    params.style = style;
+    params.wavelength = presetWavelength(style);
+    params.tailAmplitude = 0.2;
+    // The bell's pulse has a rest and sharper turns than a sine: more keys follow it closely.
+    params.keysPerCycle = style == SwimStyle::JellyfishBell ? 12 : 8;
+    return params;
+}
+
 double swimEnvelope(SwimStyle style, double s)
 {
     s = std::clamp(s, 0.0, 1.0);

@@ -41,6 +41,9 @@ struct SwimParameters
 
 /// The style's preset wavelength λ (body lengths): eel 0.65, fish 1.0, tuna 1.3, arm 1.0.
 double presetWavelength(SwimStyle style);
+/// The preset's parameters for \a style (wavelength, tail amplitude, keys per cycle); the
+/// period and start frame keep their defaults, as they depend on the document.
+SwimParameters swimPreset(SwimStyle style);
 /// The amplitude envelope A(s)/A(1) of a style, in [0, 1], for s in [0, 1] head to tail.
 double swimEnvelope(SwimStyle style, double s);
 /// The temporal shape of one cycle at phase u in [0, 1): sin(2π u) for the waves; for the bell

@@ -13,6 +13,7 @@ add_library(nereid_views STATIC
     curveeditorwidget.h curveeditorwidget.cpp
     curveeditordock.h curveeditordock.cpp
     collisionsdock.h collisionsdock.cpp
+    swimcycledialog.h swimcycledialog.cpp
 )
 target_link_libraries(nereid_views PUBLIC nereid_options nereid_model Qt6::Widgets Qt6::OpenGL
                       Qt6::OpenGLWidgets)

@@ -353,8 +353,11 @@ void MainWindow::runEdit(EditOperation operation)
 
 void MainWindow::showRefusal(const QString &text, const Refusal &refusal)
 {
-    statusBar()->showMessage(
-        tr("%1 refused: %2%3").arg(text, refusal.reason, describeCollisions(refusal)), 8000);
+    // Some reasons name the pair already ("at frame 7 balls 3 and 9 would collide").
+    const QString pairs = refusal.reason.contains(QLatin1String("collide"))
+                              ? QString()
+                              : describeCollisions(refusal);
+    statusBar()->showMessage(tr("%1 refused: %2%3").arg(text, refusal.reason, pairs), 8000);
 }
 
 bool MainWindow::openFile(const QString &path, bool quiet)

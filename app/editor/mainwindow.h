@@ -5,6 +5,7 @@
 
 #include <QMainWindow>
 #include <QMessageBox>
+#include <QPointer>
 
 #include <functional>
 
@@ -24,6 +25,7 @@ class Viewport;
 class TimeAxis;
 class TimelineDock;
 class CurveEditorDock;
+class SwimCycleDialog;
 
 /// The editor's window: the viewport in the middle, outliner, properties and history docks,
 /// menus with every action (the paper's keys for the edits), file handling with recent files,
@@ -65,6 +67,10 @@ public:
     /// skin of the current pose building in the background.
     DisplayMode displayMode() const;
     void setDisplayMode(DisplayMode mode);
+    /// Opens Animation ▸ Swim Cycle for the chain from the current ball (window modal, not
+    /// blocking); nullptr when no ball is selected. OK applies the cycle as one undo step.
+    SwimCycleDialog *openSwimCycleDialog();
+
     /// Builds the skin of the current pose in the background and writes it to \a path (.obj,
     /// .ply, .stl, .off) behind a progress dialog; skinExportFinished() reports. False when the
     /// format is unknown, an export is running or there is no skin library.
@@ -126,6 +132,7 @@ private:
     SkinExporter *m_skinExporter = nullptr;
     QActionGroup *m_displayModes = nullptr;
     QLabel *m_skinStatus = nullptr;
+    QPointer<SwimCycleDialog> m_swimDialog;
     bool m_recovered = false; ///< the document came from a recovery file and is not saved yet
 };
 

@@ -5,8 +5,11 @@
 #include "views/collisionsdock.h"
 #include "views/curveeditordock.h"
 #include "views/curveeditorwidget.h"
+#include "views/swimcycledialog.h"
 #include "views/timeaxis.h"
 #include "views/timelinedock.h"
+
+#include "model/swimedit.h"
 
 #include <QAction>
 #include <QMenuBar>
@@ -35,6 +38,20 @@ void MainWindow::createAnimationUi()
         animation->addSeparator();
         animation->addAction(autoKey);
     }
+    // The swim-cycle generator acts on the chain from the current ball.
+    animation->addSeparator();
+    QAction *swim = addAction(animation,
+                              QStringLiteral("actionSwimCycle"),
+                              tr("S&wim Cycle…"),
+                              QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W),
+                              tr("Write a looping swim (a travelling body wave) on the chain from "
+                                 "the selected ball to its tip"));
+    const auto updateSwim = [this, swim] { swim->setEnabled(m_document->currentBall() >= 0); };
+    connect(m_document, &Document::selectionChanged, swim, updateSwim);
+    connect(m_document, &Document::documentReset, swim, updateSwim);
+    updateSwim();
+    connect(swim, &QAction::triggered, this, [this] { openSwimCycleDialog(); });
+
     // Collisions over time: every whole frame of the range, listed in a dock.
     auto *collisions = new CollisionsDock(this);
     collisions->setDocument(m_document);
@@ -57,6 +74,27 @@ void MainWindow::createAnimationUi()
     animation->addAction(m_timeline->toggleViewAction());
     animation->addAction(m_curveEditor->toggleViewAction());
     animation->addAction(collisions->toggleViewAction());
+}
+
+SwimCycleDialog *MainWindow::openSwimCycleDialog()
+{
+    if (m_document->currentBall() < 0) {
+        statusBar()->showMessage(tr("Select the ball the swim starts at (a tail, an arm) first"),
+                                 6000);
+        return nullptr;
+    }
+    if (m_swimDialog)
+        m_swimDialog->close();
+    m_swimDialog = new SwimCycleDialog(m_document, m_document->currentBall(), this);
+    m_swimDialog->setAttribute(Qt::WA_DeleteOnClose);
+    // A refusal reaches the status bar through Document::editRefused.
+    connect(m_swimDialog, &QDialog::accepted, this, [this, dialog = m_swimDialog.data()] {
+        const auto balls = swimChainBalls(m_document->graph(), dialog->chainStart()).size();
+        statusBar()->showMessage(
+            tr("Swim cycle written on %n ball(s) (one undo step)", nullptr, int(balls)), 6000);
+    });
+    m_swimDialog->open();
+    return m_swimDialog;
 }
 
 } // namespace nereid
