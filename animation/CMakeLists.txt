@@ -2,6 +2,7 @@
 add_library(nereid_animation STATIC
     channel.cpp
     channel.h
+    curvemath.h
     key.cpp
     key.h
     quatchannel.cpp

@@ -1,5 +1,7 @@
 #include "animation/channel.h"
 
+#include "animation/curvemath.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -10,19 +12,10 @@ namespace {
 
 constexpr double keyFrameTolerance = 1e-9;
 
-// a / b, or 0 for an empty interval (equal-frame keys are invalid but must not divide by zero).
-double ratio(double a, double b)
-{
-    return b > 0 ? a / b : 0.0;
-}
-
 // Cubic Hermite on t in [0, 1] with end values p0, p1 and end derivatives d0, d1 (per unit t).
 double hermite(double t, double p0, double p1, double d0, double d1)
 {
-    const double t2 = t * t;
-    const double t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + t) * d0 + (-2 * t3 + 3 * t2) * p1
-           + (t3 - t2) * d1;
+    return hermiteCombine(hermiteBasis(t), p0, p1, d0, d1);
 }
 
 // d/dt of hermite().
@@ -31,45 +24,6 @@ double hermiteDerivative(double t, double p0, double p1, double d0, double d1)
     const double t2 = t * t;
     return (6 * t2 - 6 * t) * p0 + (3 * t2 - 4 * t + 1) * d0 + (-6 * t2 + 6 * t) * p1
            + (3 * t2 - 2 * t) * d1;
-}
-
-// One cubic Bézier coordinate from control values c0..c3 at parameter t.
-double bezier(double t, double c0, double c1, double c2, double c3)
-{
-    const double s = 1 - t;
-    return s * s * s * c0 + 3 * s * s * t * c1 + 3 * s * t * t * c2 + t * t * t * c3;
-}
-
-// d/dt of bezier().
-double bezierDerivative(double t, double c0, double c1, double c2, double c3)
-{
-    const double s = 1 - t;
-    return 3 * (s * s * (c1 - c0) + 2 * s * t * (c2 - c1) + t * t * (c3 - c2));
-}
-
-// The parameter t in [0, 1] where the Bézier frame coordinate (controls 0, x1, x2, gap with
-// 0 <= x1 <= x2 <= gap, hence monotone) reaches u. Newton steps guarded by a bisection bracket.
-double solveBezierParameter(double u, double x1, double x2, double gap)
-{
-    double lo = 0;
-    double hi = 1;
-    double t = u / gap;
-    const double tolerance = 1e-12 * gap;
-    for (int iteration = 0; iteration < 64; ++iteration) {
-        const double error = bezier(t, 0, x1, x2, gap) - u;
-        if (std::abs(error) <= tolerance)
-            break;
-        if (error < 0)
-            lo = t;
-        else
-            hi = t;
-        if (hi - lo <= 1e-15)
-            break;
-        const double derivative = bezierDerivative(t, 0, x1, x2, gap);
-        const double next = derivative > 0 ? t - error / derivative : -1;
-        t = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
-    }
-    return t;
 }
 
 // Makes a key's left handle point opposite its right one, keeping its length, unless it
@@ -138,7 +92,7 @@ double Channel::catmullTangent(std::size_t k) const
         return 0;
     const Key &prev = m_keys[k == 0 ? 0 : k - 1];
     const Key &next = m_keys[k + 1 == n ? k : k + 1];
-    return ratio(next.value - prev.value, next.frame - prev.frame);
+    return catmullRomTangent(prev.frame, prev.value, next.frame, next.value);
 }
 
 double Channel::evaluate(double frame) const
@@ -177,7 +131,7 @@ double Channel::evaluate(double frame) const
         Eigen::Vector2d left = b.left;
         clampSegmentHandles(gap, right, left);
         const double t = solveBezierParameter(f - a.frame, right.x(), gap + left.x(), gap);
-        return bezier(t, a.value, a.value + right.y(), b.value + left.y(), b.value);
+        return bezierValue(t, a.value, a.value + right.y(), b.value + left.y(), b.value);
     }
     }
     return a.value;

@@ -4,6 +4,7 @@ add_library(nereid_model STATIC
     ballgraph.h ballgraph.cpp
     graphchange.h graphchange.cpp
     pose.h
+    poseprogram.h poseprogram.cpp
     kinematics.h kinematics.cpp
     collisionindex.h collisionindex.cpp
     collisions.h collisions.cpp

@@ -135,6 +135,13 @@ const std::vector<int> &BallGraph::evaluationOrder() const
     return m_evaluationOrder;
 }
 
+const PoseProgram &BallGraph::poseProgram() const
+{
+    if (!m_poseProgram)
+        m_poseProgram = std::make_shared<const PoseProgram>(buildPoseProgram(*this));
+    return *m_poseProgram;
+}
+
 int BallGraph::allocateSlot()
 {
     if (!m_freeSlots.empty()) {
@@ -183,6 +190,7 @@ void BallGraph::renumberPositions()
 
 void BallGraph::apply(const GraphChange &change)
 {
+    m_poseProgram.reset();
     std::vector<const BallChange *> removals, insertions, replacements;
     for (const BallChange &ball : change.balls) {
         if (ball.isRemoval())

@@ -2,8 +2,10 @@
 
 #include "model/ball.h"
 #include "model/graphchange.h"
+#include "model/poseprogram.h"
 
 #include <array>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -51,6 +53,8 @@ public:
 
     /// Slots, parents before children (document order where free to choose).
     const std::vector<int> &evaluationOrder() const;
+    /// The graph compiled for posing (see PoseProgram), rebuilt after the graph changed.
+    const PoseProgram &poseProgram() const;
 
     /// Applies \a change (see GraphChange) / undoes it.
     void apply(const GraphChange &change);
@@ -74,6 +78,8 @@ private:
     mutable bool m_maxIdValid = true;
     mutable std::vector<int> m_evaluationOrder;
     mutable bool m_evaluationOrderValid = false;
+    // Immutable once built, so copies of the graph share it until one of them changes.
+    mutable std::shared_ptr<const PoseProgram> m_poseProgram;
 };
 
 } // namespace nereid

@@ -1,5 +1,8 @@
 #include "model/kinematics.h"
 
+#include "animation/curvemath.h"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -35,10 +38,20 @@ Eigen::Matrix3d frameFrom(const Eigen::Vector3d &e1, const Eigen::Vector3d &e2)
     return axes;
 }
 
-Placement placeBall1(const Ball &ball, const ParentPlacements &parents, double frame, double r)
+// The placements from DOF values (degrees), shared by placeBall() and the pose program.
+Placement placeBall0(double x, double y, double z, const Eigen::Matrix3d &axes, double r)
 {
-    const double t1 = ball.theta1.evaluate(frame) * kDegree;
-    const double t2 = ball.theta2.evaluate(frame) * kDegree;
+    Placement placement;
+    placement.radius = r;
+    placement.center = {x, y, z};
+    placement.axes = axes;
+    return placement;
+}
+
+Placement placeBall1(const ParentPlacements &parents, double theta1, double theta2, double r)
+{
+    const double t1 = theta1 * kDegree;
+    const double t2 = theta2 * kDegree;
     const double c1 = std::cos(t1), s1 = std::sin(t1), c2 = std::cos(t2), s2 = std::sin(t2);
     Eigen::Matrix3d turn;
     turn << c1 * c2, -c1 * s2, s1, s2, c2, 0, -s1 * c2, s1 * s2, c1;
@@ -49,7 +62,7 @@ Placement placeBall1(const Ball &ball, const ParentPlacements &parents, double f
     return placement;
 }
 
-Placement placeBall2(const Ball &ball, const ParentPlacements &parents, double frame, double r)
+Placement placeBall2(const ParentPlacements &parents, double phiDegrees, double r)
 {
     const Eigen::Vector3d &c0 = *parents.centers[0];
     const Eigen::Vector3d &c1 = *parents.centers[1];
@@ -74,7 +87,7 @@ Placement placeBall2(const Ball &ball, const ParentPlacements &parents, double f
             placement.satisfied = false;
             placement.center = c0 + l0 * u;
         } else {
-            const double phi = ball.phi.evaluate(frame) * kDegree;
+            const double phi = phiDegrees * kDegree;
             const Eigen::Vector3d v = orthogonalizedOr(axes0.col(1), u, axes0.col(2));
             const Eigen::Vector3d w = u.cross(v);
             placement.center = c0 + x * u + std::sqrt(h2) * (std::cos(phi) * v + std::sin(phi) * w);
@@ -88,7 +101,7 @@ Placement placeBall2(const Ball &ball, const ParentPlacements &parents, double f
     return placement;
 }
 
-Placement placeBall3(const Ball &ball, const ParentPlacements &parents, double r)
+Placement placeBall3(const ParentPlacements &parents, int ballSide, double r)
 {
     const Eigen::Vector3d &c0 = *parents.centers[0];
     const Eigen::Vector3d &c1 = *parents.centers[1];
@@ -110,7 +123,7 @@ Placement placeBall3(const Ball &ball, const ParentPlacements &parents, double r
         placement.satisfied = false;
         const Eigen::Vector3d ex = d < kDegenerate ? axes0.col(0) : Eigen::Vector3d(a / d);
         const Eigen::Vector3d side = orthogonalizedOr(axes0.col(1), ex, axes0.col(2));
-        placement.center = c0 + l0 * (ball.side >= 0 ? side : Eigen::Vector3d(-side));
+        placement.center = c0 + l0 * (ballSide >= 0 ? side : Eigen::Vector3d(-side));
     } else {
         const Eigen::Vector3d ex = a / d;
         const double i = ex.dot(b);
@@ -124,7 +137,7 @@ Placement placeBall3(const Ball &ball, const ParentPlacements &parents, double r
             placement.satisfied = false;
             z2 = 0;
         }
-        const double z = std::sqrt(z2) * (ball.side >= 0 ? 1.0 : -1.0);
+        const double z = std::sqrt(z2) * (ballSide >= 0 ? 1.0 : -1.0);
         placement.center = c0 + x * ex + y * ey + z * ez;
         if (!placement.satisfied) {
             // The in-plane point need not touch any parent; keep it finite and near c0.
@@ -196,21 +209,18 @@ Placement placeBall(const Ball &ball, const ParentPlacements &parents, double fr
 {
     const double r = ball.radius.evaluate(frame);
     switch (ball.kind()) {
-    case BallKind::Ball0: {
-        Placement placement;
-        placement.radius = r;
-        placement.center = {ball.translation[0].evaluate(frame),
-                            ball.translation[1].evaluate(frame),
-                            ball.translation[2].evaluate(frame)};
-        placement.axes = ball.rotation.evaluate(frame).normalized().toRotationMatrix();
-        return placement;
-    }
+    case BallKind::Ball0:
+        return placeBall0(ball.translation[0].evaluate(frame),
+                          ball.translation[1].evaluate(frame),
+                          ball.translation[2].evaluate(frame),
+                          ball.rotation.evaluate(frame).normalized().toRotationMatrix(),
+                          r);
     case BallKind::Ball1:
-        return placeBall1(ball, parents, frame, r);
+        return placeBall1(parents, ball.theta1.evaluate(frame), ball.theta2.evaluate(frame), r);
     case BallKind::Ball2:
-        return placeBall2(ball, parents, frame, r);
+        return placeBall2(parents, ball.phi.evaluate(frame), r);
     case BallKind::Ball3:
-        return placeBall3(ball, parents, r);
+        return placeBall3(parents, ball.side, r);
     }
     return {};
 }
@@ -243,12 +253,159 @@ Pose evaluatePose(const BallGraph &graph, double frame)
     return pose;
 }
 
+namespace {
+
+/// Where a frame falls on one key-time track: holding a key's value, or inside a segment with
+/// the weights every channel on the track interpolates with.
+struct TrackState
+{
+    std::uint32_t index = 0; ///< the held key, or the segment's first key
+    bool hold = true;
+    double gap = 0;       ///< frames of the segment
+    double toEnd = 0;     ///< b.frame - f
+    double fromStart = 0; ///< f - a.frame
+    std::array<double, 4> hermite{};
+};
+
+// Channel::evaluate's steps, split into the part every channel of a track shares ...
+TrackState trackState(const PoseProgram::Track &track, const double *frames, double frame)
+{
+    TrackState state;
+    const std::uint32_t n = track.count;
+    if (n == 1)
+        return state;
+    const double f = extrapolatedFrame(frame, frames[0], frames[n - 1], track.extrapolation);
+    if (f <= frames[0])
+        return state;
+    if (f >= frames[n - 1]) {
+        state.index = n - 1;
+        return state;
+    }
+    const std::uint32_t i
+        = static_cast<std::uint32_t>(std::upper_bound(frames + 1, frames + n - 1, f) - frames) - 1;
+    state.index = i;
+    state.gap = frames[i + 1] - frames[i];
+    if (!(state.gap > 0))
+        return state;
+    state.hold = false;
+    state.toEnd = frames[i + 1] - f;
+    state.fromStart = f - frames[i];
+    state.hermite = hermiteBasis(state.fromStart / state.gap);
+    return state;
+}
+
+// ... and the part that reads the channel's own numbers.
+double channelValue(PoseProgram::Source source,
+                    const double *values,
+                    const TrackState &state,
+                    std::uint32_t n)
+{
+    using Source = PoseProgram::Source;
+    if (state.hold)
+        return values[state.index];
+    const std::uint32_t i = state.index;
+    const double *tangents = values + n;
+    const double *controls = values + n;
+    if (source == Source::Mixed) {
+        controls = values + 2 * n;
+        switch (static_cast<Interpolation>(static_cast<int>(controls[4 * (n - 1) + i]))) {
+        case Interpolation::Constant:
+            source = Source::Constant;
+            break;
+        case Interpolation::Linear:
+            source = Source::Linear;
+            break;
+        case Interpolation::CatmullRom:
+            source = Source::CatmullRom;
+            break;
+        case Interpolation::Bezier:
+            source = Source::Bezier;
+            break;
+        }
+    }
+    switch (source) {
+    case Source::Static:
+    case Source::Mixed:
+    case Source::Constant:
+        return values[i];
+    case Source::Linear:
+        return (values[i] * state.toEnd + values[i + 1] * state.fromStart) / state.gap;
+    case Source::CatmullRom:
+        return hermiteCombine(state.hermite,
+                              values[i],
+                              values[i + 1],
+                              tangents[i] * state.gap,
+                              tangents[i + 1] * state.gap);
+    case Source::Bezier: {
+        const double *c = controls + 4 * i;
+        const double t = solveBezierParameter(state.fromStart, c[0], c[1], state.gap);
+        return bezierValue(t, values[i], c[2], c[3], values[i + 1]);
+    }
+    }
+    return values[i];
+}
+
+} // namespace
+
 void evaluatePoseInto(Pose &pose, const BallGraph &graph, double frame)
 {
     pose.frame = frame;
     pose.resize(graph.slotCount());
-    for (int slot : graph.evaluationOrder())
-        evaluateSlot(pose, graph, slot);
+    const PoseProgram &program = graph.poseProgram();
+
+    // Reused between calls (and per thread), so playback allocates nothing.
+    thread_local std::vector<TrackState> states;
+    states.resize(program.tracks.size());
+    for (std::size_t k = 0; k < program.tracks.size(); ++k)
+        states[k] = trackState(
+            program.tracks[k], program.trackFrames.data() + program.tracks[k].frames, frame);
+    const double *pool = program.pool.data();
+    const auto value = [&](const PoseProgram::Step &step, std::size_t c) {
+        if (step.sources[c] == PoseProgram::Source::Static)
+            return pool[step.data[c]];
+        const std::uint32_t track = step.tracks[c];
+        return channelValue(
+            step.sources[c], pool + step.data[c], states[track], program.tracks[track].count);
+    };
+
+    for (const PoseProgram::Step &step : program.steps) {
+        const int slot = step.slot;
+        ParentPlacements parents;
+        for (int i = 0; i < static_cast<int>(step.kind); ++i) {
+            parents.centers[i] = &pose.centers[step.parents[i]];
+            parents.axes[i] = &pose.axes[step.parents[i]];
+            parents.radii[i] = pose.radii[step.parents[i]];
+        }
+        const double r = value(step, 0);
+        Placement placement;
+        switch (static_cast<BallKind>(step.kind)) {
+        case BallKind::Ball0:
+            placement
+                = placeBall0(value(step, 1),
+                             value(step, 2),
+                             value(step, 3),
+                             step.rootAxes >= 0 ? program.rootAxes[step.rootAxes]
+                                                : Eigen::Matrix3d(graph.atSlot(slot)
+                                                                      .rotation.evaluate(frame)
+                                                                      .normalized()
+                                                                      .toRotationMatrix()),
+                             r);
+            break;
+        case BallKind::Ball1:
+            placement = placeBall1(parents, value(step, 1), value(step, 2), r);
+            break;
+        case BallKind::Ball2:
+            placement = placeBall2(parents, value(step, 1), r);
+            break;
+        case BallKind::Ball3:
+            placement = placeBall3(parents, step.side, r);
+            break;
+        }
+        pose.centers[slot] = placement.center;
+        pose.axes[slot] = placement.axes;
+        pose.radii[slot] = placement.radius;
+        pose.satisfied[slot] = placement.satisfied ? 1 : 0;
+    }
     // Free slots hold no ball: radius 0 keeps them out of every check.
     if (graph.size() != graph.slotCount()) {
         for (int slot = 0; slot < graph.slotCount(); ++slot) {

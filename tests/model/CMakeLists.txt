@@ -1,5 +1,6 @@
 nereid_add_test(NAME tst_kinematics SOURCES tst_kinematics.cpp LIBS nereid_test_support)
 nereid_add_test(NAME tst_documentio SOURCES tst_documentio.cpp LIBS nereid_test_support)
+nereid_add_test(NAME tst_poseprogram SOURCES tst_poseprogram.cpp LIBS nereid_test_support)
 nereid_add_test(NAME tst_edits SOURCES tst_edits.cpp LIBS nereid_test_support)
 nereid_add_test(NAME tst_collisions SOURCES tst_collisions.cpp LIBS nereid_test_support)
 qt_add_resources(tst_kinematics spec_example PREFIX / BASE ${CMAKE_SOURCE_DIR}/tests/data
