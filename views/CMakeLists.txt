@@ -4,6 +4,7 @@ add_library(nereid_views STATIC
     viewcamera.h viewcamera.cpp
     viewport.h viewport.cpp
     viewportrenderer.h viewportrenderer.cpp
+    heapreuse.h heapreuse.cpp
     outlinerdock.h outlinerdock.cpp
     propertiesdock.h propertiesdock.cpp
     historydock.h historydock.cpp

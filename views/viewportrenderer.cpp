@@ -9,12 +9,12 @@ namespace nereid {
 
 namespace {
 
-// Sphere impostors: each instance is a quad facing the eye, placed in front of the sphere and
+// Sphere impostors: each ball is a quad facing the eye, placed in front of the sphere and
 // just large enough to cover its silhouette; the fragment shader intersects the eye ray with
 // the sphere, so silhouette, shading and depth are exact at any zoom.
 const char *kSphereVertexShader = R"(#version 330 core
-layout(location = 0) in vec2 corner;   // -1..1
-layout(location = 1) in vec4 sphere;   // world center, radius
+layout(location = 0) in vec2 corner;   // -1..1, one of the quad's four
+layout(location = 1) in vec4 sphere;   // world center, radius (the same on all four)
 layout(location = 2) in vec4 color;
 uniform mat4 view;
 uniform mat4 projection;
@@ -165,24 +165,25 @@ bool ViewportRenderer::initialize(QString *error)
         return false;
     }
 
-    const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    // Each ball is four vertices of one big indexed draw rather than an instance: software
+    // rasterisers (llvmpipe) run the vertex stage once per instance, which cost more than all the
+    // pixels at 10 000 balls; a real GPU does either equally well.
     m_sphereVao.create();
     m_sphereVao.bind();
-    m_corners.create();
-    m_corners.bind();
-    m_corners.allocate(corners, int(sizeof(corners)));
+    m_sphereVertices.buffer.create();
+    m_sphereVertices.buffer.setUsagePattern(QOpenGLBuffer::DynamicDraw);
+    m_sphereVertices.buffer.bind();
+    constexpr int stride = kFloatsPerSphereVertex * sizeof(float);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    m_instances.buffer.create();
-    m_instances.buffer.setUsagePattern(QOpenGLBuffer::DynamicDraw);
-    m_instances.buffer.bind();
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float), nullptr);
-    glVertexAttribDivisor(1, 1);
+    glVertexAttribPointer(
+        1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void *>(2 * sizeof(float)));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(
-        2, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float), reinterpret_cast<void *>(4 * sizeof(float)));
-    glVertexAttribDivisor(2, 1);
+        2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void *>(6 * sizeof(float)));
+    m_sphereIndices.create();
+    m_sphereIndices.bind();
     m_sphereVao.release();
 
     const auto lineVao = [this](QOpenGLVertexArrayObject &vao, QOpenGLBuffer &buffer) {
@@ -218,9 +219,9 @@ bool ViewportRenderer::initialize(QString *error)
     m_skinIndices.bind();
     m_skinVao.release();
 
-    m_instances.uploaded.clear();
+    m_sphereVertices.uploaded.clear();
     m_struts.uploaded.clear();
-    m_instanceCount = m_strutVertexCount = m_gridVertexCount = 0;
+    m_instanceCount = m_strutVertexCount = m_gridVertexCount = m_sphereIndexCapacity = 0;
     m_gridKey = {};
     m_skinUploaded = false;
     m_ready = true;
@@ -235,8 +236,8 @@ void ViewportRenderer::release()
     m_strutVao.destroy();
     m_gridVao.destroy();
     m_skinVao.destroy();
-    m_corners.destroy();
-    m_instances.buffer.destroy();
+    m_sphereVertices.buffer.destroy();
+    m_sphereIndices.destroy();
     m_struts.buffer.destroy();
     m_grid.destroy();
     m_skinVertices.destroy();
@@ -244,7 +245,7 @@ void ViewportRenderer::release()
     m_sphereProgram.reset();
     m_lineProgram.reset();
     m_skinProgram.reset();
-    m_instances.uploaded.clear();
+    m_sphereVertices.uploaded.clear();
     m_struts.uploaded.clear();
     m_skinUploaded = false;
     m_ready = false;
@@ -281,9 +282,9 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
         if (slot >= 0)
             m_selectedSlots[std::size_t(slot)] = 1;
     }
-    m_nextInstances.clear();
+    m_nextSphereVertices.clear();
     m_nextStruts.clear();
-    m_nextInstances.reserve(std::size_t(graph.size()) * 8);
+    m_nextSphereVertices.reserve(std::size_t(graph.size()) * 4 * kFloatsPerSphereVertex);
     for (int slot : graph.order()) {
         if (slot >= pose.slotCount())
             continue;
@@ -294,24 +295,46 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
         if (m_selectedSlots[std::size_t(slot)])
             color = {1.0f, 0.9f, 0.1f, 1};
         const Eigen::Vector3d &c = pose.centers[slot];
-        m_nextInstances.insert(m_nextInstances.end(),
-                               {float(c.x()),
-                                float(c.y()),
-                                float(c.z()),
-                                float(pose.radii[slot]),
-                                color[0],
-                                color[1],
-                                color[2],
-                                color[3]});
+        for (const auto &[u, v] :
+             {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {-1.0f, 1.0f}, {1.0f, 1.0f}})
+            m_nextSphereVertices.insert(m_nextSphereVertices.end(),
+                                        {u,
+                                         v,
+                                         float(c.x()),
+                                         float(c.y()),
+                                         float(c.z()),
+                                         float(pose.radii[slot]),
+                                         color[0],
+                                         color[1],
+                                         color[2],
+                                         color[3]});
         for (int parentSlot : graph.parentSlots(slot))
             if (parentSlot >= 0 && parentSlot < pose.slotCount())
                 pushLine(m_nextStruts, c, pose.centers[parentSlot], {0.1f, 0.1f, 0.12f});
     }
     if (!m_ready)
         return;
-    m_lastUploadBytes = upload(m_instances, m_nextInstances) + upload(m_struts, m_nextStruts);
-    m_instanceCount = int(m_nextInstances.size() / 8);
+    m_lastUploadBytes
+        = upload(m_sphereVertices, m_nextSphereVertices) + upload(m_struts, m_nextStruts);
+    m_instanceCount = int(m_nextSphereVertices.size() / (4 * kFloatsPerSphereVertex));
+    ensureSphereIndices(m_instanceCount);
     m_strutVertexCount = int(m_nextStruts.size() / 6);
+}
+
+void ViewportRenderer::ensureSphereIndices(int balls)
+{
+    if (balls <= m_sphereIndexCapacity)
+        return;
+    // Two triangles per ball over its four vertices; grown by doubling, never shrunk.
+    m_sphereIndexCapacity = std::max(balls, 2 * m_sphereIndexCapacity);
+    std::vector<quint32> indices;
+    indices.reserve(std::size_t(m_sphereIndexCapacity) * 6);
+    for (quint32 base = 0; base < quint32(m_sphereIndexCapacity) * 4; base += 4)
+        indices.insert(indices.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+    m_sphereVao.bind();
+    m_sphereIndices.bind();
+    m_sphereIndices.allocate(indices.data(), int(indices.size() * sizeof(quint32)));
+    m_sphereVao.release();
 }
 
 void ViewportRenderer::setSkin(std::shared_ptr<const SkinGeometry> skin)
@@ -431,7 +454,7 @@ void ViewportRenderer::render(const ViewCamera &camera)
         m_sphereProgram->setUniformValue("projection", projection);
         m_sphereProgram->setUniformValue("nearPlane", camera.nearPlane());
         m_sphereVao.bind();
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, m_instanceCount);
+        glDrawElements(GL_TRIANGLES, 6 * m_instanceCount, GL_UNSIGNED_INT, nullptr);
         m_sphereVao.release();
     }
     switch (m_mode) {

@@ -27,9 +27,9 @@ struct SkinGeometry
 };
 
 /// Draws a posed ball graph (and optionally its skin) with OpenGL 3.3 core into whatever
-/// framebuffer is bound: balls as instanced ray-cast sphere impostors (two triangles each, exact
-/// silhouette and depth), struts and a ground grid as lines. GPU buffers are kept between frames:
-/// setBalls() uploads only the range of instances and struts that changed, with one
+/// framebuffer is bound: balls as ray-cast sphere impostors (two triangles each, exact
+/// silhouette and depth, all balls in one indexed draw), struts and a ground grid as lines. GPU buffers are kept between frames:
+/// setBalls() uploads only the range of ball vertices and struts that changed, with one
 /// glBufferSubData each, so a redraw that changes nothing uploads nothing. No widget: the
 /// Viewport and the benchmark both drive it. Every function needs the renderer's context current.
 class ViewportRenderer : protected QOpenGLExtraFunctions
@@ -68,7 +68,10 @@ private:
         QOpenGLBuffer buffer{QOpenGLBuffer::VertexBuffer};
         std::vector<float> uploaded;
     };
+    static constexpr int kFloatsPerSphereVertex = 10; ///< corner (2), sphere (4), colour (4)
+
     qint64 upload(MirroredBuffer &target, const std::vector<float> &next);
+    void ensureSphereIndices(int balls);
     void updateGrid(const ViewCamera &camera);
     void drawSkin(const QMatrix4x4 &view,
                   const QMatrix4x4 &projection,
@@ -86,19 +89,20 @@ private:
     QOpenGLVertexArrayObject m_strutVao;
     QOpenGLVertexArrayObject m_gridVao;
     QOpenGLVertexArrayObject m_skinVao;
-    QOpenGLBuffer m_corners{QOpenGLBuffer::VertexBuffer};
-    MirroredBuffer m_instances;
+    MirroredBuffer m_sphereVertices;
+    QOpenGLBuffer m_sphereIndices{QOpenGLBuffer::IndexBuffer};
     MirroredBuffer m_struts;
     QOpenGLBuffer m_grid{QOpenGLBuffer::VertexBuffer};
     QOpenGLBuffer m_skinVertices{QOpenGLBuffer::VertexBuffer};
     QOpenGLBuffer m_skinIndices{QOpenGLBuffer::IndexBuffer};
 
     // CPU-side scratch reused frame to frame, so setBalls() allocates nothing once warm.
-    std::vector<float> m_nextInstances;
+    std::vector<float> m_nextSphereVertices;
     std::vector<float> m_nextStruts;
     std::vector<char> m_selectedSlots;
 
-    int m_instanceCount = 0;
+    int m_instanceCount = 0; ///< balls in the sphere buffer
+    int m_sphereIndexCapacity = 0;
     int m_strutVertexCount = 0;
     int m_gridVertexCount = 0;
     std::array<double, 4> m_gridKey{}; ///< spacing and centre the grid buffer was made for

@@ -4,6 +4,7 @@
 
 #ifdef NEREID_HAVE_RENDER
 #include "app/cli/rendercommand.h"
+#include "views/heapreuse.h"
 
 #include <QGuiApplication>
 #endif
@@ -21,8 +22,10 @@ namespace {
 std::unique_ptr<QCoreApplication> makeApplication(int &argc, char **argv)
 {
 #ifdef NEREID_HAVE_RENDER
-    if (argc > 1 && std::strcmp(argv[1], "render") == 0 && nereid::renderDisplayAvailable())
+    if (argc > 1 && std::strcmp(argv[1], "render") == 0 && nereid::renderDisplayAvailable()) {
+        nereid::keepFreedHeapForReuse();
         return std::make_unique<QGuiApplication>(argc, argv);
+    }
 #endif
     return std::make_unique<QCoreApplication>(argc, argv);
 }

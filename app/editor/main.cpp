@@ -1,4 +1,5 @@
 #include "app/editor/mainwindow.h"
+#include "views/heapreuse.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -6,6 +7,7 @@
 
 int main(int argc, char *argv[])
 {
+    nereid::keepFreedHeapForReuse();
     QSurfaceFormat format;
     format.setVersion(3, 3);
     format.setProfile(QSurfaceFormat::CoreProfile);

@@ -4,6 +4,7 @@
 // changed (one ball's colour uploaded). Run under `xvfb-run -a` (QOpenGLContext needs a display).
 #include "model/scene.h"
 #include "tests/support/randomcreature.h"
+#include "views/heapreuse.h"
 #include "views/viewportrenderer.h"
 
 #include <QGuiApplication>
@@ -127,6 +128,20 @@ void frameStatic(benchmark::State &state)
 }
 BENCHMARK(frameStatic)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// The same frame drawn again: the renderer's and the rasteriser's cost with nothing to update.
+void frameRepeat(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(int(state.range(0)));
+    for (auto _ : state) {
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    reportFps(state);
+}
+BENCHMARK(frameRepeat)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 /// Playback: every frame re-poses all 10 000 balls, uploads them and draws.
 void framePoseChange(benchmark::State &state)
 {
@@ -190,6 +205,9 @@ BENCHMARK(updateBallsOnly)->Arg(4)->Unit(benchmark::kMicrosecond);
 int main(int argc, char **argv)
 {
     benchmark::Initialize(&argc, argv);
+    // As the editor does; NEREID_BENCH_DEFAULT_HEAP=1 measures with glibc's default trimming.
+    if (qEnvironmentVariableIntValue("NEREID_BENCH_DEFAULT_HEAP") != 1)
+        keepFreedHeapForReuse();
     QGuiApplication app(argc, argv);
     if (fixture().ok)
         benchmark::AddCustomContext("gl_renderer",
