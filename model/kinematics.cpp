@@ -48,17 +48,43 @@ Placement placeBall0(double x, double y, double z, const Eigen::Matrix3d &axes, 
     return placement;
 }
 
-Placement placeBall1(const ParentPlacements &parents, double theta1, double theta2, double r)
+// Writes a Ball1's centre and axes; inlined into both placeBall() and the pose program's loop,
+// so that both compute the same numbers.
+[[gnu::always_inline]] inline void placeBall1Into(const Eigen::Vector3d &parentCenter,
+                                                  const Eigen::Matrix3d &parentAxes,
+                                                  double parentRadius,
+                                                  double theta1,
+                                                  double theta2,
+                                                  double r,
+                                                  Eigen::Vector3d &center,
+                                                  Eigen::Matrix3d &axes)
 {
     const double t1 = theta1 * kDegree;
     const double t2 = theta2 * kDegree;
     const double c1 = std::cos(t1), s1 = std::sin(t1), c2 = std::cos(t2), s2 = std::sin(t2);
-    Eigen::Matrix3d turn;
-    turn << c1 * c2, -c1 * s2, s1, s2, c2, 0, -s1 * c2, s1 * s2, c1;
+    // axes = parentAxes · Ry(t1)·Rz(t2), a column at a time (the turn's (1, 2) entry is 0),
+    // summing over the parent's axes in order as the matrix product does.
+    const Eigen::Vector3d px = parentAxes.col(0);
+    const Eigen::Vector3d py = parentAxes.col(1);
+    const Eigen::Vector3d pz = parentAxes.col(2);
+    axes.col(0) = px * (c1 * c2) + py * s2 + pz * (-s1 * c2);
+    axes.col(1) = px * (-c1 * s2) + py * c2 + pz * (s1 * s2);
+    axes.col(2) = px * s1 + pz * c1;
+    center = parentCenter + (parentRadius + r) * axes.col(0);
+}
+
+Placement placeBall1(const ParentPlacements &parents, double theta1, double theta2, double r)
+{
     Placement placement;
     placement.radius = r;
-    placement.axes = *parents.axes[0] * turn;
-    placement.center = *parents.centers[0] + (parents.radii[0] + r) * placement.axes.col(0);
+    placeBall1Into(*parents.centers[0],
+                   *parents.axes[0],
+                   parents.radii[0],
+                   theta1,
+                   theta2,
+                   r,
+                   placement.center,
+                   placement.axes);
     return placement;
 }
 
@@ -295,10 +321,10 @@ TrackState trackState(const PoseProgram::Track &track, const double *frames, dou
 }
 
 // ... and the part that reads the channel's own numbers.
-double channelValue(PoseProgram::Source source,
-                    const double *values,
-                    const TrackState &state,
-                    std::uint32_t n)
+[[gnu::always_inline]] inline double channelValue(PoseProgram::Source source,
+                                                  const double *values,
+                                                  const TrackState &state,
+                                                  std::uint32_t n)
 {
     using Source = PoseProgram::Source;
     if (state.hold)
@@ -370,13 +396,28 @@ void evaluatePoseInto(Pose &pose, const BallGraph &graph, double frame)
 
     for (const PoseProgram::Step &step : program.steps) {
         const int slot = step.slot;
+        const double r = value(step, 0);
+        if (step.kind == static_cast<std::uint8_t>(BallKind::Ball1)) {
+            // The common case, written straight into the pose.
+            const int parent = step.parents[0];
+            placeBall1Into(pose.centers[parent],
+                           pose.axes[parent],
+                           pose.radii[parent],
+                           value(step, 1),
+                           value(step, 2),
+                           r,
+                           pose.centers[slot],
+                           pose.axes[slot]);
+            pose.radii[slot] = r;
+            pose.satisfied[slot] = 1;
+            continue;
+        }
         ParentPlacements parents;
         for (int i = 0; i < static_cast<int>(step.kind); ++i) {
             parents.centers[i] = &pose.centers[step.parents[i]];
             parents.axes[i] = &pose.axes[step.parents[i]];
             parents.radii[i] = pose.radii[step.parents[i]];
         }
-        const double r = value(step, 0);
         Placement placement;
         switch (static_cast<BallKind>(step.kind)) {
         case BallKind::Ball0:
@@ -392,8 +433,6 @@ void evaluatePoseInto(Pose &pose, const BallGraph &graph, double frame)
                              r);
             break;
         case BallKind::Ball1:
-            placement = placeBall1(parents, value(step, 1), value(step, 2), r);
-            break;
         case BallKind::Ball2:
             placement = placeBall2(parents, value(step, 1), r);
             break;
