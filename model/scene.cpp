@@ -29,13 +29,21 @@ Scene::Scene(BallGraph graph, double frame)
 
 void Scene::setFrame(double frame)
 {
-    m_pose = evaluatePose(m_graph, frame);
+    evaluatePoseInto(m_pose, m_graph, frame);
+    m_indexStale = true;
+}
+
+void Scene::ensureIndex() const
+{
+    if (!m_indexStale)
+        return;
     std::vector<double> radii = m_pose.radii;
     for (int slot = 0; slot < m_graph.slotCount(); ++slot) {
         if (!m_graph.isSlotUsed(slot))
             radii[slot] = 0;
     }
     m_index.build(m_pose.centers, radii);
+    m_indexStale = false;
 }
 
 Scene::Moved Scene::applyToGraphAndPose(const GraphChange &change)
@@ -61,6 +69,8 @@ Scene::Moved Scene::applyToGraphAndPose(const GraphChange &change)
 
 void Scene::updateIndex(const Moved &moved)
 {
+    if (m_indexStale)
+        return; // rebuilt from the new pose when next needed
     for (int slot : moved.removedSlots)
         m_index.remove(slot);
     for (int slot : moved.slotList)
@@ -74,6 +84,7 @@ void Scene::apply(const GraphChange &change)
 
 std::optional<Refusal> Scene::tryApply(const GraphChange &change)
 {
+    ensureIndex(); // the checks below query it with the places from before the change
     // Remember, before the change, what every ball it can move looked like.
     std::unordered_map<int, const Ball *> before;
     std::vector<int> oldSlotsOfChanged;
@@ -203,7 +214,7 @@ bool Scene::collidesWithOthers(const Eigen::Vector3d &center,
                                const std::vector<int> &linkedIds) const
 {
     bool collides = false;
-    m_index.query(center, radius, [&](int slot) {
+    index().query(center, radius, [&](int slot) {
         if (collides || !m_graph.isSlotUsed(slot))
             return;
         const int id = m_graph.atSlot(slot).id;
@@ -216,7 +227,7 @@ bool Scene::collidesWithOthers(const Eigen::Vector3d &center,
 
 std::vector<std::pair<int, int>> Scene::collidingPairs() const
 {
-    return nereid::collidingPairs(m_graph, m_pose, m_index);
+    return nereid::collidingPairs(m_graph, m_pose, index());
 }
 
 } // namespace nereid

@@ -22,6 +22,8 @@ struct Refusal
 
 /// A graph posed at one frame, with the collision index of that pose. Applies changes
 /// incrementally: only the balls a change moves are re-evaluated and checked against the rest.
+/// The index is rebuilt lazily after setFrame(), at the first question that needs it, so
+/// playback (a new frame every tick, no edits) never pays for it.
 class Scene
 {
 public:
@@ -32,10 +34,14 @@ public:
     /// Gives the graph away (the scene is empty afterwards).
     BallGraph takeGraph() { return std::move(m_graph); }
     const Pose &pose() const { return m_pose; }
-    const CollisionIndex &index() const { return m_index; }
+    const CollisionIndex &index() const
+    {
+        ensureIndex();
+        return m_index;
+    }
     double frame() const { return m_pose.frame; }
 
-    /// Re-evaluates every ball at \a frame and rebuilds the index.
+    /// Re-evaluates every ball at \a frame; the index follows when next needed.
     void setFrame(double frame);
 
     /// Applies \a change unless it creates a colliding pair that did not collide before (spec
@@ -62,10 +68,12 @@ private:
     };
     Moved applyToGraphAndPose(const GraphChange &change);
     void updateIndex(const Moved &moved);
+    void ensureIndex() const;
 
     BallGraph m_graph;
     Pose m_pose;
-    CollisionIndex m_index;
+    mutable CollisionIndex m_index;
+    mutable bool m_indexStale = true; ///< the pose moved on since the index was built
 };
 
 } // namespace nereid
