@@ -1,7 +1,9 @@
 // Viewport benchmarks: one frame of the ViewportRenderer with 10 000 balls drawn into a
 // 1280 × 800 framebuffer object (argument: MSAA samples, 4 as the Viewport uses, or 0), waited
-// for with glFinish: a static redraw (camera moved), a redraw after the pose changed (playback: evaluate + upload + draw) and after the selection
-// changed (one ball's colour uploaded). Run under `xvfb-run -a` (QOpenGLContext needs a display).
+// for with glFinish: the same frame again, a redraw with the camera moved, a redraw after the
+// pose changed (playback: evaluate + upload + draw) and after the selection changed (one ball's
+// colour uploaded). CPU time is the whole process's (Mesa's rasteriser threads included), so on
+// a loaded machine CPU / cores bounds what the frame costs. Run under `xvfb-run -a`.
 #include "model/scene.h"
 #include "tests/support/randomcreature.h"
 #include "views/heapreuse.h"
@@ -126,7 +128,12 @@ void frameStatic(benchmark::State &state)
     }
     reportFps(state);
 }
-BENCHMARK(frameStatic)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(frameStatic)
+    ->Arg(4)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// The same frame drawn again: the renderer's and the rasteriser's cost with nothing to update.
 void frameRepeat(benchmark::State &state)
@@ -140,7 +147,12 @@ void frameRepeat(benchmark::State &state)
     }
     reportFps(state);
 }
-BENCHMARK(frameRepeat)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(frameRepeat)
+    ->Arg(4)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// Playback: every frame re-poses all 10 000 balls, uploads them and draws.
 void framePoseChange(benchmark::State &state)
@@ -161,7 +173,12 @@ void framePoseChange(benchmark::State &state)
     reportFps(state);
     state.counters["upload_kB"] = double(bytes) / 1024.0 / double(state.iterations());
 }
-BENCHMARK(framePoseChange)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(framePoseChange)
+    ->Arg(4)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// A click: the selection moves to another ball; only two balls' colours go to the GPU.
 void frameSelectionChange(benchmark::State &state)
@@ -181,7 +198,11 @@ void frameSelectionChange(benchmark::State &state)
     reportFps(state);
     state.counters["upload_kB"] = double(bytes) / 1024.0 / double(state.iterations());
 }
-BENCHMARK(frameSelectionChange)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(frameSelectionChange)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// The CPU side of a pose update alone: filling and diffing the instance arrays, uploading.
 void updateBallsOnly(benchmark::State &state)
