@@ -136,16 +136,18 @@ QString string(const Path &path, const JsonValue &value)
     return value.toString();
 }
 
-/// The value of one key: a number for scalar channels, an array of `width` numbers otherwise.
-using KeyValueReader = std::function<void(const Path &path, const JsonValue &value)>;
-
-struct KeyCommon
+/// A string member's UTF-8 bytes (no copy); refuses a non-string like string() does.
+std::string_view utf8String(const Path &path, const JsonValue &value)
 {
-    double frame = 0;
-    Interpolation interp = Interpolation::Linear;
-    HandleType handles = HandleType::AutoClamped;
-    Eigen::Vector2d left{0, 0}, right{0, 0};
-};
+    if (!value.isString())
+        wrongType(path, value, "a string");
+    return value.utf8();
+}
+
+QString fromUtf8(std::string_view bytes)
+{
+    return QString::fromUtf8(bytes.data(), qsizetype(bytes.size()));
+}
 
 Eigen::Vector2d handle(const Path &path, const JsonValue &value)
 {
@@ -156,76 +158,110 @@ Eigen::Vector2d handle(const Path &path, const JsonValue &value)
     return {number(element(path, 0), pair[0]), number(element(path, 1), pair[1])};
 }
 
-/// Reads the "keys" and "extrapolation" of an animated channel; calls \a readValue for each
-/// key's value and returns the parts every key shares.
-std::vector<KeyCommon> readKeys(const Path &path,
-                                const JsonValue &channel,
-                                Extrapolation *extrapolation,
-                                const KeyValueReader &readValue)
+/// The members of one key, gathered in one pass (a repeated member: the last one counts).
+struct KeyMembers
+{
+    JsonValue frame, value, interp, handles, left, right;
+
+    explicit KeyMembers(const JsonValue &key)
+    {
+        for (const JsonValue::Member m : key.members()) {
+            const std::string_view name = m.name;
+            if (name == "frame")
+                frame = m.value;
+            else if (name == "value")
+                value = m.value;
+            else if (name == "interp")
+                interp = m.value;
+            else if (name == "handles")
+                handles = m.value;
+            else if (name == "left")
+                left = m.value;
+            else if (name == "right")
+                right = m.value;
+        }
+    }
+};
+
+/// Reads the "keys" and "extrapolation" of an animated channel into keys with everything but
+/// the value; \a readValue(path, json) reads each key's value (in file order, between the frame
+/// and the interpolation, so errors are reported in the same order as the members are checked)
+/// and returns what goes into Key::value.
+template<typename ReadValue>
+std::vector<Key> readKeys(const Path &path,
+                          const JsonValue &channel,
+                          Extrapolation *extrapolation,
+                          const ReadValue &readValue)
 {
     const Path keysPath = member(path, "keys");
-    if (!channel.contains(QLatin1String("keys")))
+    JsonValue keysValue, extrapolationValue;
+    for (const JsonValue::Member m : channel.members()) {
+        if (m.name == "keys")
+            keysValue = m.value;
+        else if (m.name == "extrapolation")
+            extrapolationValue = m.value;
+    }
+    if (!keysValue.exists())
         fail(path, QStringLiteral("an animated channel needs \"keys\""));
-    const JsonValue &keys = array(keysPath, channel.value(QLatin1String("keys")));
+    const JsonValue &keys = array(keysPath, keysValue);
     if (keys.isEmpty())
         fail(keysPath, QStringLiteral("an animated channel needs at least one key"));
     *extrapolation = Extrapolation::Constant;
-    if (channel.contains(QLatin1String("extrapolation"))) {
+    if (extrapolationValue.exists()) {
         const Path extrapolationPath = member(path, "extrapolation");
-        const QString name
-            = string(extrapolationPath, channel.value(QLatin1String("extrapolation")));
-        const auto parsed = extrapolationFromName(name.toStdString());
+        const std::string_view name = utf8String(extrapolationPath, extrapolationValue);
+        const auto parsed = extrapolationFromName(name);
         if (!parsed)
             fail(extrapolationPath,
                  QStringLiteral("unknown extrapolation \"%1\" (use \"constant\" or \"cycle\")")
-                     .arg(name));
+                     .arg(fromUtf8(name)));
         *extrapolation = *parsed;
     }
-    std::vector<KeyCommon> result;
-    result.reserve(keys.size());
+    std::vector<Key> result;
+    result.reserve(static_cast<std::size_t>(keys.size()));
     for (qsizetype i = 0; i < keys.size(); ++i) {
         const Path keyPath = element(keysPath, i);
-        const JsonValue &key = object(keyPath, keys[i]);
-        KeyCommon common;
-        if (!key.contains(QLatin1String("frame")))
+        const KeyMembers members(object(keyPath, keys[i]));
+        Key key;
+        if (!members.frame.exists())
             fail(keyPath, QStringLiteral("a key needs a \"frame\""));
-        common.frame = number(member(keyPath, "frame"), key.value(QLatin1String("frame")));
-        if (!result.empty() && !(common.frame > result.back().frame))
+        key.frame = number(member(keyPath, "frame"), members.frame);
+        if (!result.empty() && !(key.frame > result.back().frame))
             fail(member(keyPath, "frame"),
                  QStringLiteral("keys must be in increasing frame order, with distinct frames "
                                 "(%1 after %2)")
-                     .arg(common.frame)
+                     .arg(key.frame)
                      .arg(result.back().frame));
-        if (!key.contains(QLatin1String("value")))
+        if (!members.value.exists())
             fail(keyPath, QStringLiteral("a key needs a \"value\""));
-        readValue(member(keyPath, "value"), key.value(QLatin1String("value")));
-        if (key.contains(QLatin1String("interp"))) {
+        key.value = readValue(member(keyPath, "value"), members.value);
+        if (members.interp.exists()) {
             const Path interpPath = member(keyPath, "interp");
-            const QString name = string(interpPath, key.value(QLatin1String("interp")));
-            const auto parsed = interpolationFromName(name.toStdString());
+            const std::string_view name = utf8String(interpPath, members.interp);
+            const auto parsed = interpolationFromName(name);
             if (!parsed)
                 fail(interpPath,
                      QStringLiteral("unknown interpolation \"%1\" (use constant, "
                                     "linear, catmull-rom or bezier)")
-                         .arg(name));
-            common.interp = *parsed;
+                         .arg(fromUtf8(name)));
+            key.interp = *parsed;
         }
-        if (key.contains(QLatin1String("handles"))) {
+        if (members.handles.exists()) {
             const Path handlesPath = member(keyPath, "handles");
-            const QString name = string(handlesPath, key.value(QLatin1String("handles")));
-            const auto parsed = handleTypeFromName(name.toStdString());
+            const std::string_view name = utf8String(handlesPath, members.handles);
+            const auto parsed = handleTypeFromName(name);
             if (!parsed)
                 fail(handlesPath,
                      QStringLiteral("unknown handle type \"%1\" (use auto-clamped, "
                                     "auto, vector, aligned or free)")
-                         .arg(name));
-            common.handles = *parsed;
+                         .arg(fromUtf8(name)));
+            key.handles = *parsed;
         }
-        if (key.contains(QLatin1String("left")))
-            common.left = handle(member(keyPath, "left"), key.value(QLatin1String("left")));
-        if (key.contains(QLatin1String("right")))
-            common.right = handle(member(keyPath, "right"), key.value(QLatin1String("right")));
-        result.push_back(common);
+        if (members.left.exists())
+            key.left = handle(member(keyPath, "left"), members.left);
+        if (members.right.exists())
+            key.right = handle(member(keyPath, "right"), members.right);
+        result.push_back(key);
     }
     return result;
 }
@@ -236,21 +272,8 @@ Channel readScalarChannel(const Path &path, const JsonValue &value)
         return Channel(number(path, value));
     if (!value.isObject())
         wrongType(path, value, "a number or an animated channel object");
-    std::vector<double> values;
     Extrapolation extrapolation;
-    const std::vector<KeyCommon> common
-        = readKeys(path, value, &extrapolation, [&](const Path &p, const JsonValue &v) {
-              values.push_back(number(p, v));
-          });
-    std::vector<Key> keys(common.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        keys[i].frame = common[i].frame;
-        keys[i].value = values[i];
-        keys[i].interp = common[i].interp;
-        keys[i].handles = common[i].handles;
-        keys[i].left = common[i].left;
-        keys[i].right = common[i].right;
-    }
+    std::vector<Key> keys = readKeys(path, value, &extrapolation, number);
     Channel channel;
     channel.setKeys(std::move(keys));
     channel.setExtrapolation(extrapolation);
@@ -280,9 +303,10 @@ QuatChannel readRotation(const Path &path, const JsonValue &value)
         wrongType(path, value, "[w, x, y, z] or an animated channel object");
     std::vector<Eigen::Quaterniond> values;
     Extrapolation extrapolation;
-    const std::vector<KeyCommon> common
+    const std::vector<Key> common
         = readKeys(path, value, &extrapolation, [&](const Path &p, const JsonValue &v) {
               values.push_back(quaternion(p, v));
+              return 0.0;
           });
     std::vector<QuatChannel::Key> keys(common.size());
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -314,7 +338,7 @@ std::array<Channel, 3> readTranslation(const Path &path, const JsonValue &value)
         wrongType(path, value, "[x, y, z] or an animated channel object");
     std::vector<Eigen::Vector3d> values;
     Extrapolation extrapolation;
-    const std::vector<KeyCommon> common
+    const std::vector<Key> common
         = readKeys(path, value, &extrapolation, [&](const Path &p, const JsonValue &v) {
               const JsonValue &parts = array(p, v);
               if (parts.size() != 3)
@@ -322,6 +346,7 @@ std::array<Channel, 3> readTranslation(const Path &path, const JsonValue &value)
               values.emplace_back(number(element(p, 0), parts[0]),
                                   number(element(p, 1), parts[1]),
                                   number(element(p, 2), parts[2]));
+              return 0.0;
           });
     for (int axis = 0; axis < 3; ++axis) {
         std::vector<Key> keys(common.size());
@@ -354,82 +379,110 @@ void requirePositive(const Path &path, const Channel &radius)
     }
 }
 
-const std::unordered_set<std::string_view> &knownBallMembers()
+/// The members of a ball, gathered in one pass (a repeated member: the last one counts).
+struct BallMembers
 {
-    static const std::unordered_set<std::string_view> known{"id",
-                                                            "name",
-                                                            "parents",
-                                                            "radius",
-                                                            "translation",
-                                                            "rotation",
-                                                            "theta1",
-                                                            "theta2",
-                                                            "phi",
-                                                            "side"};
-    return known;
-}
+    JsonValue id, name, parents, radius, translation, rotation, theta1, theta2, phi, side;
+    bool hasUnknown = false;
+
+    explicit BallMembers(const JsonValue &object)
+    {
+        for (const JsonValue::Member m : object.members()) {
+            if (JsonValue *known = find(m.name))
+                *known = m.value;
+            else
+                hasUnknown = true;
+        }
+    }
+
+    JsonValue *find(std::string_view member)
+    {
+        switch (member.size()) {
+        case 2:
+            return member == "id" ? &id : nullptr;
+        case 3:
+            return member == "phi" ? &phi : nullptr;
+        case 4:
+            return member == "name" ? &name : member == "side" ? &side : nullptr;
+        case 6:
+            if (member == "radius")
+                return &radius;
+            if (member == "theta1")
+                return &theta1;
+            return member == "theta2" ? &theta2 : nullptr;
+        case 7:
+            return member == "parents" ? &parents : nullptr;
+        case 8:
+            return member == "rotation" ? &rotation : nullptr;
+        case 11:
+            return member == "translation" ? &translation : nullptr;
+        default:
+            return nullptr;
+        }
+    }
+};
 
 Ball readBall(const Path &path, const JsonValue &value)
 {
     const JsonValue &object = nereid::object(path, value);
+    BallMembers members(object);
     Ball ball;
-    if (!object.contains(QLatin1String("id")))
+    if (!members.id.exists())
         fail(path, QStringLiteral("every ball needs an \"id\""));
-    ball.id = wholeNumber(member(path, "id"), object.value(QLatin1String("id")), 0);
-    if (object.contains(QLatin1String("name")))
-        ball.name = string(member(path, "name"), object.value(QLatin1String("name")));
-    if (object.contains(QLatin1String("parents"))) {
+    ball.id = wholeNumber(member(path, "id"), members.id, 0);
+    if (members.name.exists())
+        ball.name = string(member(path, "name"), members.name);
+    if (members.parents.exists()) {
         const Path parentsPath = member(path, "parents");
-        const JsonValue &parents = array(parentsPath, object.value(QLatin1String("parents")));
+        const JsonValue &parents = array(parentsPath, members.parents);
         if (parents.size() > 3)
             fail(parentsPath,
                  QStringLiteral("a ball has at most 3 parents, found %1").arg(parents.size()));
+        ball.parents.reserve(static_cast<std::size_t>(parents.size()));
         for (qsizetype i = 0; i < parents.size(); ++i)
             ball.parents.push_back(wholeNumber(element(parentsPath, i), parents[i], 0));
     }
-    if (!object.contains(QLatin1String("radius")))
+    if (!members.radius.exists())
         fail(path, QStringLiteral("every ball needs a \"radius\""));
-    ball.radius = readScalarChannel(member(path, "radius"), object.value(QLatin1String("radius")));
+    ball.radius = readScalarChannel(member(path, "radius"), members.radius);
     requirePositive(member(path, "radius"), ball.radius);
 
     const BallKind kind = ball.kind();
-    auto belongs = [&](const char *name, Dof dof) {
-        if (!object.contains(QLatin1String(name)))
+    auto belongs = [&](const JsonValue &dof, const char *name, Dof which) {
+        if (!dof.exists())
             return false;
-        if (!dofBelongsTo(dof, kind))
+        if (!dofBelongsTo(which, kind))
             fail(member(path, name),
                  QStringLiteral("a %1 has no %2 (it has %3 parents)")
                      .arg(kindName(kind), QString::fromLatin1(name))
                      .arg(ball.parents.size()));
         return true;
     };
-    if (belongs("translation", Dof::TranslationX))
-        ball.translation = readTranslation(member(path, "translation"),
-                                           object.value(QLatin1String("translation")));
-    if (belongs("rotation", Dof::Rotation))
-        ball.rotation
-            = readRotation(member(path, "rotation"), object.value(QLatin1String("rotation")));
-    if (belongs("theta1", Dof::Theta1))
-        ball.theta1
-            = readScalarChannel(member(path, "theta1"), object.value(QLatin1String("theta1")));
-    if (belongs("theta2", Dof::Theta2))
-        ball.theta2
-            = readScalarChannel(member(path, "theta2"), object.value(QLatin1String("theta2")));
-    if (belongs("phi", Dof::Phi))
-        ball.phi = readScalarChannel(member(path, "phi"), object.value(QLatin1String("phi")));
-    if (object.contains(QLatin1String("side"))) {
+    if (belongs(members.translation, "translation", Dof::TranslationX))
+        ball.translation = readTranslation(member(path, "translation"), members.translation);
+    if (belongs(members.rotation, "rotation", Dof::Rotation))
+        ball.rotation = readRotation(member(path, "rotation"), members.rotation);
+    if (belongs(members.theta1, "theta1", Dof::Theta1))
+        ball.theta1 = readScalarChannel(member(path, "theta1"), members.theta1);
+    if (belongs(members.theta2, "theta2", Dof::Theta2))
+        ball.theta2 = readScalarChannel(member(path, "theta2"), members.theta2);
+    if (belongs(members.phi, "phi", Dof::Phi))
+        ball.phi = readScalarChannel(member(path, "phi"), members.phi);
+    if (members.side.exists()) {
         const Path sidePath = member(path, "side");
         if (kind != BallKind::Ball3)
             fail(sidePath,
                  QStringLiteral("a %1 has no side (only a Ball3 has one)").arg(kindName(kind)));
-        const double side = number(sidePath, object.value(QLatin1String("side")));
+        const double side = number(sidePath, members.side);
         if (side != 1 && side != -1)
             fail(sidePath, QStringLiteral("side must be 1 or -1, found %1").arg(side));
         ball.side = static_cast<int>(side);
     }
-    for (const JsonValue::Member m : object.members()) {
-        if (!knownBallMembers().count(m.name))
-            ball.unknownMembers.insert(m.key(), m.value.toQJsonValue());
+    if (members.hasUnknown) {
+        for (const JsonValue::Member m : object.members()) {
+            if (!members.find(m.name))
+                ball.unknownMembers.insert(m.key(), m.value.toQJsonValue());
+        }
     }
     return ball;
 }

@@ -94,11 +94,12 @@ private:
         case '[':
             return parseArray(depth + 1);
         case '"': {
-            QString text;
             const std::uint32_t node = addNode(JsonValue::Type::String);
-            if (parseString(&text)) {
-                m_tree.nodes[node].first = static_cast<std::uint32_t>(m_tree.strings.size());
-                m_tree.strings.push_back(std::move(text));
+            const std::size_t offset = m_tree.strings.size();
+            if (parseString(&m_tree.strings)) {
+                m_tree.nodes[node].first = static_cast<std::uint32_t>(offset);
+                m_tree.nodes[node].count
+                    = static_cast<std::uint32_t>(m_tree.strings.size() - offset);
             } else {
                 m_tree.nodes[node].type = JsonValue::Type::Null;
             }
@@ -221,7 +222,8 @@ private:
         return true;
     }
 
-    bool parseString(QString *out)
+    /// Reads a string, appending its decoded UTF-8 to \a out.
+    bool parseString(std::string *out)
     {
         ++m_p; // opening quote
         const char *start = m_p;
@@ -238,12 +240,12 @@ private:
             return false;
         }
         if (*m_p == '"') {
-            *out = QString::fromUtf8(start, m_p - start);
+            out->append(start, m_p);
             ++m_p;
             return true;
         }
-        QByteArray utf8(start, m_p - start);
-        QString result;
+        std::string &utf8 = *out;
+        utf8.append(start, m_p);
         while (m_p < m_end && *m_p != '"') {
             const char c = *m_p;
             if (static_cast<unsigned char>(c) < 0x20) {
@@ -251,7 +253,7 @@ private:
                 return false;
             }
             if (c != '\\') {
-                utf8.append(c);
+                utf8.push_back(c);
                 ++m_p;
                 continue;
             }
@@ -261,28 +263,28 @@ private:
             const char escape = *m_p++;
             switch (escape) {
             case '"':
-                utf8.append('"');
+                utf8.push_back('"');
                 break;
             case '\\':
-                utf8.append('\\');
+                utf8.push_back('\\');
                 break;
             case '/':
-                utf8.append('/');
+                utf8.push_back('/');
                 break;
             case 'b':
-                utf8.append('\b');
+                utf8.push_back('\b');
                 break;
             case 'f':
-                utf8.append('\f');
+                utf8.push_back('\f');
                 break;
             case 'n':
-                utf8.append('\n');
+                utf8.push_back('\n');
                 break;
             case 'r':
-                utf8.append('\r');
+                utf8.push_back('\r');
                 break;
             case 't':
-                utf8.append('\t');
+                utf8.push_back('\t');
                 break;
             case 'u': {
                 unsigned code = 0;
@@ -302,7 +304,7 @@ private:
                     code = 0xFFFD;
                 }
                 const char32_t character = code;
-                utf8.append(QString::fromUcs4(&character, 1).toUtf8());
+                utf8.append(QString::fromUcs4(&character, 1).toStdString());
                 break;
             }
             default:
@@ -315,7 +317,6 @@ private:
             return false;
         }
         ++m_p;
-        *out = QString::fromUtf8(utf8);
         return true;
     }
 
@@ -331,10 +332,11 @@ private:
             m_p = p + 1;
             return true;
         }
-        QString name;
+        // Escapes: decode, then through QString as any name with invalid UTF-8 always went.
+        std::string name;
         if (!parseString(&name))
             return false;
-        out->append(name.toStdString());
+        out->append(QString::fromUtf8(name.data(), qsizetype(name.size())).toStdString());
         return true;
     }
 

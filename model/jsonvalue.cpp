@@ -24,9 +24,16 @@ double JsonValue::toDouble() const
 
 QString JsonValue::toString() const
 {
+    const std::string_view bytes = utf8();
+    return isString() ? QString::fromUtf8(bytes.data(), qsizetype(bytes.size())) : QString();
+}
+
+std::string_view JsonValue::utf8() const
+{
     if (!isString())
         return {};
-    return m_tree->strings[m_tree->nodes[m_index].first];
+    const JsonTree::Node &node = m_tree->nodes[m_index];
+    return std::string_view(m_tree->strings).substr(node.first, node.count);
 }
 
 qsizetype JsonValue::size() const

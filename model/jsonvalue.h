@@ -33,9 +33,14 @@ public:
     bool isArray() const { return type() == Type::Array; }
     bool isObject() const { return type() == Type::Object; }
 
+    /// False for the null value a missing member reads as; true for every value in the tree.
+    bool exists() const { return m_tree != nullptr; }
+
     bool toBool() const;
     double toDouble() const;
     QString toString() const;
+    /// A string's bytes, UTF-8 as decoded from the file (empty for a non-string).
+    std::string_view utf8() const;
 
     /// Number of elements (array) or members (object).
     qsizetype size() const;
@@ -43,7 +48,7 @@ public:
     /// Array element \a index (precondition: 0 ≤ index < size()).
     JsonValue operator[](qsizetype index) const;
 
-    bool contains(QLatin1String name) const { return !value(name).isMissing(); }
+    bool contains(QLatin1String name) const { return value(name).exists(); }
     /// The member \a name (the last one when repeated), or a null value.
     JsonValue value(QLatin1String name) const;
     Members members() const;
@@ -56,8 +61,6 @@ private:
         : m_tree(tree)
         , m_index(index)
     {}
-    bool isMissing() const { return m_tree == nullptr; }
-
     const JsonTree *m_tree = nullptr;
     std::uint32_t m_index = 0;
 };
@@ -115,15 +118,15 @@ public:
     {
         JsonValue::Type type = JsonValue::Type::Null;
         bool boolean = false;
-        std::uint32_t first = 0; ///< children (array, object) or strings (string) index
-        std::uint32_t count = 0;
+        std::uint32_t first = 0; ///< children index (array, object) or offset in strings (string)
+        std::uint32_t count = 0; ///< children, or the string's length in bytes
         std::uint32_t nameOffset = 0; ///< this node's member name in m_names, if in an object
         std::uint32_t nameLength = 0;
         double number = 0;
     };
     std::vector<Node> nodes;
     std::vector<std::uint32_t> children;
-    std::vector<QString> strings;
+    std::string strings; ///< every string value's UTF-8, one after another
     std::string names;
 };
 
