@@ -131,41 +131,70 @@ private:
 
     std::uint32_t parseNumber()
     {
-        // Check the JSON grammar, then let from_chars convert exactly.
+        // Check the JSON grammar, gathering the digits on the way; from_chars converts exactly
+        // whatever the fast path below cannot.
         const char *start = m_p;
         const char *p = m_p;
-        if (p < m_end && *p == '-')
+        std::uint64_t mantissa = 0;
+        int digits = 0;
+        int fractionDigits = 0;
+        bool hasExponent = false;
+        const auto isDigit = [](char c) { return c >= '0' && c <= '9'; };
+        const auto takeDigits = [&] {
+            // Past 19 digits the mantissa wraps, harmlessly: the fast path is not taken then.
+            for (; p < m_end && isDigit(*p); ++p, ++digits)
+                mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+        };
+        const bool negative = p < m_end && *p == '-';
+        if (negative)
             ++p;
         if (p < m_end && *p == '0') {
             ++p;
+            ++digits;
         } else if (p < m_end && *p >= '1' && *p <= '9') {
-            while (p < m_end && *p >= '0' && *p <= '9')
-                ++p;
+            takeDigits();
         } else {
             fail("malformed number");
             return addNode(JsonValue::Type::Null);
         }
         if (p < m_end && *p == '.') {
             ++p;
-            if (p >= m_end || *p < '0' || *p > '9') {
+            if (p >= m_end || !isDigit(*p)) {
                 m_p = p;
                 fail("malformed number");
                 return addNode(JsonValue::Type::Null);
             }
-            while (p < m_end && *p >= '0' && *p <= '9')
-                ++p;
+            const int before = digits;
+            takeDigits();
+            fractionDigits = digits - before;
         }
         if (p < m_end && (*p == 'e' || *p == 'E')) {
+            hasExponent = true;
             ++p;
             if (p < m_end && (*p == '+' || *p == '-'))
                 ++p;
-            if (p >= m_end || *p < '0' || *p > '9') {
+            if (p >= m_end || !isDigit(*p)) {
                 m_p = p;
                 fail("malformed number");
                 return addNode(JsonValue::Type::Null);
             }
-            while (p < m_end && *p >= '0' && *p <= '9')
+            while (p < m_end && isDigit(*p))
                 ++p;
+        }
+        // Clinger's fast path: an integer below 2^53 divided by an exact power of ten is one
+        // correctly rounded operation, so it gives the same double as from_chars.
+        static constexpr double kPowersOfTen[]
+            = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+               1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+        if (!hasExponent && digits <= 19 && mantissa <= (std::uint64_t(1) << 53)
+            && fractionDigits <= 22) {
+            double value = static_cast<double>(mantissa);
+            if (fractionDigits > 0)
+                value /= kPowersOfTen[fractionDigits];
+            m_p = p;
+            const std::uint32_t node = addNode(JsonValue::Type::Number);
+            m_tree.nodes[node].number = negative ? -value : value;
+            return node;
         }
         double value = 0;
         const auto result = std::from_chars(start, p, value);

@@ -7,21 +7,6 @@
 
 namespace nereid {
 
-JsonValue::Type JsonValue::type() const
-{
-    return m_tree ? m_tree->nodes[m_index].type : Type::Null;
-}
-
-bool JsonValue::toBool() const
-{
-    return m_tree && m_tree->nodes[m_index].boolean;
-}
-
-double JsonValue::toDouble() const
-{
-    return m_tree ? m_tree->nodes[m_index].number : 0.0;
-}
-
 QString JsonValue::toString() const
 {
     const std::string_view bytes = utf8();
@@ -34,19 +19,6 @@ std::string_view JsonValue::utf8() const
         return {};
     const JsonTree::Node &node = m_tree->nodes[m_index];
     return std::string_view(m_tree->strings).substr(node.first, node.count);
-}
-
-qsizetype JsonValue::size() const
-{
-    if (!isArray() && !isObject())
-        return 0;
-    return m_tree->nodes[m_index].count;
-}
-
-JsonValue JsonValue::operator[](qsizetype index) const
-{
-    const JsonTree::Node &node = m_tree->nodes[m_index];
-    return JsonValue(m_tree, m_tree->children[node.first + static_cast<std::uint32_t>(index)]);
 }
 
 JsonValue JsonValue::value(QLatin1String name) const
@@ -68,13 +40,6 @@ JsonValue JsonValue::value(QLatin1String name) const
 JsonValue::Members JsonValue::members() const
 {
     return Members(isObject() ? *this : JsonValue());
-}
-
-JsonValue::Member JsonValue::Members::iterator::operator*() const
-{
-    const JsonValue value = (*m_object)[m_position];
-    const JsonTree::Node &node = value.m_tree->nodes[value.m_index];
-    return {std::string_view(value.m_tree->names.data() + node.nameOffset, node.nameLength), value};
 }
 
 QJsonValue JsonValue::toQJsonValue() const

@@ -130,4 +130,40 @@ public:
     std::string names;
 };
 
+// The accessors the loader calls for every value, inline.
+
+inline JsonValue::Type JsonValue::type() const
+{
+    return m_tree ? m_tree->nodes[m_index].type : Type::Null;
+}
+
+inline bool JsonValue::toBool() const
+{
+    return m_tree && m_tree->nodes[m_index].boolean;
+}
+
+inline double JsonValue::toDouble() const
+{
+    return m_tree ? m_tree->nodes[m_index].number : 0.0;
+}
+
+inline qsizetype JsonValue::size() const
+{
+    const Type t = type();
+    return t == Type::Array || t == Type::Object ? m_tree->nodes[m_index].count : 0;
+}
+
+inline JsonValue JsonValue::operator[](qsizetype index) const
+{
+    const JsonTree::Node &node = m_tree->nodes[m_index];
+    return JsonValue(m_tree, m_tree->children[node.first + static_cast<std::uint32_t>(index)]);
+}
+
+inline JsonValue::Member JsonValue::Members::iterator::operator*() const
+{
+    const JsonValue value = (*m_object)[m_position];
+    const JsonTree::Node &node = value.m_tree->nodes[value.m_index];
+    return {std::string_view(value.m_tree->names.data() + node.nameOffset, node.nameLength), value};
+}
+
 } // namespace nereid

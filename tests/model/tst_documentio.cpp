@@ -1,6 +1,7 @@
 // Document format of spec section 3: one bad file per validation rule, round trips, unknown
 // members, atomic saving.
 #include "model/documentio.h"
+#include "model/jsonparser.h"
 #include "model/kinematics.h"
 #include "tests/support/randomcreature.h"
 
@@ -8,6 +9,10 @@
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <bit>
+#include <charconv>
+#include <random>
 
 using namespace nereid;
 
@@ -39,6 +44,7 @@ private Q_SLOTS:
     void keepsUnknownMembers();
     void failedSaveKeepsOldFile();
     void loadsBuiltInOctopus();
+    void readsNumbersExactly();
 };
 
 void TestDocumentIo::refusesBadFiles_data()
@@ -322,4 +328,53 @@ void TestDocumentIo::loadsBuiltInOctopus()
 }
 
 QTEST_GUILESS_MAIN(TestDocumentIo)
+void TestDocumentIo::readsNumbersExactly()
+{
+    // Every spelling the parser may meet, each against the correctly rounded from_chars.
+    std::vector<std::string> spellings{"0",
+                                       "-0",
+                                       "-0.0",
+                                       "0.1",
+                                       "0.30000000000000004",
+                                       "9007199254740992",
+                                       "9007199254740993",
+                                       "18446744073709551617",
+                                       "123456789012345678901234567890",
+                                       "0.0000000000000000000000123",
+                                       "1.7976931348623157e308",
+                                       "5e-324",
+                                       "1E22",
+                                       "2.5e-3",
+                                       "-48"};
+    std::mt19937_64 random(11);
+    for (int i = 0; i < 20000; ++i) {
+        // Random bit patterns (finite ones) in their shortest form, and short decimals.
+        const double bits = std::bit_cast<double>(random());
+        const double value = std::isfinite(bits)
+                                 ? bits
+                                 : std::uniform_real_distribution<double>(-200, 200)(random);
+        char buffer[64];
+        const auto shortest = std::to_chars(buffer, buffer + sizeof buffer, value);
+        spellings.emplace_back(buffer, shortest.ptr);
+        const auto fixed
+            = std::to_chars(buffer,
+                            buffer + sizeof buffer,
+                            std::uniform_real_distribution<double>(-1000, 1000)(random),
+                            std::chars_format::fixed,
+                            static_cast<int>(random() % 18));
+        spellings.emplace_back(buffer, fixed.ptr);
+    }
+    for (const std::string &spelling : spellings) {
+        double expected = 0;
+        std::from_chars(spelling.data(), spelling.data() + spelling.size(), expected);
+        QString error;
+        const std::optional<JsonTree> tree
+            = parseJson(QByteArray::fromStdString("[" + spelling + "]"), &error);
+        QVERIFY2(tree, qPrintable(error));
+        const double parsed = tree->root()[0].toDouble();
+        QVERIFY2(std::bit_cast<std::uint64_t>(parsed) == std::bit_cast<std::uint64_t>(expected),
+                 spelling.c_str());
+    }
+}
+
 #include "tst_documentio.moc"
