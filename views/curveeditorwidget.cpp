@@ -68,6 +68,7 @@ CurveEditorWidget::CurveEditorWidget(TimeAxis *axis, QWidget *parent)
     setFocusPolicy(Qt::ClickFocus);
     setMinimumSize(200, 120);
     connect(m_axis, &TimeAxis::changed, this, qOverload<>(&QWidget::update));
+    m_axis->addView(this);
 }
 
 void CurveEditorWidget::setDocument(Document *document)
@@ -153,7 +154,7 @@ QPointF CurveEditorWidget::pointOf(const KeyPoint &point) const
         p += key.left;
     else if (point.part == Part::RightHandle)
         p += key.right;
-    return QPointF(m_axis->x(p.x()), y(p.y()));
+    return QPointF(m_axis->x(p.x(), this), y(p.y()));
 }
 
 bool CurveEditorWidget::showsHandles(const ChannelRef &ref, int index) const
@@ -204,7 +205,7 @@ std::optional<ChannelRef> CurveEditorWidget::curveAt(const QPointF &pos) const
 {
     std::optional<ChannelRef> best;
     double bestDistance = kPickRadius;
-    const double frame = m_axis->frameAt(pos.x());
+    const double frame = m_axis->frameAt(pos.x(), this);
     for (const ChannelRef &ref : m_channels) {
         const Channel *c = channel(ref);
         if (!c || isLocked(ref))
@@ -420,7 +421,7 @@ void CurveEditorWidget::fitValues(const std::vector<std::pair<double, double>> &
     const double pad = (v1 - v0) * 0.1;
     setValueRange(v0 - pad, v1 + pad);
     if (fitTime)
-        m_axis->fit(f0, f1, width(), 30);
+        m_axis->fit(f0, f1, this, 30);
 }
 
 void CurveEditorWidget::frameAll()
@@ -579,7 +580,7 @@ void CurveEditorWidget::mousePressEvent(QMouseEvent *event)
     const bool extend = event->modifiers() & Qt::ShiftModifier;
     if (event->modifiers() & Qt::ControlModifier) {
         if (const std::optional<ChannelRef> ref = curveAt(event->position())) {
-            double frame = m_axis->frameAt(event->position().x());
+            double frame = m_axis->frameAt(event->position().x(), this);
             if (!(event->modifiers() & Qt::AltModifier))
                 frame = std::round(frame);
             const Channel *c = channel(*ref);
@@ -647,7 +648,8 @@ void CurveEditorWidget::dragTo(const QPointF &pos, Qt::KeyboardModifiers modifie
         const Channel &start = m_dragStart.at(m_grabbed.channel);
         std::vector<Key> keys = start.keys();
         Key &key = keys[m_grabbed.index];
-        Eigen::Vector2d offset(m_axis->frameAt(pos.x()) - key.frame, valueAt(pos.y()) - key.value);
+        Eigen::Vector2d offset(m_axis->frameAt(pos.x(), this) - key.frame,
+                               valueAt(pos.y()) - key.value);
         const bool left = m_grabbed.part == Part::LeftHandle;
         offset.x() = left ? std::min(offset.x(), 0.0) : std::max(offset.x(), 0.0);
         if (key.handles == HandleType::Auto || key.handles == HandleType::AutoClamped)
@@ -673,7 +675,7 @@ void CurveEditorWidget::dragTo(const QPointF &pos, Qt::KeyboardModifiers modifie
         return;
     }
 
-    double dframe = m_axis->frameAt(pos.x()) - m_axis->frameAt(m_pressPos.x());
+    double dframe = m_axis->frameAt(pos.x(), this) - m_axis->frameAt(m_pressPos.x(), this);
     const double dvalue = valueAt(pos.y()) - valueAt(m_pressPos.y());
     const double grabFrame = m_dragStart.at(m_grabbed.channel).keys()[m_grabbed.index].frame;
     if (snap)
@@ -743,7 +745,7 @@ void CurveEditorWidget::wheelEvent(QWheelEvent *event)
     const double factor = std::pow(1.2, event->angleDelta().y() / 120.0);
     const QPointF pos = event->position();
     if (!(event->modifiers() & Qt::ShiftModifier))
-        m_axis->zoom(factor, pos.x());
+        m_axis->zoom(factor, pos.x(), this);
     if (!(event->modifiers() & Qt::ControlModifier)) {
         const double anchor = valueAt(pos.y());
         m_pixelsPerValue = std::clamp(m_pixelsPerValue * factor, 1e-6, 1e6);
@@ -764,8 +766,8 @@ void CurveEditorWidget::paintEvent(QPaintEvent *)
         return;
 
     // Outside the document's range is darker.
-    const double x0 = m_axis->x(m_document->firstFrame());
-    const double x1 = m_axis->x(m_document->lastFrame());
+    const double x0 = m_axis->x(m_document->firstFrame(), this);
+    const double x1 = m_axis->x(m_document->lastFrame(), this);
     p.fillRect(QRectF(0, 0, x0, height()), background.darker(130));
     p.fillRect(QRectF(x1, 0, width() - x1, height()), background.darker(130));
 
@@ -773,9 +775,10 @@ void CurveEditorWidget::paintEvent(QPaintEvent *)
     const QColor grid(62, 62, 68);
     const QColor label(150, 150, 160);
     const double step = m_axis->tickStep(60);
-    for (double f = std::floor(m_axis->frameAt(0) / step) * step; m_axis->x(f) < width();
+    for (double f = std::floor(m_axis->frameAt(0, this) / step) * step;
+         m_axis->x(f, this) < width();
          f += step) {
-        const double x = m_axis->x(f);
+        const double x = m_axis->x(f, this);
         p.setPen(grid);
         p.drawLine(QPointF(x, 0), QPointF(x, height()));
         p.setPen(label);
@@ -786,12 +789,13 @@ void CurveEditorWidget::paintEvent(QPaintEvent *)
         p.setPen(grid);
         p.drawLine(QPointF(0, y(v)), QPointF(width(), y(v)));
         p.setPen(label);
-        p.drawText(QPointF(2, y(v) - 2), QString::number(v));
+        // Summed steps leave rounding noise where the label should read 0.
+        p.drawText(QPointF(2, y(v) - 2), QString::number(std::abs(v) < vstep * 1e-6 ? 0.0 : v));
     }
 
     // Current frame.
     p.setPen(QPen(QColor(70, 130, 230), 2));
-    const double xf = m_axis->x(m_document->frame());
+    const double xf = m_axis->x(m_document->frame(), this);
     p.drawLine(QPointF(xf, 0), QPointF(xf, height()));
 
     p.setRenderHint(QPainter::Antialiasing);
@@ -806,7 +810,7 @@ void CurveEditorWidget::paintEvent(QPaintEvent *)
             p.setPen(QPen(color, 1));
             p.setBrush(color);
             for (const QuatChannel::Key &k : ball->rotation.keys()) {
-                const double x = m_axis->x(k.frame);
+                const double x = m_axis->x(k.frame, this);
                 const QPointF d[] = {{x, height() - 22.0},
                                      {x + 5, height() - 17.0},
                                      {x, height() - 12.0},
@@ -820,7 +824,7 @@ void CurveEditorWidget::paintEvent(QPaintEvent *)
             continue;
         QPainterPath path;
         for (int x = 0; x <= width(); ++x) {
-            const QPointF point(x, y(c->evaluate(m_axis->frameAt(x))));
+            const QPointF point(x, y(c->evaluate(m_axis->frameAt(x, this))));
             if (x == 0)
                 path.moveTo(point);
             else

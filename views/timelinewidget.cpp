@@ -29,6 +29,7 @@ TimelineWidget::TimelineWidget(TimeAxis *axis, QWidget *parent)
     setMinimumHeight(56);
     setMouseTracking(false);
     connect(m_axis, &TimeAxis::changed, this, qOverload<>(&QWidget::update));
+    m_axis->addView(this);
 }
 
 void TimelineWidget::setDocument(Document *document)
@@ -71,14 +72,14 @@ int TimelineWidget::diamondRowY() const
 
 QPoint TimelineWidget::diamondPos(double frame) const
 {
-    return QPoint(qRound(m_axis->x(frame)), diamondRowY());
+    return QPoint(qRound(m_axis->x(frame, this)), diamondRowY());
 }
 
 void TimelineWidget::frameRange()
 {
     if (!m_document || width() <= 0)
         return;
-    m_axis->fit(m_document->firstFrame(), m_document->lastFrame(), width());
+    m_axis->fit(m_document->firstFrame(), m_document->lastFrame(), this);
     m_fitted = true;
 }
 
@@ -96,7 +97,7 @@ double TimelineWidget::diamondAt(const QPointF &pos) const
     double best = std::numeric_limits<double>::quiet_NaN();
     double bestDistance = kDiamondRadius + 2;
     for (double frame : keyFrames()) {
-        const double d = std::abs(m_axis->x(frame) - pos.x());
+        const double d = std::abs(m_axis->x(frame, this) - pos.x());
         if (d <= bestDistance) {
             bestDistance = d;
             best = frame;
@@ -108,7 +109,7 @@ double TimelineWidget::diamondAt(const QPointF &pos) const
 void TimelineWidget::scrubTo(double x)
 {
     if (m_document)
-        m_document->setFrame(std::round(m_axis->frameAt(x)));
+        m_document->setFrame(std::round(m_axis->frameAt(x, this)));
 }
 
 void TimelineWidget::deleteSelectedKeys()
@@ -190,8 +191,8 @@ void TimelineWidget::mouseMoveEvent(QMouseEvent *event)
     case Gesture::Retime: {
         if (!m_document || m_selectedFrames.empty())
             break;
-        const double delta
-            = std::round(m_axis->frameAt(event->position().x()) - m_axis->frameAt(m_pressPos.x()));
+        const double delta = std::round(m_axis->frameAt(event->position().x(), this)
+                                        - m_axis->frameAt(m_pressPos.x(), this));
         if (delta == m_appliedDelta)
             break;
         const auto refused = m_document->perform(retimeKeys(m_document->scene(),
@@ -226,7 +227,7 @@ void TimelineWidget::wheelEvent(QWheelEvent *event)
     if (event->modifiers() & Qt::ShiftModifier)
         m_axis->pan(-steps * 40);
     else
-        m_axis->zoom(std::pow(1.2, steps), event->position().x());
+        m_axis->zoom(std::pow(1.2, steps), event->position().x(), this);
     event->accept();
 }
 
@@ -242,22 +243,24 @@ void TimelineWidget::paintEvent(QPaintEvent *)
 
     // Outside the document's range is shaded.
     const QColor shade = pal.color(QPalette::AlternateBase).darker(110);
-    p.fillRect(QRectF(0, 0, m_axis->x(first), height()), shade);
-    p.fillRect(QRectF(m_axis->x(last), 0, width() - m_axis->x(last), height()), shade);
+    p.fillRect(QRectF(0, 0, m_axis->x(first, this), height()), shade);
+    p.fillRect(QRectF(m_axis->x(last, this), 0, width() - m_axis->x(last, this), height()), shade);
 
     // Ruler.
     p.fillRect(QRect(0, 0, width(), kRulerHeight), pal.color(QPalette::Button));
     const double step = m_axis->tickStep(50);
     const double minor = step >= 5 ? step / 5 : step;
     p.setPen(pal.color(QPalette::Mid));
-    for (double f = std::floor(m_axis->frameAt(0) / minor) * minor; m_axis->x(f) < width();
+    for (double f = std::floor(m_axis->frameAt(0, this) / minor) * minor;
+         m_axis->x(f, this) < width();
          f += minor) {
-        const double x = m_axis->x(f);
+        const double x = m_axis->x(f, this);
         p.drawLine(QPointF(x, kRulerHeight - 5), QPointF(x, kRulerHeight));
     }
-    for (double f = std::floor(m_axis->frameAt(0) / step) * step; m_axis->x(f) < width();
+    for (double f = std::floor(m_axis->frameAt(0, this) / step) * step;
+         m_axis->x(f, this) < width();
          f += step) {
-        const double x = m_axis->x(f);
+        const double x = m_axis->x(f, this);
         p.setPen(pal.color(QPalette::Mid));
         p.drawLine(QPointF(x, kRulerHeight - 10), QPointF(x, height()));
         p.setPen(pal.color(QPalette::ButtonText));
@@ -268,7 +271,7 @@ void TimelineWidget::paintEvent(QPaintEvent *)
     p.setRenderHint(QPainter::Antialiasing);
     const double y = diamondRowY();
     for (double frame : keyFrames()) {
-        const double x = m_axis->x(frame);
+        const double x = m_axis->x(frame, this);
         QPainterPath diamond;
         diamond.moveTo(x, y - kDiamondRadius);
         diamond.lineTo(x + kDiamondRadius, y);
@@ -282,7 +285,7 @@ void TimelineWidget::paintEvent(QPaintEvent *)
     }
 
     // Current frame.
-    const double x = m_axis->x(m_document->frame());
+    const double x = m_axis->x(m_document->frame(), this);
     p.setRenderHint(QPainter::Antialiasing, false);
     const QColor cursor(70, 130, 230);
     p.setPen(QPen(cursor, 2));

@@ -121,7 +121,7 @@ void TestCurveEditor::paintedCurveLiesOnEvaluation()
     int exact = 0;
     const qreal dpr = image.devicePixelRatio();
     for (int x = 5; x < m_editor->width() - 5; x += 3) {
-        const double expected = m_editor->y(theta2().evaluate(m_axis->frameAt(x)));
+        const double expected = m_editor->y(theta2().evaluate(m_axis->frameAt(x, m_editor)));
         if (expected < 8 || expected > m_editor->height() - 30)
             continue;
         // Stay off the keys' squares.
@@ -146,7 +146,7 @@ void TestCurveEditor::paintedCurveLiesOnEvaluation()
                 const double x = px / dpr;
                 double lo = 1e9, hi = -1e9;
                 for (double sx = x - 1.5; sx <= x + 1.5; sx += 0.5) {
-                    const double e = m_editor->y(theta2().evaluate(m_axis->frameAt(sx)));
+                    const double e = m_editor->y(theta2().evaluate(m_axis->frameAt(sx, m_editor)));
                     lo = std::min(lo, e);
                     hi = std::max(hi, e);
                 }
@@ -174,8 +174,9 @@ void TestCurveEditor::insertKeyAtCursor()
 void TestCurveEditor::ctrlClickInsertsOnCurve()
 {
     const Channel before = theta2();
-    const double x = m_axis->x(30.3);
-    const QPoint pos(qRound(x), qRound(m_editor->y(before.evaluate(m_axis->frameAt(qRound(x))))));
+    const double x = m_axis->x(30.3, m_editor);
+    const QPoint pos(qRound(x),
+                     qRound(m_editor->y(before.evaluate(m_axis->frameAt(qRound(x), m_editor)))));
     QTest::mouseClick(m_editor, Qt::LeftButton, Qt::ControlModifier, pos);
     const Channel after = theta2();
     QCOMPARE(after.keys().size(), std::size_t(4));
@@ -341,7 +342,8 @@ void TestCurveEditor::timelineScrubRetimeDelete()
     QCOMPARE(timeline->keyFrames(), (std::vector<double>{0, 24, 48}));
 
     // Scrub on the ruler.
-    QTest::mouseClick(timeline, Qt::LeftButton, Qt::NoModifier, QPoint(qRound(m_axis->x(17)), 8));
+    QTest::mouseClick(
+        timeline, Qt::LeftButton, Qt::NoModifier, QPoint(qRound(m_axis->x(17, timeline)), 8));
     QCOMPARE(m_document->frame(), 17.0);
     // Jumps.
     m_timeline->jumpToNextKey();
@@ -358,9 +360,11 @@ void TestCurveEditor::timelineScrubRetimeDelete()
     const QPoint start = timeline->diamondPos(24);
     QTest::mousePress(timeline, Qt::LeftButton, Qt::NoModifier, start);
     for (int f = 25; f <= 30; ++f)
-        QTest::mouseMove(timeline, QPoint(qRound(m_axis->x(f)), start.y()));
-    QTest::mouseRelease(
-        timeline, Qt::LeftButton, Qt::NoModifier, QPoint(qRound(m_axis->x(30)), start.y()));
+        QTest::mouseMove(timeline, QPoint(qRound(m_axis->x(f, timeline)), start.y()));
+    QTest::mouseRelease(timeline,
+                        Qt::LeftButton,
+                        Qt::NoModifier,
+                        QPoint(qRound(m_axis->x(30, timeline)), start.y()));
     QCOMPARE(timeline->keyFrames(), (std::vector<double>{0, 30, 48}));
     QCOMPARE(m_document->undoStack()->count(), 1);
     checkUndoRedo(before, theta2());

@@ -203,6 +203,7 @@ void TestSwimGui::collidingCycleIsRefused()
     dialog->wavelengthBox()->setValue(0.3);
     QTest::mouseClick(dialog->okButton(), Qt::LeftButton);
     QTest::qWait(20);
+    shoot("swim-refused");
     // Refused: the dialog stays, says where, and nothing changed.
     QVERIFY(dialog->isVisible());
     QCOMPARE(m_window->findChild<SwimCycleDialog *>(), dialog);
