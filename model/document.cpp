@@ -1,6 +1,7 @@
 #include "model/document.h"
 
 #include "model/commands/applygraphchange.h"
+#include "model/commands/setpreservevolume.h"
 #include "model/documentio.h"
 
 #include <algorithm>
@@ -43,6 +44,7 @@ bool Document::load(const QString &path, QString *error)
 void Document::reset(DocumentData data, const QString &filePath)
 {
     const double frame = data.firstFrame;
+    const bool preserveChanged = m_meta.preserveVolume != data.preserveVolume;
     m_scene = Scene(std::move(data.graph), frame);
     data.graph = BallGraph();
     m_meta = std::move(data);
@@ -57,6 +59,8 @@ void Document::reset(DocumentData data, const QString &filePath)
     emit selectionChanged();
     if (pathChanged)
         emit filePathChanged(m_filePath);
+    if (preserveChanged)
+        emit preserveVolumeChanged(m_meta.preserveVolume);
     emit modifiedChanged(false);
 }
 
@@ -121,6 +125,20 @@ void Document::setAutoKey(bool autoKey)
         return;
     m_autoKey = autoKey;
     emit autoKeyChanged(autoKey);
+}
+
+void Document::setPreserveVolume(bool preserveVolume)
+{
+    if (preserveVolume != m_meta.preserveVolume)
+        m_undoStack.push(new SetPreserveVolume(this, preserveVolume));
+}
+
+void Document::applyPreserveVolume(bool preserveVolume)
+{
+    if (preserveVolume == m_meta.preserveVolume)
+        return;
+    m_meta.preserveVolume = preserveVolume;
+    emit preserveVolumeChanged(preserveVolume);
 }
 
 std::optional<Refusal> Document::perform(const EditResult &edit, const QString &text, int mergeId)

@@ -46,6 +46,13 @@ public:
     double firstFrame() const { return m_meta.firstFrame; }
     double lastFrame() const { return m_meta.lastFrame; }
 
+    /// The skin's `preserve_volume` setting: the skin's alpha is searched so its volume matches
+    /// the balls'. setPreserveVolume() pushes an undo command; applyPreserveVolume() is what the
+    /// command calls.
+    bool preserveVolume() const { return m_meta.preserveVolume; }
+    void setPreserveVolume(bool preserveVolume);
+    void applyPreserveVolume(bool preserveVolume);
+
     /// The file this document was loaded from or saved to; empty for a new one. A resource path
     /// (":/...") counts as no file for saving.
     QString filePath() const { return m_filePath; }
@@ -83,6 +90,8 @@ signals:
     void selectionChanged();
     void frameChanged(double frame);
     void autoKeyChanged(bool autoKey);
+    /// The skin's preserve_volume setting changed (a command, its undo, or reset()).
+    void preserveVolumeChanged(bool preserveVolume);
     void filePathChanged(const QString &filePath);
     void modifiedChanged(bool modified);
     /// An edit named \a text was refused for \a refusal.

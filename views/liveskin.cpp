@@ -19,8 +19,11 @@ void LiveSkin::setDocument(Document *document)
     if (m_document)
         m_document->disconnect(this);
     m_document = document;
-    if (m_document)
+    if (m_document) {
         connect(m_document, &Document::poseChanged, this, &LiveSkin::poseChanged);
+        // Another setting gives another solid: the shown skin is stale.
+        connect(m_document, &Document::preserveVolumeChanged, this, &LiveSkin::poseChanged);
+    }
     poseChanged();
 }
 
@@ -48,9 +51,11 @@ void LiveSkin::request()
     if (!m_document || m_document->graph().isEmpty())
         return;
     SkinOptions options;
+    options.preserveVolume = m_document->preserveVolume();
     // Starting from the last alpha spares the coarse estimate: poses change little at a time.
-    if (m_mesh && !m_mesh->cancelled)
+    if (options.preserveVolume && m_mesh && !m_mesh->cancelled)
         options.alphaHint = m_mesh->alpha;
+    m_requestedPreservesVolume = options.preserveVolume;
     m_requested
         = m_scheduler->request(skinInputFromPose(m_document->graph(), m_document->pose()), options);
     m_stale = false;
@@ -62,10 +67,17 @@ void LiveSkin::delivered(std::shared_ptr<const SkinMesh> mesh, quint64 generatio
         return;
     m_mesh = mesh;
     m_delivered = generation;
-    const QString summary = tr("Skin: %1 vertices, %2 faces, %3, %4 ms")
+    if (generation == m_requested)
+        m_preserveVolume = m_requestedPreservesVolume;
+    const QString volume = m_preserveVolume
+                               ? tr("volume %1% of the balls'")
+                                     .arg(100 * mesh->volume / mesh->targetVolume, 0, 'f', 1)
+                               : tr("volume not preserved");
+    const QString summary = tr("Skin: %1 vertices, %2 faces, %3, %4, %5 ms")
                                 .arg(mesh->mesh.n_vertices())
                                 .arg(mesh->mesh.n_faces())
                                 .arg(mesh->watertight ? tr("watertight") : tr("NOT watertight"))
+                                .arg(volume)
                                 .arg(qRound(mesh->ms));
     emit skinReady(skinGeometry(mesh->mesh), summary);
 }

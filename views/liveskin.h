@@ -16,6 +16,7 @@ struct SkinMesh;
 /// Keeps a skin of the document's current pose on its way: while enabled, every pose change
 /// sends a snapshot to a SkinScheduler (which coalesces bursts and cancels stale builds on its
 /// worker thread) and each delivered mesh comes out as geometry for the viewport. Never blocks.
+/// Builds with the document's preserve_volume setting, and rebuilds when it changes.
 class LiveSkin : public QObject
 {
     Q_OBJECT
@@ -32,6 +33,9 @@ public:
     /// The newest mesh delivered (nullptr: none yet), and whether it shows the current pose.
     std::shared_ptr<const SkinMesh> mesh() const { return m_mesh; }
     bool isUpToDate() const;
+    /// Whether mesh() was built with the document's preserve_volume on (its alpha searched so
+    /// the volume matches the balls'); the skin follows that setting as it changes.
+    bool meshPreservesVolume() const { return m_preserveVolume; }
     SkinScheduler *scheduler() const { return m_scheduler; }
 
 signals:
@@ -48,6 +52,8 @@ private:
     std::shared_ptr<const SkinMesh> m_mesh;
     bool m_enabled = false;
     bool m_stale = true;
+    bool m_preserveVolume = true;
+    bool m_requestedPreservesVolume = true;
     quint64 m_requested = 0;
     quint64 m_delivered = 0;
 };

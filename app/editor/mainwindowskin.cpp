@@ -89,6 +89,28 @@ void MainWindow::createSkinUi()
             action, &QAction::triggered, this, [this, mode = spec.mode] { setDisplayMode(mode); });
     }
 
+    display->addSeparator();
+    QAction *preserve = addAction(display,
+                                  QStringLiteral("actionPreserveVolume"),
+                                  tr("&Preserve Skin Volume"),
+                                  QKeySequence(Qt::Key_5),
+                                  tr("Shrink the skin so it holds the balls' volume (the "
+                                     "document's preserve_volume); off: the balls at full size"));
+    preserve->setCheckable(true);
+    preserve->setChecked(m_document->preserveVolume());
+    connect(preserve, &QAction::toggled, m_document, &Document::setPreserveVolume);
+    connect(m_document, &Document::preserveVolumeChanged, preserve, [this, preserve](bool on) {
+        const QSignalBlocker blocker(preserve);
+        preserve->setChecked(on);
+        statusBar()->showMessage(on ? tr("The skin keeps the balls' volume")
+                                    : tr("The skin wraps the balls at full size"),
+                                 4000);
+#ifdef NEREID_HAVE_SKIN
+        if (m_liveSkin->isEnabled())
+            m_skinStatus->setText(tr("Skin: updating…"));
+#endif
+    });
+
     m_skinStatus = new QLabel(this);
     m_skinStatus->setObjectName(QStringLiteral("SkinStatus"));
     statusBar()->addPermanentWidget(m_skinStatus);
@@ -130,6 +152,7 @@ void MainWindow::createSkinUi()
     for (QAction *action : m_displayModes->actions())
         action->setEnabled(static_cast<DisplayMode>(action->data().toInt()) == DisplayMode::Balls);
     exportAction->setEnabled(false);
+    preserve->setEnabled(false);
 #endif
     if (!m_viewport) {
         for (QAction *action : m_displayModes->actions())
@@ -192,7 +215,7 @@ bool MainWindow::exportSkin(const QString &path)
         return false;
     }
     SkinOptions options;
-    options.preserveVolume = m_document->toData().preserveVolume;
+    options.preserveVolume = m_document->preserveVolume();
     if (!m_skinExporter->start(
             skinInputFromPose(m_document->graph(), m_document->pose()), options, path))
         return false;

@@ -1,0 +1,114 @@
+#include "model/document.h"
+#include "skin/skinmesh.h"
+#include "views/liveskin.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <cmath>
+
+using namespace nereid;
+
+/// The live skin follows the document's preserve_volume: built with it from the start, rebuilt
+/// when a command (or its undo) changes it.
+class TestLiveSkin : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void followsPreserveVolume_data();
+    void followsPreserveVolume();
+};
+
+namespace {
+
+/// A short bent chain: quick to skin.
+DocumentData chain(bool preserveVolume)
+{
+    DocumentData data;
+    data.preserveVolume = preserveVolume;
+    std::vector<Ball> balls;
+    Ball root;
+    root.id = 0;
+    balls.push_back(root);
+    for (int i = 1; i <= 3; ++i) {
+        Ball b;
+        b.id = i;
+        b.parents = {i - 1};
+        b.radius = Channel(1.0 - 0.15 * i);
+        b.theta2 = Channel(20.0);
+        balls.push_back(b);
+    }
+    data.graph = BallGraph(balls);
+    return data;
+}
+
+/// Whether \a skin's newest mesh is what \a preserve asks for: the volume of the balls (within
+/// the spec's 0.1%), or the balls wrapped at full size (alpha 1, more volume than the balls).
+bool matches(const LiveSkin &skin, bool preserve, QString *why)
+{
+    const auto mesh = skin.mesh();
+    if (!mesh) {
+        *why = QStringLiteral("no mesh");
+        return false;
+    }
+    const double ratio = mesh->volume / mesh->targetVolume;
+    *why = QStringLiteral("alpha %1, volume %2 of the target, watertight %3")
+               .arg(mesh->alpha)
+               .arg(ratio)
+               .arg(mesh->watertight);
+    if (!mesh->watertight || skin.meshPreservesVolume() != preserve)
+        return false;
+    if (preserve)
+        return std::abs(ratio - 1) < 1e-3 && mesh->alpha < 1;
+    return mesh->alpha == 1.0 && ratio > 1.01;
+}
+
+} // namespace
+
+void TestLiveSkin::followsPreserveVolume_data()
+{
+    QTest::addColumn<bool>("preserve");
+    QTest::newRow("file preserves volume") << true;
+    QTest::newRow("file does not") << false;
+}
+
+void TestLiveSkin::followsPreserveVolume()
+{
+    QFETCH(bool, preserve);
+    Document document(chain(preserve));
+    QCOMPARE(document.preserveVolume(), preserve);
+    LiveSkin skin;
+    skin.setDocument(&document);
+    skin.setEnabled(true);
+    QString why;
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
+    QVERIFY2(matches(skin, preserve, &why), qPrintable(why));
+
+    // A command flips the setting: the shown skin is stale at once, and rebuilt to match.
+    QSignalSpy changed(&document, &Document::preserveVolumeChanged);
+    document.setPreserveVolume(!preserve);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(document.undoStack()->count(), 1);
+    QVERIFY(document.isModified());
+    QVERIFY(!skin.isUpToDate());
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
+    QVERIFY2(matches(skin, !preserve, &why), qPrintable(why));
+    QCOMPARE(document.toData().preserveVolume, !preserve);
+
+    // Undo brings the first skin back.
+    document.undoStack()->undo();
+    QCOMPARE(document.preserveVolume(), preserve);
+    QVERIFY(!skin.isUpToDate());
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
+    QVERIFY2(matches(skin, preserve, &why), qPrintable(why));
+
+    // Replacing the document with one of the other setting rebuilds too.
+    document.reset(chain(!preserve));
+    QVERIFY(!skin.isUpToDate());
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
+    QVERIFY2(matches(skin, !preserve, &why), qPrintable(why));
+}
+
+QTEST_MAIN(TestLiveSkin)
+#include "tst_liveskin.moc"
