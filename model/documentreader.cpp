@@ -5,6 +5,7 @@
 
 #include <QFile>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
@@ -487,24 +488,74 @@ Ball readBall(const Path &path, const JsonValue &value)
     return ball;
 }
 
+/// Index of the ball with an id: a flat table when ids are dense enough (they usually are),
+/// else a hash map. Ids are ≥ 0 (the reader checked).
+class IdIndex
+{
+public:
+    explicit IdIndex(const std::vector<Ball> &balls)
+    {
+        int maxId = -1;
+        for (const Ball &ball : balls)
+            maxId = std::max(maxId, ball.id);
+        if (static_cast<std::size_t>(maxId) < 8 * balls.size() + 1024)
+            m_dense.assign(static_cast<std::size_t>(maxId) + 1, kNone);
+        else
+            m_sparse.reserve(balls.size());
+    }
+
+    /// Records \a index for \a id; returns the index that already had it, or kNone.
+    std::size_t insert(int id, std::size_t index)
+    {
+        if (!m_dense.empty()) {
+            std::size_t &entry = m_dense[static_cast<std::size_t>(id)];
+            if (entry != kNone)
+                return entry;
+            entry = index;
+            return kNone;
+        }
+        const auto [it, inserted] = m_sparse.emplace(id, index);
+        return inserted ? kNone : it->second;
+    }
+
+    /// The index of \a id, or kNone.
+    std::size_t find(int id) const
+    {
+        if (!m_dense.empty())
+            return static_cast<std::size_t>(id) < m_dense.size()
+                       ? m_dense[static_cast<std::size_t>(id)]
+                       : kNone;
+        const auto it = m_sparse.find(id);
+        return it == m_sparse.end() ? kNone : it->second;
+    }
+
+    static constexpr std::size_t kNone = std::size_t(-1);
+
+private:
+    std::vector<std::size_t> m_dense;
+    std::unordered_map<int, std::size_t> m_sparse;
+};
+
 /// Checks ids and parent references, and that the parent graph has no cycle.
 void checkReferences(const std::vector<Ball> &balls)
 {
-    std::unordered_map<int, std::size_t> indexOfId;
-    indexOfId.reserve(balls.size());
+    IdIndex indexOfId(balls);
     for (std::size_t i = 0; i < balls.size(); ++i) {
-        const auto [it, inserted] = indexOfId.emplace(balls[i].id, i);
-        if (!inserted)
+        const std::size_t other = indexOfId.insert(balls[i].id, i);
+        if (other != IdIndex::kNone)
             fail(QStringLiteral("balls[%1].id").arg(i),
-                 QStringLiteral("id %1 is already used by balls[%2]")
-                     .arg(balls[i].id)
-                     .arg(it->second));
+                 QStringLiteral("id %1 is already used by balls[%2]").arg(balls[i].id).arg(other));
     }
+    // Parent indices, flat: parentIndex[parentStart[i] ..] for ball i.
+    std::vector<std::size_t> parentStart(balls.size() + 1, 0);
+    std::vector<std::size_t> parentIndex;
+    parentIndex.reserve(balls.size() * 2);
     for (std::size_t i = 0; i < balls.size(); ++i) {
         const std::vector<int> &parents = balls[i].parents;
         for (std::size_t p = 0; p < parents.size(); ++p) {
             const auto path = [&] { return QStringLiteral("balls[%1].parents[%2]").arg(i).arg(p); };
-            if (!indexOfId.count(parents[p]))
+            const std::size_t parent = indexOfId.find(parents[p]);
+            if (parent == IdIndex::kNone)
                 fail(path(), QStringLiteral("no ball has id %1").arg(parents[p]));
             if (parents[p] == balls[i].id)
                 fail(path(), QStringLiteral("ball %1 cannot be its own parent").arg(parents[p]));
@@ -515,15 +566,27 @@ void checkReferences(const std::vector<Ball> &balls)
                              .arg(parents[p])
                              .arg(q));
             }
+            parentIndex.push_back(parent);
         }
+        parentStart[i + 1] = parentIndex.size();
     }
-    // Kahn's algorithm; whatever is left over lies on or below a cycle.
+    // Kahn's algorithm; whatever is left over lies on or below a cycle (whichever order the
+    // ready balls are taken in). Dependents in one flat array, grouped by parent.
     std::vector<int> pending(balls.size(), 0);
-    std::vector<std::vector<std::size_t>> dependents(balls.size());
+    std::vector<std::size_t> dependentStart(balls.size() + 1, 0);
     for (std::size_t i = 0; i < balls.size(); ++i) {
-        for (int parent : balls[i].parents) {
-            dependents[indexOfId[parent]].push_back(i);
-            ++pending[i];
+        pending[i] = static_cast<int>(parentStart[i + 1] - parentStart[i]);
+        for (std::size_t k = parentStart[i]; k < parentStart[i + 1]; ++k)
+            ++dependentStart[parentIndex[k] + 1];
+    }
+    for (std::size_t i = 0; i < balls.size(); ++i)
+        dependentStart[i + 1] += dependentStart[i];
+    std::vector<std::size_t> dependents(parentIndex.size());
+    {
+        std::vector<std::size_t> fill(dependentStart.begin(), dependentStart.end() - 1);
+        for (std::size_t i = 0; i < balls.size(); ++i) {
+            for (std::size_t k = parentStart[i]; k < parentStart[i + 1]; ++k)
+                dependents[fill[parentIndex[k]]++] = i;
         }
     }
     std::vector<std::size_t> ready;
@@ -536,9 +599,9 @@ void checkReferences(const std::vector<Ball> &balls)
         const std::size_t i = ready.back();
         ready.pop_back();
         ++done;
-        for (std::size_t d : dependents[i]) {
-            if (--pending[d] == 0)
-                ready.push_back(d);
+        for (std::size_t k = dependentStart[i]; k < dependentStart[i + 1]; ++k) {
+            if (--pending[dependents[k]] == 0)
+                ready.push_back(dependents[k]);
         }
     }
     if (done == balls.size())
@@ -554,7 +617,7 @@ void checkReferences(const std::vector<Ball> &balls)
         seenAt.emplace(current, walk.size());
         walk.push_back(current);
         for (int parent : balls[current].parents) {
-            const std::size_t p = indexOfId[parent];
+            const std::size_t p = indexOfId.find(parent);
             if (pending[p] != 0) {
                 current = p;
                 break;
