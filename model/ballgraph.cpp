@@ -19,8 +19,29 @@ BallGraph::BallGraph(std::vector<Ball> balls)
         m_slotOfId.emplace(m_slots[slot].id, slot);
         m_maxId = std::max(m_maxId, m_slots[slot].id);
     }
-    for (int slot = 0; slot < n; ++slot)
-        link(slot);
+    // Ids are usually dense: resolve parents through a flat table rather than the hash map.
+    std::vector<int> denseSlotOfId;
+    if (m_maxId >= 0 && m_maxId < 8 * n + 1024) {
+        denseSlotOfId.assign(static_cast<std::size_t>(m_maxId) + 1, -1);
+        for (int slot = 0; slot < n; ++slot)
+            denseSlotOfId[m_slots[slot].id] = slot;
+    }
+    for (int slot = 0; slot < n; ++slot) {
+        if (denseSlotOfId.empty()) {
+            link(slot);
+            continue;
+        }
+        // link(), with the table.
+        const Ball &ball = m_slots[slot];
+        for (std::size_t i = 0; i < ball.parents.size() && i < 3; ++i) {
+            const int id = ball.parents[i];
+            const int parent
+                = id >= 0 && id < static_cast<int>(denseSlotOfId.size()) ? denseSlotOfId[id] : -1;
+            m_parentSlots[slot][i] = parent;
+            if (parent >= 0)
+                m_dependents[parent].push_back(slot);
+        }
+    }
     renumberPositions();
 }
 

@@ -193,7 +193,7 @@ private:
                 value /= kPowersOfTen[fractionDigits];
             m_p = p;
             const std::uint32_t node = addNode(JsonValue::Type::Number);
-            m_tree.nodes[node].number = negative ? -value : value;
+            m_tree.nodes[node].setNumber(negative ? -value : value);
             return node;
         }
         double value = 0;
@@ -216,7 +216,7 @@ private:
         }
         m_p = p;
         const std::uint32_t node = addNode(JsonValue::Type::Number);
-        m_tree.nodes[node].number = value;
+        m_tree.nodes[node].setNumber(value);
         return node;
     }
 

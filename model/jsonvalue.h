@@ -4,6 +4,7 @@
 #include <QLatin1String>
 #include <QString>
 
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -114,6 +115,7 @@ class JsonTree
 public:
     JsonValue root() const { return JsonValue(this, 0); }
 
+    /// 20 bytes: a big document has millions, so a number shares the space of first/count.
     struct Node
     {
         JsonValue::Type type = JsonValue::Type::Null;
@@ -122,7 +124,17 @@ public:
         std::uint32_t count = 0; ///< children, or the string's length in bytes
         std::uint32_t nameOffset = 0; ///< this node's member name in m_names, if in an object
         std::uint32_t nameLength = 0;
-        double number = 0;
+
+        double number() const
+        {
+            return std::bit_cast<double>(std::uint64_t(first) | std::uint64_t(count) << 32);
+        }
+        void setNumber(double value)
+        {
+            const auto bits = std::bit_cast<std::uint64_t>(value);
+            first = static_cast<std::uint32_t>(bits);
+            count = static_cast<std::uint32_t>(bits >> 32);
+        }
     };
     std::vector<Node> nodes;
     std::vector<std::uint32_t> children;
@@ -144,7 +156,7 @@ inline bool JsonValue::toBool() const
 
 inline double JsonValue::toDouble() const
 {
-    return m_tree ? m_tree->nodes[m_index].number : 0.0;
+    return m_tree && type() == Type::Number ? m_tree->nodes[m_index].number() : 0.0;
 }
 
 inline qsizetype JsonValue::size() const
