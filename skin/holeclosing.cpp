@@ -335,6 +335,12 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
         for (int k = 0; k < 3; ++k)
             corners[size_t(faces[f][size_t(k)])].push_back({int(f), k});
     int added = 0;
+    struct Pull
+    {
+        int vertex;
+        Vec from, to;
+    };
+    std::vector<Pull> pulled;
     const size_t original = points.size();
     for (size_t v = 0; v < original; ++v) {
         auto &list = corners[v];
@@ -382,9 +388,40 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
             } else {
                 points[v] = moved;
             }
+            pulled.push_back({target, p, moved});
             for (size_t i = 0; i < list.size(); ++i)
                 if (find(int(i)) == roots[g])
                     faces[size_t(list[i].face)][size_t(list[i].slot)] = target;
+        }
+    }
+    if (pulled.empty())
+        return added;
+    // A pull can push a fan through a nearby face (a filled hole, the other sheet): then pull
+    // those copies less, down to not at all (touching in a point is not crossing).
+    std::unordered_map<int, size_t> pullOf;
+    for (size_t k = 0; k < pulled.size(); ++k)
+        pullOf[pulled[k].vertex] = k;
+    std::vector<double> share(pulled.size(), 1.0);
+    std::vector<std::pair<int, int>> pairs;
+    for (int round = 0; round < 6; ++round) {
+        pairs.clear();
+        countSelfIntersections(points, faces, 100000, &pairs);
+        std::vector<size_t> marked;
+        for (const auto &[f, g] : pairs)
+            for (int face : {f, g})
+                for (int v : faces[size_t(face)]) {
+                    auto it = pullOf.find(v);
+                    if (it != pullOf.end())
+                        marked.push_back(it->second);
+                }
+        if (marked.empty())
+            break;
+        std::sort(marked.begin(), marked.end());
+        marked.erase(std::unique(marked.begin(), marked.end()), marked.end());
+        for (size_t k : marked) {
+            share[k] = round < 4 ? 0.5 * share[k] : 0;
+            points[size_t(pulled[k].vertex)]
+                = pulled[k].from + share[k] * (pulled[k].to - pulled[k].from);
         }
     }
     return added;

@@ -83,12 +83,20 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
 {
     switch (s.kind) {
     case SampleKind::Ball:
-        s.position = solid.ballPoint(s.prim, s.dir);
+        s.position = solid.ballPoint(s.prim, s.dir)
+                     + s.lift * solid.alpha() * solid.ball(s.prim).radius * s.dir;
         s.normal = s.dir;
         return true;
-    case SampleKind::Cone:
+    case SampleKind::Cone: {
         s.position = solid.conePoint(s.prim, s.t, s.dir, &s.normal);
+        if (s.lift > 0) {
+            const auto [ia, ib] = solid.coneBalls(s.prim);
+            const double rho
+                = solid.alpha() * ((1 - s.t) * solid.ball(ia).radius + s.t * solid.ball(ib).radius);
+            s.position += s.lift * rho * s.normal;
+        }
         return true;
+    }
     case SampleKind::Crease: {
         Eigen::Vector3d q = s.position;
         if (!projectToCrease(solid, s.prim, s.prim2, q, 4 * s.spacing))
@@ -236,6 +244,10 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
         if (isCancelled(cancel))
             return {};
         const double spacing = f * solid.alpha() * solid.ball(b).radius;
+        // The lattice's actual spacing on the unit sphere, squared: its area per point is
+        // sqrt(3)/2 s^2.
+        const double ballLift
+            = kBallLift * 4 * std::numbers::pi / (std::sqrt(3.0) / 2 * ballPoints);
         for (int k = 0; k < ballPoints; ++k) {
             const double z = 1 - (2 * k + 1.0) / ballPoints;
             const double rho = std::sqrt(std::max(0.0, 1 - z * z));
@@ -245,6 +257,7 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
             s.prim = b;
             s.dir = Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z);
             s.spacing = spacing;
+            s.lift = ballLift;
             placeSample(solid, s);
             drain(s);
         }
@@ -293,6 +306,10 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
                 s.t = t;
                 s.dir = std::cos(phi) * e1 + std::sin(phi) * e2;
                 s.spacing = spacing;
+                // The ring's chord, against the radius of its circle.
+                const double chord = circle / perRing;
+                const double ringRadius = cb * ((1 - t) * ra + t * rb);
+                s.lift = kConeLift * chord * chord / (ringRadius * ringRadius) * cb;
                 placeSample(solid, s);
                 drain(s);
             }

@@ -26,6 +26,10 @@ struct SkinSample
     Eigen::Vector3d dir = Eigen::Vector3d::UnitZ();
     double t = 0;
     double spacing = 0;
+    // Outward offset of a ball or cone sample, as a fraction of the primitive's radius there, so
+    // the mesh through the samples is not inscribed in the solid: its chords cut inside, the
+    // lifted vertices stand outside, and the two balance (volume and distance both stay close).
+    double lift = 0;
     int prim = -1;
     int prim2 = -1;
     SampleKind kind = SampleKind::Ball;
@@ -37,6 +41,12 @@ inline constexpr double kSpacingFactor = 0.3;
 // On a cone, spacing is also at most sqrt(kConeChordFactor * rho * r_min) / resolution (rho the
 // local radius, r_min the cone's smaller radius), bounding the chord error against r_min.
 inline constexpr double kConeChordFactor = 0.1;
+// Lift of a sample, relative to the local radius R: kBallLift * (s/R)^2 on a ball (the mean gap
+// between a sphere and its triangles of side s is s^2/(8R)), kConeLift * (s/R)^2 on a cone
+// side (curved one way only). A little more than balancing, so a lone ball reaches its volume
+// at alpha <= 1.
+inline constexpr double kBallLift = 0.14;
+inline constexpr double kConeLift = 0.095;
 // Halvings of the spacing allowed near sharp creases and narrow gaps.
 inline constexpr int kMaxRefinement = 0;
 

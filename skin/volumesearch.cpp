@@ -38,12 +38,13 @@ AlphaSearch searchAlpha(SkinSolid &solid,
                         const std::atomic<bool> *cancel)
 {
     AlphaSearch r;
+    maxAlpha = std::min(maxAlpha, 1.0);
     const auto eval = [&](double a) {
         ++r.steps;
         return meshVolumeAt(solid, samples, faces, a, points);
     };
     const auto done = [&](double v) { return std::abs(v - target) <= tolerance * target; };
-    double a0 = solid.alpha();
+    double a0 = std::min(solid.alpha(), maxAlpha);
     double v0 = eval(a0);
     if (done(v0) || v0 <= 0) {
         r = {a0, v0, r.steps, v0 > 0};

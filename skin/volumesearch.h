@@ -27,9 +27,9 @@ struct AlphaSearch
 };
 
 // Binary search for the alpha at which the mesh (samples moved with their primitives, faces
-// fixed) encloses `target` within relative `tolerance`. Alpha is searched in (0, maxAlpha];
-// maxAlpha slightly above 1 lets a mesh whose chords cut inside the balls reach the target
-// (an inscribed polyhedron is always a little smaller than its solid). Leaves the samples and
+// fixed) encloses `target` within relative `tolerance`. Alpha is searched in
+// (0, min(maxAlpha, 1)]: the spec's range. The samples' lift (sampling.h) keeps the mesh from
+// being inscribed, so even a lone ball reaches its volume by alpha 1. Leaves the samples and
 // points at the alpha found.
 AlphaSearch searchAlpha(SkinSolid &solid,
                         std::vector<SkinSample> &samples,

@@ -98,6 +98,8 @@ void TestSkinChecks::singleBall()
     in.balls = {{Eigen::Vector3d(1, 2, 3), 0.7}};
     const SkinMesh m = buildSkin(in, {});
     QVERIFY(m.watertight);
+    // Nothing to pay for but the chords: alpha stays at most 1 (spec), and close to it.
+    QVERIFY2(m.alpha <= 1.0 && m.alpha > 0.98, qPrintable(QString::number(m.alpha)));
     QVERIFY(m.mesh.n_faces() > 100);
     QVERIFY(std::abs(m.volume / m.targetVolume - 1) < 1e-3);
     QVERIFY(std::abs(enclosedVolume(m.mesh) - m.volume) < 1e-9);
@@ -124,11 +126,8 @@ void TestSkinChecks::pairOfBalls()
     QVERIFY(m.watertight);
     QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3,
              qPrintable(QString::number(m.volume / m.targetVolume)));
-    // Alpha shrinks the balls to pay for the hulls' volume; a tiny cone adds less than the
-    // inscribed mesh loses to its chords, so alpha may end a little above 1 then.
-    QVERIFY(m.alpha > 0.5 && m.alpha <= 1.1);
-    if (r1 >= 0.3)
-        QVERIFY(m.alpha < 1.0);
+    // Alpha shrinks the balls to pay for the hulls' volume (spec: 0 < alpha <= 1).
+    QVERIFY(m.alpha > 0.5 && m.alpha < 1.0);
 }
 
 void TestSkinChecks::noPreserveVolume()

@@ -3,9 +3,11 @@
 // Measured for every mesh: closed 2-manifold, outward, free of self-intersections, volume
 // within 0.1% of the target, a two-sided Hausdorff bound of 5% of the local radius against the
 // exact solid (analytic signed distance), no triangle angle under 5 degrees.
-// Asserted: the `watertight` flag never lies (it equals the independent checks), every
-// watertight mesh meets the volume bound, and at least kMinWatertightRate of the meshes are
-// watertight; the rates of the other properties are printed (they are not met everywhere yet).
+// Asserted: every mesh is watertight (closed 2-manifold, outward, no self-intersections, by
+// these independent checks), its `watertight` flag says so, it meets the volume bound, and its
+// alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are measured and
+// printed, not asserted: they are not met everywhere yet. NEREID_SKIN_VERBOSE=2 says where the
+// worst points of each failing mesh lie.
 // NEREID_SKIN_CREATURES overrides the creature count (200; 60 under ASan), NEREID_SKIN_FIRST the
 // first seed.
 
@@ -31,9 +33,6 @@ constexpr int kDefaultCreatures = 60;
 #else
 constexpr int kDefaultCreatures = 200;
 #endif
-
-// Regression floor of the share of watertight meshes (measured: about 97%).
-constexpr double kMinWatertightRate = 0.93;
 
 // Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
 Vec closestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
@@ -104,6 +103,7 @@ struct Verdict
     bool topology = true, outward = true, intersections = true, volume = true;
     bool hausdorffMesh = true, hausdorffSolid = true, angles = true;
     double volumeError = 0, worstMeshRatio = 0, worstSolidRatio = 0, minAngle = 180;
+    Vec worstMeshPoint = Vec::Zero(), worstSolidPoint = Vec::Zero();
     bool ok() const
     {
         return topology && outward && intersections && volume && hausdorffMesh && hausdorffSolid
@@ -136,12 +136,17 @@ Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histog
     const SkinSolid solid(in, m.alpha);
     const auto meshRatio
         = [&](const Vec &q) { return std::abs(solid.distance(q)) / solid.localRadius(q); };
+    const auto noteMesh = [&](const Vec &q) {
+        const double r = meshRatio(q);
+        if (r > v.worstMeshRatio) {
+            v.worstMeshRatio = r;
+            v.worstMeshPoint = q;
+        }
+    };
     for (const Vec &q : p)
-        v.worstMeshRatio = std::max(v.worstMeshRatio, meshRatio(q));
+        noteMesh(q);
     for (const auto &face : f)
-        v.worstMeshRatio = std::max(
-            v.worstMeshRatio,
-            meshRatio((p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3));
+        noteMesh((p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3);
     v.hausdorffMesh = v.worstMeshRatio <= 0.05;
 
     // Solid -> mesh: every dense sample of the exact surface near some face (searched among
@@ -164,10 +169,52 @@ Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histog
                     (closestOnTriangle(q, p[size_t(t[0])], p[size_t(t[1])], p[size_t(t[2])]) - q)
                         .norm());
             }
-        v.worstSolidRatio = std::max(v.worstSolidRatio, best / solid.localRadius(q));
+        const double r = best / solid.localRadius(q);
+        if (r > v.worstSolidRatio) {
+            v.worstSolidRatio = r;
+            v.worstSolidPoint = q;
+        }
     }
     v.hausdorffSolid = v.worstSolidRatio <= 0.05;
     return v;
+}
+
+// Where a point lies, for the verbose report: its nearest primitive (a ball's radius, or a
+// cone's two radii), its signed distance and the gap to the second nearest primitive, both in
+// local radii (a small gap means a crease or a seam).
+QByteArray describe(const SkinInput &in, double alpha, const Vec &q)
+{
+    const SkinSolid solid(in, alpha);
+    double d1 = 1e300, d2 = 1e300;
+    int p1 = -1, p2 = -1;
+    solid.forEachNear(q, [&](int prim) {
+        const double d = solid.primitiveDistance(prim, q);
+        if (std::abs(d) < std::abs(d1)) {
+            d2 = d1;
+            p2 = p1;
+            d1 = d;
+            p1 = prim;
+        } else if (std::abs(d) < std::abs(d2)) {
+            d2 = d;
+            p2 = prim;
+        }
+    });
+    if (p1 < 0)
+        return "far";
+    const double lr = solid.primitiveRadius(p1);
+    const auto name = [&](int prim) {
+        const auto [a, b] = solid.coneBalls(prim);
+        return prim < 0 ? QByteArray("none")
+               : solid.isCone(prim)
+                   ? QByteArray::number(alpha * in.balls[size_t(a)].radius, 'f', 3) + "~"
+                         + QByteArray::number(alpha * in.balls[size_t(b)].radius, 'f', 3)
+                   : "ball " + QByteArray::number(alpha * in.balls[size_t(a)].radius, 'f', 3);
+    };
+    return "(" + QByteArray::number(q.x(), 'f', 4) + " " + QByteArray::number(q.y(), 'f', 4) + " "
+           + QByteArray::number(q.z(), 'f', 4) + ") " + name(p1) + " d "
+           + QByteArray::number(d1 / lr, 'f', 3) + " | 2nd " + name(p2)
+           + (p2 >= 0 && solid.isSmoothNeighbour(p1, p2) ? " (smooth)" : "") + " gap "
+           + QByteArray::number(p2 >= 0 ? std::abs(d2) / lr : -1, 'f', 3);
 }
 
 } // namespace
@@ -193,6 +240,8 @@ void TestSkinProperties::randomCreatures()
     int volumeMisses = 0;
     int fail[7] = {};
     double worstVolume = 0, worstMesh = 0, worstSolid = 0, minAngle = 180, totalMs = 0;
+    double minAlpha = 1e300, maxAlpha = 0;
+    int alphaOutOfRange = 0;
     std::array<int, 7> histogram{};
     for (int i = first; i < first + count; ++i) {
         const auto shape = testing::CreatureShape(i % 4);
@@ -209,6 +258,12 @@ void TestSkinProperties::randomCreatures()
             const Verdict v = check(*in, m, &histogram);
             ++meshes;
             totalMs += m.ms;
+            minAlpha = std::min(minAlpha, m.alpha);
+            maxAlpha = std::max(maxAlpha, m.alpha);
+            if (!(m.alpha > 0 && m.alpha <= 1)) {
+                ++alphaOutOfRange;
+                qWarning("creature %d pose %zu: alpha %.6f", i, pose, m.alpha);
+            }
             worstVolume = std::max(worstVolume, v.volumeError);
             worstMesh = std::max(worstMesh, v.worstMeshRatio);
             worstSolid = std::max(worstSolid, v.worstSolidRatio);
@@ -254,6 +309,10 @@ void TestSkinProperties::randomCreatures()
                          v.worstSolidRatio,
                          v.minAngle,
                          int(m.watertight));
+                if (qEnvironmentVariableIntValue("NEREID_SKIN_VERBOSE") > 1)
+                    qWarning("    worst mesh point: %s; worst solid point: %s",
+                             describe(*in, m.alpha, v.worstMeshPoint).constData(),
+                             describe(*in, m.alpha, v.worstSolidPoint).constData());
             }
         }
     }
@@ -276,6 +335,7 @@ void TestSkinProperties::randomCreatures()
           worstSolid,
           minAngle,
           totalMs / std::max(1, meshes));
+    qInfo("alpha from %.4f to %.4f", minAlpha, maxAlpha);
     qInfo("smallest-angle histogram [0,5) [5,10) [10,15) [15,20) [20,30) [30,45) [45,60]: %d %d "
           "%d %d %d %d %d",
           histogram[0],
@@ -293,8 +353,9 @@ void TestSkinProperties::randomCreatures()
           100.0 * (meshes - failures) / std::max(1, meshes));
     QCOMPARE(lies, 0);
     QCOMPARE(volumeMisses, 0);
+    QCOMPARE(alphaOutOfRange, 0);
     QVERIFY2(
-        watertight >= kMinWatertightRate * meshes,
+        watertight == meshes,
         qPrintable(QStringLiteral("only %1 of %2 meshes watertight").arg(watertight).arg(meshes)));
 }
 
