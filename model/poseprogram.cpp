@@ -141,6 +141,20 @@ PoseProgram buildPoseProgram(const BallGraph &graph)
     PoseProgram program;
     const std::vector<int> &order = graph.evaluationOrder();
     program.steps.reserve(order.size());
+    // An upper bound of the pool (at most 7 numbers a key), so it never grows by copying.
+    std::size_t poolBound = 0;
+    for (int slot : order) {
+        const Ball &ball = graph.atSlot(slot);
+        for (const Channel *channel : {&ball.radius,
+                                       &ball.translation[0],
+                                       &ball.translation[1],
+                                       &ball.translation[2],
+                                       &ball.theta1,
+                                       &ball.theta2,
+                                       &ball.phi})
+            poolBound += 1 + 7 * channel->keys().size();
+    }
+    program.pool.reserve(poolBound);
     Builder builder(program);
     for (int slot : order) {
         const Ball &ball = graph.atSlot(slot);
