@@ -3,13 +3,17 @@
 find_package(OpenMesh REQUIRED)
 find_package(nanoflann QUIET)
 find_package(Qt6 REQUIRED COMPONENTS Core Concurrent)
+find_package(Threads REQUIRED)
 
 add_library(nereid_skin STATIC
     ballpivoting.cpp ballpivoting.h
     buildskin.cpp buildskin.h
+    edgetable.h
     holeclosing.cpp holeclosing.h
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h
+    meshverify.cpp meshverify.h
+    parallel.h
     pointindex.h
     poseinput.cpp poseinput.h
     repulsion.cpp repulsion.h
@@ -21,7 +25,7 @@ add_library(nereid_skin STATIC
     volumesearch.cpp volumesearch.h
 )
 target_link_libraries(nereid_skin PUBLIC nereid_options nereid_model Qt6::Core Qt6::Concurrent Eigen3::Eigen
-                      OpenMeshCore)
+                      OpenMeshCore Threads::Threads)
 if(TARGET nanoflann::nanoflann)
     target_link_libraries(nereid_skin PUBLIC nanoflann::nanoflann)
 endif()

@@ -1,13 +1,14 @@
 #include "skin/ballpivoting.h"
 
+#include "skin/edgetable.h"
+#include "skin/parallel.h"
 #include "skin/pointindex.h"
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <limits>
 #include <numbers>
 #include <numeric>
-#include <unordered_map>
 
 namespace nereid {
 
@@ -24,8 +25,11 @@ constexpr double kFaceTolerance = 0.04;
 
 std::uint64_t edgeKey(int a, int b)
 {
-    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+    return EdgeTable::key(a, b);
 }
+
+// Samples per thread when the neighbour lists are built in parallel.
+constexpr std::size_t kNeighbourChunk = 4096;
 
 // Centre of the ball of radius rho through p0, p1, p2 on the side of the triangle's normal
 // (counter-clockwise order). False if the triangle is degenerate or too large for the ball.
@@ -51,6 +55,7 @@ struct FrontEdge
     int a, b, opposite;
     Vec center;
     bool boundary = false;
+    bool alive = true; // still on the front (not glued or pivoted)
 };
 
 class Pivoter
@@ -63,13 +68,15 @@ public:
         , m_baseFactor(factor)
         , m_used(samples.size(), 0)
         , m_frontCount(samples.size(), 0)
+        , m_faceOfEdge(samples.size() * 7)
+        , m_front(samples.size())
     {
         m_points.reserve(samples.size());
         for (const auto &s : samples)
             m_points.push_back(s.position);
         buildNeighbours();
-        m_faceOfEdge.reserve(samples.size() * 7);
-        m_front.reserve(samples.size());
+        m_pool.reserve(samples.size() * 4);
+        m_queue.reserve(samples.size() * 4);
     }
 
     std::vector<SkinFace> run(PivotStats *stats, const std::atomic<bool> *cancel)
@@ -86,25 +93,24 @@ public:
                 // Bernardini's further passes: roll a ball of another size from every edge
                 // where the last one stopped.
                 m_factor = m_baseFactor * kPassFactors[pass];
-                for (auto &[key, fe] : m_front)
-                    if (fe.boundary) {
+                for (FrontEdge &fe : m_pool)
+                    if (fe.alive && fe.boundary) {
                         fe.boundary = false;
-                        m_queue.push_back(key);
+                        m_queue.push_back(edgeKey(fe.a, fe.b));
                     }
                 next = 0;
             }
             while (true) {
-                while (!m_queue.empty()) {
+                while (m_head < m_queue.size()) {
                     if ((++counter & 1023) == 0 && cancel
                         && cancel->load(std::memory_order_relaxed))
                         return {};
-                    const std::uint64_t key = m_queue.front();
-                    m_queue.pop_front();
-                    auto it = m_front.find(key);
-                    if (it == m_front.end() || it->second.boundary)
+                    const std::uint64_t key = m_queue[m_head++];
+                    const int *index = m_front.find(key);
+                    if (!index || m_pool[size_t(*index)].boundary)
                         continue;
                     ++m_stats.pivots;
-                    pivot(it->second);
+                    pivot(size_t(*index));
                 }
                 // Next seed: the highest sample not yet reached.
                 bool seeded = false;
@@ -129,21 +135,38 @@ private:
         return m_factor * std::max(m_s[size_t(a)].spacing, m_s[size_t(b)].spacing);
     }
 
+    // Each sample's neighbours within two first-pass ball radii, nearest first. The queries
+    // are independent, so chunks of samples run on their own threads and are joined in order.
     void buildNeighbours()
     {
-        PointIndex index(m_points);
-        std::vector<std::pair<std::uint32_t, double>> found;
-        m_nbrStart.assign(m_s.size() + 1, 0);
-        for (size_t i = 0; i < m_s.size(); ++i) {
-            index.radius(m_points[i], 2 * m_factor * m_s[i].spacing, found);
-            std::sort(found.begin(), found.end(), [](const auto &x, const auto &y) {
-                return x.second < y.second;
-            });
-            for (const auto &[j, d2] : found)
-                if (j != i)
-                    m_nbrs.push_back(int(j));
-            m_nbrStart[i + 1] = m_nbrs.size();
-        }
+        const PointIndex index(m_points);
+        const size_t n = m_s.size();
+        std::vector<std::vector<int>> lists(static_cast<size_t>(skinThreads()));
+        std::vector<size_t> counts(n, 0);
+        std::vector<size_t> chunkBegin(lists.size() + 1, n);
+        parallelChunks(n, kNeighbourChunk, [&](size_t begin, size_t end, int chunk) {
+            std::vector<std::pair<std::uint32_t, double>> found;
+            std::vector<int> &out = lists[size_t(chunk)];
+            chunkBegin[size_t(chunk)] = begin;
+            for (size_t i = begin; i < end; ++i) {
+                index.radius(m_points[i], 2 * m_factor * m_s[i].spacing, found);
+                std::sort(found.begin(), found.end(), [](const auto &x, const auto &y) {
+                    return x.second < y.second;
+                });
+                const size_t before = out.size();
+                for (const auto &[j, d2] : found)
+                    if (j != i)
+                        out.push_back(int(j));
+                counts[i] = out.size() - before;
+            }
+        });
+        m_nbrStart.assign(n + 1, 0);
+        for (size_t i = 0; i < n; ++i)
+            m_nbrStart[i + 1] = m_nbrStart[i] + counts[i];
+        m_nbrs.clear();
+        m_nbrs.reserve(m_nbrStart[n]);
+        for (const auto &list : lists) // chunks cover [0, n) in order
+            m_nbrs.insert(m_nbrs.end(), list.begin(), list.end());
     }
 
     bool normalsAgree(const Vec &n, int a, int b, int c) const
@@ -152,18 +175,29 @@ private:
                && n.dot(m_s[size_t(c)].normal) > 0;
     }
 
-    bool hasEdge(int a, int b) const { return m_faceOfEdge.count(edgeKey(a, b)) != 0; }
+    bool hasEdge(int a, int b) const { return m_faceOfEdge.contains(edgeKey(a, b)); }
+
+    // Takes edge a->b off the front.
+    void removeFrontEdge(std::uint64_t key)
+    {
+        int *index = m_front.find(key);
+        if (!index)
+            return;
+        FrontEdge &fe = m_pool[size_t(*index)];
+        fe.alive = false;
+        --m_frontCount[size_t(fe.a)];
+        --m_frontCount[size_t(fe.b)];
+        m_front.erase(key);
+    }
 
     void addFrontEdge(int a, int b, int opposite, const Vec &center)
     {
-        auto rev = m_front.find(edgeKey(b, a));
-        if (rev != m_front.end()) { // glue: the two faces share this edge now
-            m_front.erase(rev);
-            --m_frontCount[size_t(a)];
-            --m_frontCount[size_t(b)];
+        if (m_front.contains(edgeKey(b, a))) { // glue: the two faces share this edge now
+            removeFrontEdge(edgeKey(b, a));
             return;
         }
-        m_front.emplace(edgeKey(a, b), FrontEdge{a, b, opposite, center, false});
+        m_front.insert(edgeKey(a, b), int(m_pool.size()));
+        m_pool.push_back(FrontEdge{a, b, opposite, center, false, true});
         ++m_frontCount[size_t(a)];
         ++m_frontCount[size_t(b)];
         m_queue.push_back(edgeKey(a, b));
@@ -173,9 +207,9 @@ private:
     {
         const int f = int(m_faces.size());
         m_faces.push_back({a, b, c});
-        m_faceOfEdge.emplace(edgeKey(a, b), f);
-        m_faceOfEdge.emplace(edgeKey(b, c), f);
-        m_faceOfEdge.emplace(edgeKey(c, a), f);
+        m_faceOfEdge.insert(edgeKey(a, b), f);
+        m_faceOfEdge.insert(edgeKey(b, c), f);
+        m_faceOfEdge.insert(edgeKey(c, a), f);
         m_used[size_t(a)] = m_used[size_t(b)] = m_used[size_t(c)] = 1;
     }
 
@@ -232,11 +266,23 @@ private:
     void markBoundary(FrontEdge &e) { e.boundary = true; }
 
     // Does the face's centre lie within kFaceTolerance local radii of the solid's surface?
+    // The same as |solid.distance(c)| <= tolerance * solid.localRadius(c), in one pass over the
+    // primitives near c instead of two.
     bool isOnSolid(const Vec &p0, const Vec &p1, const Vec &p2) const
     {
         const Vec c = (p0 + p1 + p2) / 3;
-        const double d = std::abs(m_solid.distance(c));
-        return d <= kFaceTolerance * m_solid.localRadius(c);
+        double distance = std::numeric_limits<double>::max();
+        double nearest = std::numeric_limits<double>::max();
+        double radius = 0;
+        m_solid.forEachNear(c, [&](int prim) {
+            const double d = m_solid.primitiveDistance(prim, c);
+            distance = std::min(distance, d);
+            if (std::abs(d) < nearest) {
+                nearest = std::abs(d);
+                radius = m_solid.primitiveRadius(prim);
+            }
+        });
+        return std::abs(distance) <= kFaceTolerance * radius;
     }
 
     struct Candidate
@@ -247,9 +293,11 @@ private:
     };
     std::vector<Candidate> m_candidates;
 
-    // Rolls the ball of face (a, b, opposite) over edge a->b to the first sample it touches.
-    void pivot(FrontEdge &e)
+    // Rolls the ball of face (a, b, opposite) over front edge a->b (m_pool[index]) to the
+    // first sample it touches.
+    void pivot(size_t index)
     {
+        FrontEdge &e = m_pool[index];
         const int a = e.a;
         const int b = e.b;
         const Vec &pa = m_points[size_t(a)];
@@ -320,11 +368,7 @@ private:
             markBoundary(e);
             return;
         }
-        const int opposite = e.opposite;
-        (void)opposite;
-        m_front.erase(edgeKey(a, b));
-        --m_frontCount[size_t(a)];
-        --m_frontCount[size_t(b)];
+        removeFrontEdge(edgeKey(a, b)); // e is not used below: the pool may grow
         addFace(b, a, k);
         addFrontEdge(a, k, b, bestCenter);
         addFrontEdge(k, b, a, bestCenter);
@@ -340,9 +384,11 @@ private:
     std::vector<char> m_used;
     std::vector<int> m_frontCount;
     std::vector<SkinFace> m_faces;
-    std::unordered_map<std::uint64_t, int> m_faceOfEdge;
-    std::unordered_map<std::uint64_t, FrontEdge> m_front;
-    std::deque<std::uint64_t> m_queue;
+    EdgeTable m_faceOfEdge;             // directed edge -> face
+    EdgeTable m_front;                  // directed front edge -> its index in m_pool
+    std::vector<FrontEdge> m_pool;      // every front edge ever made, in order of creation
+    std::vector<std::uint64_t> m_queue; // front edges to pivot, first in first out
+    size_t m_head = 0;                  // next entry of m_queue
     PivotStats m_stats;
 };
 

@@ -3,6 +3,7 @@
 #include "skin/ballpivoting.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
+#include "skin/meshverify.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
@@ -119,7 +120,7 @@ Surface meshSurface(SkinSolid &solid,
     for (int round = 0; round < 3; ++round) {
         std::vector<std::pair<int, int>> crossings;
         if (round == 0)
-            countSelfIntersections(points, s.faces, 100000, &crossings);
+            crossings = findSelfIntersections(points, s.faces, 100000);
         else
             crossings = crossingsOf(points, s.faces, firstNew);
         if (crossings.empty())
@@ -244,7 +245,8 @@ SkinMesh buildSkin(const SkinInput &input,
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
         out.watertight
-            = surface.ok && isWatertight(points, surface.faces, options.checkSelfIntersections);
+            = surface.ok
+              && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better; a verified mesh is never

@@ -6,6 +6,7 @@
 #include "skin/buildskin.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
+#include "skin/meshverify.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
@@ -37,8 +38,14 @@ struct Prepared
     std::vector<SkinSample> samples;
     std::vector<SkinFace> faces;
     std::vector<SkinFace> closed;
+    // The finished skin (what the final checks see).
+    std::vector<Eigen::Vector3d> finalPoints;
+    std::vector<SkinFace> finalFaces;
     Prepared()
     {
+        SkinOptions options;
+        options.alphaHint = kOctopusAlpha;
+        meshArrays(buildSkin(input, options).mesh, &finalPoints, &finalFaces);
         samples = sampleSurface(solid, 1.0);
         relaxSamples(solid, samples, 2);
         faces = pivotBall(samples, solid, 1.3);
@@ -123,11 +130,25 @@ void BM_VolumeSearch(benchmark::State &state)
 void BM_Checks(benchmark::State &state)
 {
     const Prepared &p = prepared();
-    std::vector<Eigen::Vector3d> points;
-    for (const auto &s : p.samples)
-        points.push_back(s.position);
     for (auto _ : state)
-        benchmark::DoNotOptimize(isWatertight(points, p.closed, true));
+        benchmark::DoNotOptimize(verifyWatertight(p.finalPoints, p.finalFaces, true));
+    state.counters["faces"] = double(p.finalFaces.size());
+}
+
+// The reference checks of meshchecks.h (the tests' oracle), for comparison.
+void BM_ChecksReference(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(isWatertight(p.finalPoints, p.finalFaces, true));
+}
+
+// The scan for crossing faces alone (hole closing's repair runs it on the pivoted mesh).
+void BM_SelfIntersections(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(findSelfIntersections(p.finalPoints, p.finalFaces, 100000));
 }
 
 // End to end, as the editor's worker runs it: with the previous frame's alpha as a hint.
@@ -171,6 +192,8 @@ BENCHMARK(BM_Pivoting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HoleClosing)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VolumeSearch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Checks)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChecksReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfIntersections)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopus)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopusCold)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,0 +1,284 @@
+#include "skin/meshverify.h"
+
+#include "skin/meshchecks.h"
+#include "skin/parallel.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+
+namespace nereid {
+
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+// Cells handed to a worker at a time by the pair search.
+constexpr std::size_t kCellsPerTask = 512;
+// Most cells the dense grid may have, per face (it is coarsened beyond).
+constexpr std::int64_t kCellsPerFace = 8;
+// The separating-plane test is only trusted where the exact predicate is itself well
+// conditioned: both faces no thinner than kMinSine (sine of their smallest angle, roughly) and
+// not tiny against their distance from the origin (kMaxCoordinateRatio), so its rounding stays
+// below about 1e-10 of a barycentric coordinate; slivers, such as the two sheets of a split
+// pinch, always go to the exact predicate. A vertex must then clear the other face's plane by
+// kPlaneMargin of its distance, far above that rounding.
+constexpr double kMinSine = 1e-3;
+constexpr double kMaxCoordinateRatio = 1e4;
+constexpr double kPlaneMargin = 1e-6;
+
+// Is every vertex of g that f does not share strictly on one side of f's plane (normal n, through
+// f's first vertex), clear of it by far more than rounding?
+bool clearOfPlane(const std::vector<Vec> &p, const SkinFace &f, const Vec &n, const SkinFace &g)
+{
+    const Vec &a = p[size_t(f[0])];
+    double reach2 = 0;
+    double s[3];
+    int count = 0;
+    for (int v : g) {
+        if (v == f[0] || v == f[1] || v == f[2])
+            continue;
+        const Vec d = p[size_t(v)] - a;
+        s[count++] = n.dot(d);
+        reach2 = std::max(reach2, d.squaredNorm());
+    }
+    const double tol2 = kPlaneMargin * kPlaneMargin * n.squaredNorm() * reach2;
+    bool above = true, below = true;
+    for (int k = 0; k < count; ++k) {
+        const bool clear = s[k] * s[k] > tol2;
+        above = above && clear && s[k] > 0;
+        below = below && clear && s[k] < 0;
+    }
+    return above || below;
+}
+
+int sharedVertices(const SkinFace &f, const SkinFace &g)
+{
+    int shared = 0;
+    for (int a : f)
+        for (int b : g)
+            shared += a == b ? 1 : 0;
+    return shared;
+}
+
+} // namespace
+
+std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &points,
+                                                       const std::vector<SkinFace> &faces,
+                                                       std::size_t maxPairs)
+{
+    const std::size_t n = faces.size();
+    if (n < 2 || maxPairs == 0)
+        return {};
+    // Per face: its box, its cell range in the grid below and its (unnormalised) normal.
+    struct Box
+    {
+        double lo[3], hi[3];
+        std::int32_t cellLo[3], cellHi[3];
+    };
+    std::vector<Box> box(n);
+    std::vector<Vec> normal(n);
+    std::vector<char> wellShaped(n);
+    std::vector<double> extents(n);
+    Vec boxLo = Vec::Constant(1e300), boxHi = Vec::Constant(-1e300);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec &a = points[size_t(faces[i][0])];
+        const Vec &b = points[size_t(faces[i][1])];
+        const Vec &c = points[size_t(faces[i][2])];
+        const Vec lo = a.cwiseMin(b).cwiseMin(c);
+        const Vec hi = a.cwiseMax(b).cwiseMax(c);
+        for (int k = 0; k < 3; ++k) {
+            box[i].lo[k] = lo[k];
+            box[i].hi[k] = hi[k];
+        }
+        normal[i] = (b - a).cross(c - a);
+        const double longest2
+            = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+        const double reach = std::max({a.lpNorm<Eigen::Infinity>(),
+                                       b.lpNorm<Eigen::Infinity>(),
+                                       c.lpNorm<Eigen::Infinity>()});
+        wellShaped[i] = normal[i].squaredNorm() >= kMinSine * kMinSine * longest2 * longest2
+                        && reach * reach <= kMaxCoordinateRatio * kMaxCoordinateRatio * longest2;
+        extents[i] = (hi - lo).maxCoeff();
+        boxLo = boxLo.cwiseMin(lo);
+        boxHi = boxHi.cwiseMax(hi);
+    }
+    if (!boxLo.allFinite() || !boxHi.allFinite())
+        return {};
+    std::nth_element(extents.begin(), extents.begin() + long(n / 2), extents.end());
+    // Any cell size finds every pair of overlapping boxes; about two face sizes keeps the lists
+    // short. The grid is dense, so it is coarsened until it has a few cells per face.
+    double cell = std::max(2 * extents[n / 2], 1e-12);
+    std::int64_t dim[3];
+    const auto sizeGrid = [&] {
+        std::int64_t total = 1;
+        for (int k = 0; k < 3; ++k) {
+            dim[k] = std::int64_t(std::min((boxHi[k] - boxLo[k]) / cell, 1e12)) + 1;
+            total = std::min<std::int64_t>(total * dim[k], std::int64_t(1) << 40);
+        }
+        return total;
+    };
+    const std::int64_t maxCells = kCellsPerFace * std::int64_t(n) + 64;
+    while (sizeGrid() > maxCells)
+        cell *= 1.5;
+    const auto coord = [&](double x, int k) {
+        return std::int32_t(
+            std::clamp(std::int64_t((x - boxLo[k]) / cell), std::int64_t(0), dim[k] - 1));
+    };
+    const std::size_t cellCount = std::size_t(dim[0] * dim[1] * dim[2]);
+    std::vector<std::uint32_t> start(cellCount + 1, 0);
+    const auto cellIndex = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+        return std::size_t((z * dim[1] + y) * dim[0] + x);
+    };
+    for (Box &b : box) {
+        for (int k = 0; k < 3; ++k) {
+            b.cellLo[k] = coord(b.lo[k], k);
+            b.cellHi[k] = coord(b.hi[k], k);
+        }
+        for (auto z = b.cellLo[2]; z <= b.cellHi[2]; ++z)
+            for (auto y = b.cellLo[1]; y <= b.cellHi[1]; ++y)
+                for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
+                    ++start[cellIndex(x, y, z) + 1];
+    }
+    for (std::size_t c = 0; c < cellCount; ++c)
+        start[c + 1] += start[c];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t> members(start.back());
+    // Filled in order of the boxes' low x, so each cell's list can be swept along x.
+    std::vector<std::pair<double, std::uint32_t>> byX(n);
+    for (std::size_t i = 0; i < n; ++i)
+        byX[i] = {box[i].lo[0], std::uint32_t(i)};
+    std::sort(byX.begin(), byX.end());
+    for (const auto &[x, i] : byX) {
+        const Box &b = box[i];
+        for (auto z = b.cellLo[2]; z <= b.cellHi[2]; ++z)
+            for (auto y = b.cellLo[1]; y <= b.cellHi[1]; ++y)
+                for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
+                    members[fill[cellIndex(x, y, z)]++] = std::uint32_t(i);
+    }
+
+    std::atomic<std::size_t> found{0};
+    std::vector<std::vector<std::pair<int, int>>> perWorker(
+        static_cast<std::size_t>(skinThreads()));
+    const std::size_t tasks = (cellCount + kCellsPerTask - 1) / kCellsPerTask;
+    parallelTasks(tasks, [&](std::size_t task, int worker) {
+        auto &out = perWorker[std::size_t(worker)];
+        const std::size_t end = std::min(cellCount, (task + 1) * kCellsPerTask);
+        if (found.load(std::memory_order_relaxed) >= maxPairs)
+            return;
+        for (std::size_t c = task * kCellsPerTask; c < end; ++c) {
+            if (start[c + 1] - start[c] < 2)
+                continue; // most cells of the box are empty
+            const std::int32_t cx = std::int32_t(c % std::size_t(dim[0]));
+            const std::int32_t cy = std::int32_t(c / std::size_t(dim[0]) % std::size_t(dim[1]));
+            const std::int32_t cz = std::int32_t(c / std::size_t(dim[0] * dim[1]));
+            for (std::uint32_t a = start[c]; a < start[c + 1]; ++a) {
+                const std::uint32_t i = members[a];
+                const Box &bi = box[i];
+                for (std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
+                    const std::uint32_t j = members[b];
+                    const Box &bj = box[j];
+                    if (bj.lo[0] > bi.hi[0])
+                        break; // and so do all later ones
+                    if (bi.lo[0] > bj.hi[0] || bi.lo[1] > bj.hi[1] || bj.lo[1] > bi.hi[1]
+                        || bi.lo[2] > bj.hi[2] || bj.lo[2] > bi.hi[2])
+                        continue;
+                    // Each pair once: in the cell of its boxes' overlap's low corner.
+                    if (std::max(bi.cellLo[0], bj.cellLo[0]) != cx
+                        || std::max(bi.cellLo[1], bj.cellLo[1]) != cy
+                        || std::max(bi.cellLo[2], bj.cellLo[2]) != cz)
+                        continue;
+                    const SkinFace &f = faces[i];
+                    const SkinFace &g = faces[j];
+                    // Faces sharing an edge never count; otherwise one face wholly on one side
+                    // of the other's plane cannot cross it.
+                    if (sharedVertices(f, g) >= 2)
+                        continue;
+                    if (wellShaped[i] && wellShaped[j]
+                        && (clearOfPlane(points, f, normal[i], g)
+                            || clearOfPlane(points, g, normal[j], f)))
+                        continue;
+                    if (!trianglesIntersect(points, f, g))
+                        continue;
+                    if (found.fetch_add(1, std::memory_order_relaxed) >= maxPairs)
+                        return;
+                    out.emplace_back(int(std::min(i, j)), int(std::max(i, j)));
+                }
+            }
+        }
+    });
+    std::vector<std::pair<int, int>> pairs;
+    for (auto &w : perWorker)
+        pairs.insert(pairs.end(), w.begin(), w.end());
+    return pairs;
+}
+
+bool isClosedManifold(std::size_t vertexCount, const std::vector<SkinFace> &faces)
+{
+    // Corners by vertex: for face (v, x, y), v's corner holds x (edge v->x) and y.
+    std::vector<std::uint32_t> start(vertexCount + 1, 0);
+    for (const auto &f : faces) {
+        if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0])
+            return false;
+        for (int v : f) {
+            if (v < 0 || std::size_t(v) >= vertexCount)
+                return false;
+            ++start[size_t(v) + 1];
+        }
+    }
+    for (std::size_t v = 0; v < vertexCount; ++v)
+        start[v + 1] += start[v];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<int> next(start.back()), prev(start.back());
+    for (const auto &f : faces)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t slot = fill[size_t(f[size_t(k)])]++;
+            next[slot] = f[size_t((k + 1) % 3)];
+            prev[slot] = f[size_t((k + 2) % 3)];
+        }
+    const auto findNext = [&](std::size_t v, int target) -> std::int64_t {
+        for (std::uint32_t s = start[v]; s < start[v + 1]; ++s)
+            if (next[s] == target)
+                return s;
+        return -1;
+    };
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        const std::uint32_t b = start[v], e = start[v + 1];
+        if (b == e)
+            continue;
+        for (std::uint32_t s = b; s < e; ++s) {
+            // Each directed edge v->x once, and its twin x->v present.
+            for (std::uint32_t t = s + 1; t < e; ++t)
+                if (next[t] == next[s])
+                    return false;
+            if (findNext(size_t(next[s]), int(v)) < 0)
+                return false;
+        }
+        // The link (x -> y for each corner) must be one cycle through all corners.
+        std::uint32_t steps = 1;
+        int cur = prev[b];
+        while (cur != next[b]) {
+            const std::int64_t s = findNext(v, cur);
+            if (s < 0 || ++steps > e - b)
+                return false;
+            cur = prev[size_t(s)];
+        }
+        if (steps != e - b)
+            return false;
+    }
+    return true;
+}
+
+bool verifyWatertight(const std::vector<Vec> &points,
+                      const std::vector<SkinFace> &faces,
+                      bool checkIntersections)
+{
+    if (faces.size() < 4 || !isClosedManifold(points.size(), faces))
+        return false;
+    if (enclosedVolume(points, faces) <= 0)
+        return false;
+    return !checkIntersections || findSelfIntersections(points, faces, 1).empty();
+}
+
+} // namespace nereid
