@@ -7,20 +7,21 @@
 #include <QIODevice>
 #include <QMimeData>
 
+#include <algorithm>
+
 namespace nereid {
 
 namespace {
 
 const std::vector<int> kNoChildren;
 
-/// Whether applying \a change can change the forest or the names (not just DOF values).
+/// Whether applying \a change can move, add or remove rows (not just change their data).
 bool isStructural(const GraphChange &change)
 {
     for (const BallChange &entry : change.balls) {
         if (!entry.isReplacement())
             return true;
-        if (entry.before->primaryParent() != entry.after->primaryParent()
-            || entry.before->parents.size() != entry.after->parents.size())
+        if (entry.before->primaryParent() != entry.after->primaryParent())
             return true;
     }
     return false;
@@ -42,13 +43,16 @@ void BallTreeModel::setDocument(Document *document)
     m_document = document;
     if (m_document) {
         connect(m_document, &Document::changed, this, &BallTreeModel::onChanged);
-        connect(m_document, &Document::documentReset, this, [this] {
-            beginResetModel();
-            rebuild();
-            endResetModel();
-        });
+        connect(m_document, &Document::documentReset, this, &BallTreeModel::resetModel);
         connect(m_document, &Document::frameChanged, this, &BallTreeModel::onPoseChanged);
     }
+    rebuild();
+    endResetModel();
+}
+
+void BallTreeModel::resetModel()
+{
+    beginResetModel();
     rebuild();
     endResetModel();
 }
@@ -57,6 +61,7 @@ void BallTreeModel::rebuild()
 {
     m_children.clear();
     m_row.clear();
+    m_parent.clear();
     if (!m_document)
         return;
     const BallGraph &graph = m_document->graph();
@@ -65,22 +70,139 @@ void BallTreeModel::rebuild()
         const Ball &ball = graph.atSlot(slot);
         std::vector<int> &siblings = m_children[ball.primaryParent()];
         m_row[ball.id] = static_cast<int>(siblings.size());
+        m_parent[ball.id] = ball.primaryParent();
         siblings.push_back(ball.id);
     }
 }
 
 void BallTreeModel::onChanged(const GraphChange &change)
 {
-    if (isStructural(change)) {
-        beginResetModel();
-        rebuild();
-        endResetModel();
-        return;
-    }
+    if (isStructural(change))
+        sync();
+    // Names, kinds and radii of the balls the change replaced.
     for (const BallChange &entry : change.balls) {
         const QModelIndex first = indexOfBall(entry.id, NameColumn);
-        if (first.isValid())
+        if (first.isValid() && m_document->graph().contains(entry.id))
             emit dataChanged(first, first.siblingAtColumn(RadiusColumn));
+    }
+}
+
+void BallTreeModel::renumber(int parentId)
+{
+    const std::vector<int> &siblings = m_children[parentId];
+    for (std::size_t i = 0; i < siblings.size(); ++i)
+        m_row[siblings[i]] = static_cast<int>(i);
+}
+
+void BallTreeModel::forget(int id)
+{
+    const auto it = m_children.find(id);
+    if (it != m_children.end()) {
+        const std::vector<int> children = std::move(it->second);
+        m_children.erase(it);
+        for (int child : children)
+            forget(child);
+    }
+    m_row.erase(id);
+    m_parent.erase(id);
+}
+
+int BallTreeModel::destinationRow(int parentId,
+                                  int id,
+                                  const std::unordered_map<int, int> &rank) const
+{
+    // Before the first sibling already there that comes later in the graph's order.
+    const std::vector<int> &siblings = childrenOf(parentId);
+    const int mine = rank.at(id);
+    for (std::size_t i = 0; i < siblings.size(); ++i) {
+        const auto it = rank.find(siblings[i]);
+        const Ball *sibling = m_document->graph().find(siblings[i]);
+        if (it != rank.end() && sibling && sibling->primaryParent() == parentId
+            && it->second > mine)
+            return static_cast<int>(i);
+    }
+    return static_cast<int>(siblings.size());
+}
+
+void BallTreeModel::sync()
+{
+    const BallGraph &graph = m_document->graph();
+    // Where every ball belongs: its rank among the children of its primary parent.
+    std::unordered_map<int, std::vector<int>> target;
+    target[-1];
+    std::unordered_map<int, int> rank;
+    for (int slot : graph.order()) {
+        const Ball &ball = graph.atSlot(slot);
+        std::vector<int> &siblings = target[ball.primaryParent()];
+        rank[ball.id] = static_cast<int>(siblings.size());
+        siblings.push_back(ball.id);
+    }
+
+    // Parents first, so a ball's new parent has its row already and is never inside the moved
+    // ball's subtree (the graph is acyclic).
+    for (int slot : graph.evaluationOrder()) {
+        const Ball &ball = graph.atSlot(slot);
+        const int parentId = ball.primaryParent();
+        const auto cached = m_parent.find(ball.id);
+        if (cached == m_parent.end()) {
+            const int row = destinationRow(parentId, ball.id, rank);
+            beginInsertRows(indexOfBall(parentId), row, row);
+            std::vector<int> &siblings = m_children[parentId];
+            siblings.insert(siblings.begin() + row, ball.id);
+            m_parent[ball.id] = parentId;
+            renumber(parentId);
+            endInsertRows();
+        } else if (cached->second != parentId) {
+            const int oldParent = cached->second;
+            const int oldRow = m_row.at(ball.id);
+            const int row = destinationRow(parentId, ball.id, rank);
+            if (!beginMoveRows(
+                    indexOfBall(oldParent), oldRow, oldRow, indexOfBall(parentId), row)) {
+                resetModel(); // cannot happen for an acyclic graph; stay correct regardless
+                return;
+            }
+            std::vector<int> &from = m_children[oldParent];
+            from.erase(from.begin() + oldRow);
+            std::vector<int> &to = m_children[parentId];
+            to.insert(to.begin() + row, ball.id);
+            m_parent[ball.id] = parentId;
+            renumber(oldParent);
+            renumber(parentId);
+            endMoveRows();
+        }
+    }
+
+    // Removed balls: every survivor has moved out of their subtrees, so removing the topmost
+    // removed ball of each subtree takes exactly the removed ones.
+    std::vector<int> gone;
+    for (const auto &[id, parentId] : m_parent)
+        if (!graph.contains(id) && (parentId < 0 || graph.contains(parentId)))
+            gone.push_back(id);
+    for (int id : gone) {
+        const int parentId = m_parent.at(id);
+        const int row = m_row.at(id);
+        beginRemoveRows(indexOfBall(parentId), row, row);
+        std::vector<int> &siblings = m_children[parentId];
+        siblings.erase(siblings.begin() + row);
+        forget(id);
+        renumber(parentId);
+        endRemoveRows();
+    }
+
+    // Order among siblings, where an edit changed it (a ball taking another's place).
+    for (const auto &[parentId, wanted] : target) {
+        std::vector<int> &siblings = m_children[parentId];
+        for (std::size_t i = 0; i < wanted.size() && siblings != wanted; ++i) {
+            if (siblings[i] == wanted[i])
+                continue;
+            const auto from = std::find(siblings.begin() + i, siblings.end(), wanted[i]);
+            const int fromRow = static_cast<int>(from - siblings.begin());
+            const QModelIndex parent = indexOfBall(parentId);
+            beginMoveRows(parent, fromRow, fromRow, parent, static_cast<int>(i));
+            std::rotate(siblings.begin() + i, from, from + 1);
+            renumber(parentId);
+            endMoveRows();
+        }
     }
 }
 
@@ -132,10 +254,10 @@ QModelIndex BallTreeModel::parent(const QModelIndex &child) const
 {
     if (!child.isValid() || !m_document)
         return QModelIndex();
-    const Ball *ball = m_document->graph().find(ballId(child));
-    if (!ball || ball->primaryParent() < 0)
+    const auto it = m_parent.find(ballId(child));
+    if (it == m_parent.end() || it->second < 0)
         return QModelIndex();
-    return indexOfBall(ball->primaryParent());
+    return indexOfBall(it->second);
 }
 
 int BallTreeModel::rowCount(const QModelIndex &parent) const
@@ -286,7 +408,7 @@ bool BallTreeModel::dropMimeData(
                                                  tr("Re-parent Ball"));
         any = any || !refusal;
     }
-    // The model rebuilt itself; the view must not remove the dragged rows on its own.
+    // The model moved the rows itself; the view must not remove the dragged rows on its own.
     Q_UNUSED(any);
     return false;
 }

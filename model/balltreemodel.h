@@ -14,7 +14,9 @@ struct GraphChange;
 /// The outliner's item model: the forest of primary parents (roots are the balls without
 /// parents, children in document order), with columns name, kind and radius. Editing a name or
 /// radius, or dropping balls onto another (re-parenting), pushes a command through the Document.
-/// Index internal ids are ball ids.
+/// Index internal ids are ball ids. Edits and their undo update the tree incrementally (rows
+/// inserted, removed and moved, data changed), so views keep their expansion, selection and
+/// persistent indexes; only replacing the whole document resets the model.
 class BallTreeModel : public QAbstractItemModel
 {
     Q_OBJECT
@@ -64,6 +66,12 @@ public:
 private:
     void rebuild();
     void onChanged(const GraphChange &change);
+    /// Brings the cached forest to the graph's with row moves, inserts and removals.
+    void sync();
+    int destinationRow(int parentId, int id, const std::unordered_map<int, int> &rank) const;
+    void renumber(int parentId);
+    void forget(int id);
+    void resetModel();
     void onPoseChanged();
     const std::vector<int> &childrenOf(int parentId) const;
     static std::vector<int> decodeIds(const QMimeData *data);
@@ -71,6 +79,9 @@ private:
     QPointer<Document> m_document;
     std::unordered_map<int, std::vector<int>> m_children; ///< by parent id; -1: the roots
     std::unordered_map<int, int> m_row;                   ///< row of each ball under its parent
+    // The primary parent of each ball as the rows show it: parent() answers from here, so the
+    // model describes its own rows while it catches up with a graph that changed already.
+    std::unordered_map<int, int> m_parent;
 };
 
 } // namespace nereid

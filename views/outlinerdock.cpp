@@ -38,6 +38,14 @@ OutlinerDock::OutlinerDock(QWidget *parent)
         m_view->expandAll();
         selectionFromDocument();
     });
+    // A new ball shows; the rows already there keep whatever the user expanded or collapsed.
+    connect(m_model,
+            &QAbstractItemModel::rowsInserted,
+            this,
+            [this](const QModelIndex &parent, int first, int last) {
+                for (int row = first; row <= last; ++row)
+                    m_view->expand(m_model->index(row, 0, parent));
+            });
 }
 
 void OutlinerDock::setDocument(Document *document)

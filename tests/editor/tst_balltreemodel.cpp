@@ -5,6 +5,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QMimeData>
+#include <QSignalSpy>
 #include <QTest>
 
 #include <random>
@@ -22,6 +23,9 @@ private slots:
     void dropReparents();
     void randomEditsKeepModelValid_data();
     void randomEditsKeepModelValid();
+    void persistentIndexesSurviveEdits_data();
+    void persistentIndexesSurviveEdits();
+    void renameAndRadiusEmitDataChanged();
 };
 
 namespace {
@@ -178,8 +182,127 @@ void TestBallTreeModel::randomEditsKeepModelValid()
         document.perform(edit, QStringLiteral("edit"));
         if (i % 30 == 0)
             document.setFrame(i % 48);
+        if (i % 10 == 0)
+            checkForest(model, document.graph());
     }
     checkForest(model, document.graph());
+    // Replacing the whole document is the one reset.
+    QSignalSpy resets(&model, &QAbstractItemModel::modelReset);
+    document.reset(creature(seed + 100, 20));
+    QCOMPARE(resets.count(), 1);
+    checkForest(model, document.graph());
+}
+
+void TestBallTreeModel::persistentIndexesSurviveEdits_data()
+{
+    QTest::addColumn<uint>("seed");
+    QTest::addColumn<QString>("operation");
+    for (uint seed : {31u, 32u, 33u})
+        for (const char *operation : {"insert", "delete", "add", "reparent", "triplet"})
+            QTest::newRow(
+                qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(operation)).arg(seed)))
+                << seed << QString::fromLatin1(operation);
+}
+
+void TestBallTreeModel::persistentIndexesSurviveEdits()
+{
+    QFETCH(uint, seed);
+    QFETCH(QString, operation);
+    Document document(creature(seed, 40));
+    BallTreeModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setDocument(&document);
+    QSignalSpy resets(&model, &QAbstractItemModel::modelReset);
+
+    // Try balls until the edit is accepted (some collide, some are impossible).
+    std::mt19937 rng(seed);
+    const std::vector<int> order = document.graph().order();
+    int touched = -1;
+    GraphChange change;
+    std::vector<std::pair<int, QPersistentModelIndex>> kept;
+    for (int attempt = 0; attempt < 200 && touched < 0; ++attempt) {
+        const int id = document.graph().atSlot(order[rng() % order.size()]).id;
+        const Scene &scene = document.scene();
+        EditResult edit;
+        if (operation == QLatin1String("insert"))
+            edit = insertBall(scene, id);
+        else if (operation == QLatin1String("delete"))
+            edit = deleteBall(scene, id);
+        else if (operation == QLatin1String("add"))
+            edit = addBall(scene, id);
+        else if (operation == QLatin1String("triplet"))
+            edit = makeTriplet(scene, id);
+        else
+            edit = reparentBall(scene, id, document.graph().atSlot(order[rng() % order.size()]).id);
+        if (edit.isRefused() || edit.change.isEmpty())
+            continue;
+        // Persistent indexes of every ball, taken before the edit.
+        kept.clear();
+        for (int slot : order) {
+            const int ball = document.graph().atSlot(slot).id;
+            kept.emplace_back(ball, QPersistentModelIndex(model.indexOfBall(ball, 1)));
+        }
+        if (document.perform(edit, operation))
+            continue;
+        touched = id;
+        change = edit.change;
+    }
+    QVERIFY2(touched >= 0, "no edit of that kind was accepted");
+    // Every ball the edit did not remove keeps its index, even one it re-parented (a row move).
+    const auto untouched = [&](int id) {
+        return std::none_of(change.balls.begin(), change.balls.end(), [id](const BallChange &b) {
+            return b.id == id && b.isRemoval();
+        });
+    };
+    const auto check = [&](const char *when) {
+        int checked = 0;
+        for (const auto &[id, index] : kept) {
+            if (!document.graph().contains(id)) {
+                QVERIFY2(!index.isValid(), when);
+                continue;
+            }
+            if (!untouched(id))
+                continue;
+            QVERIFY2(index.isValid(),
+                     qPrintable(QStringLiteral("%1: ball %2").arg(QLatin1String(when)).arg(id)));
+            QCOMPARE(BallTreeModel::ballId(index), id);
+            QCOMPARE(QModelIndex(index), model.indexOfBall(id, 1));
+            ++checked;
+        }
+        QVERIFY(checked > 20);
+    };
+    check("after the edit");
+    checkForest(model, document.graph());
+    document.undoStack()->undo();
+    check("after undo");
+    checkForest(model, document.graph());
+    document.undoStack()->redo();
+    check("after redo");
+    checkForest(model, document.graph());
+    QCOMPARE(resets.count(), 0);
+}
+
+void TestBallTreeModel::renameAndRadiusEmitDataChanged()
+{
+    Document document(creature(11, 20));
+    BallTreeModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setDocument(&document);
+    QSignalSpy resets(&model, &QAbstractItemModel::modelReset);
+    QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+    QSignalSpy moved(&model, &QAbstractItemModel::rowsMoved);
+    const int id = document.graph().atSlot(document.graph().order()[3]).id;
+    const QPersistentModelIndex index(model.indexOfBall(id));
+    QVERIFY(model.setData(index, QStringLiteral("fin")));
+    const QModelIndex radius = QModelIndex(index).siblingAtColumn(BallTreeModel::RadiusColumn);
+    QVERIFY(model.setData(radius, radius.data().toDouble() * 0.98));
+    document.undoStack()->undo();
+    QCOMPARE(changed.count(), 3);
+    for (const QList<QVariant> &args : std::as_const(changed))
+        QCOMPARE(BallTreeModel::ballId(args[0].toModelIndex()), id);
+    QCOMPARE(resets.count(), 0);
+    QCOMPARE(moved.count(), 0);
+    QCOMPARE(index.data(Qt::EditRole).toString(), QStringLiteral("fin"));
 }
 
 QTEST_GUILESS_MAIN(TestBallTreeModel)
