@@ -271,6 +271,9 @@ void SwimCycleDialog::showMessage(const QString &text, bool error)
 {
     m_message->setText(text);
     m_message->setStyleSheet(error ? QStringLiteral("color: #c0392b;") : QString());
+    // A wrapped refusal needs more height than the dialog had: show all of it.
+    if (error && isVisible())
+        adjustSize();
 }
 
 void SwimCycleDialog::updateDerived()
