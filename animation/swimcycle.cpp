@@ -30,7 +30,7 @@ double tipExcursion(const SwimChain &chain, const SwimParameters &params, double
         // Only the sideways coordinate matters for the excursion.
         double heading = 0, y = 0;
         for (std::size_t j = 0; j < chain.jointPositions.size(); ++j) {
-            heading += swimAngle(params, a0, chain.jointPositions[j], t) * std::numbers::pi / 180;
+            heading += swimJointAngle(chain, params, a0, j, t) * std::numbers::pi / 180;
             y += chain.segmentLengths[j] * std::sin(heading);
             // Any point of the rear half: with λ near one body length the turns of a fixed-head
             // chain cancel at the very tip, and the rear body carries the swing.
@@ -143,13 +143,27 @@ double swimAngle(const SwimParameters &params, double a0, double s, double t)
     return a0 * swimEnvelope(params.style, s) * swimPulse(params.style, phase - travel);
 }
 
+double swimJointAngle(
+    const SwimChain &chain, const SwimParameters &params, double a0, std::size_t joint, double t)
+{
+    return chain.segmentLengths[joint] * swimAngle(params, a0, chain.jointPositions[joint], t);
+}
+
 double calibrateSwimAmplitude(const SwimChain &chain, const SwimParameters &params)
 {
+    // Scanned in terms of the largest joint turn the amplitude gives (at most 90°).
+    double turnPerAmplitude = 0;
+    for (std::size_t j = 0; j < chain.jointPositions.size(); ++j)
+        turnPerAmplitude = std::max(turnPerAmplitude,
+                                    chain.segmentLengths[j]
+                                        * swimEnvelope(params.style, chain.jointPositions[j]));
+    if (!(turnPerAmplitude > 0))
+        return 0;
     // The smallest amplitude that reaches the excursion: scan up (larger angles can fold the
     // chain back, so the excursion is not monotonic), then bisect the last step.
-    constexpr double kStep = 0.5, kMax = 90;
+    const double step = 0.5 / turnPerAmplitude, max = 90 / turnPerAmplitude;
     double lo = 0;
-    for (double hi = kStep; hi <= kMax; hi += kStep) {
+    for (double hi = step; hi <= max; hi += step) {
         if (tipExcursion(chain, params, hi) >= params.tailAmplitude) {
             for (int i = 0; i < 40; ++i) {
                 const double mid = (lo + hi) / 2;
@@ -159,7 +173,7 @@ double calibrateSwimAmplitude(const SwimChain &chain, const SwimParameters &para
         }
         lo = hi;
     }
-    return kMax;
+    return max;
 }
 
 double periodFromStrouhal(double strouhal, double speed, double tailAmplitude, double fps)
@@ -177,7 +191,6 @@ std::vector<Channel> swimCycleChannels(const SwimChain &chain,
     const double step = params.period / n;
     std::vector<Channel> channels;
     for (std::size_t j = 0; j < chain.jointPositions.size(); ++j) {
-        const double s = chain.jointPositions[j];
         const double rest = j < restValues.size() ? restValues[j] : 0.0;
         std::vector<Key> keys;
         for (int k = 0; k <= n; ++k) {
@@ -185,11 +198,12 @@ std::vector<Channel> swimCycleChannels(const SwimChain &chain,
             // The seam key repeats the first exactly, so the cycle joins in value.
             const double tv = k == n ? params.startFrame : t;
             const double h = params.period * 1e-4;
-            const double slope
-                = (swimAngle(params, a0, s, tv + h) - swimAngle(params, a0, s, tv - h)) / (2 * h);
+            const double slope = (swimJointAngle(chain, params, a0, j, tv + h)
+                                  - swimJointAngle(chain, params, a0, j, tv - h))
+                                 / (2 * h);
             Key key;
             key.frame = t;
-            key.value = rest + swimAngle(params, a0, s, tv);
+            key.value = rest + swimJointAngle(chain, params, a0, j, tv);
             key.interp = Interpolation::Bezier;
             key.handles = HandleType::Aligned;
             // Handles a third of the gap along the exact slope: a cubic Hermite of the wave.

@@ -10,6 +10,10 @@ namespace nereid {
 
 // The swim-cycle generator: keys for the joint angles of a chain after the travelling-wave body
 // model θ(s, t) = A(s) · sin(2π (t/T − s/λ)), s in body lengths from the head, t in frames.
+// θ is the body's bending per body length (curvature), so a joint turns by θ times the length of
+// the segment it turns: a chain bends the same whatever its number of balls, and short tail
+// segments do not each take the whole wave (which, with λ near one body length, made the turns
+// cancel along the body and drove the calibrated angles past 60°).
 // Pure functions over plain values; model/swimedit.h applies them to a chain of a graph.
 
 /// The presets: eel, fish, tuna, an octopus arm (a bend travelling base to tip) and a
@@ -50,12 +54,17 @@ double swimEnvelope(SwimStyle style, double s);
 /// a pulse (contract, expand, rest) from 0 to 1 and back, with zero slope at the seam.
 double swimPulse(SwimStyle style, double u);
 
-/// The wave's angle (degrees) at arc position \a s and frame \a t for peak amplitude \a a0
-/// (degrees at the tail): a0 · A(s) · shape(t/T − s/λ) (the bell has no travelling term).
+/// The wave θ (degrees per body length) at arc position \a s and frame \a t for peak amplitude
+/// \a a0 (at the tail): a0 · A(s) · shape(t/T − s/λ) (the bell has no travelling term).
 double swimAngle(const SwimParameters &params, double a0, double s, double t);
+/// The angle (degrees) joint \a joint of \a chain turns at frame \a t: the wave at the joint
+/// times the length of the segment it turns.
+double swimJointAngle(
+    const SwimChain &chain, const SwimParameters &params, double a0, std::size_t joint, double t);
 
-/// The tail amplitude a0 (degrees) that makes the peak sideways excursion of the rear half of the
-/// planar chain (head held fixed) equal params.tailAmplitude body lengths.
+/// The amplitude a0 (degrees per body length) that makes the peak sideways excursion of the rear
+/// half of the planar chain (head held fixed) equal params.tailAmplitude body lengths, keeping
+/// every joint's turn within 90°.
 double calibrateSwimAmplitude(const SwimChain &chain, const SwimParameters &params);
 
 /// The period in frames for a swimming speed (body lengths per second) and Strouhal number
@@ -63,7 +72,7 @@ double calibrateSwimAmplitude(const SwimChain &chain, const SwimParameters &para
 double periodFromStrouhal(double strouhal, double speed, double tailAmplitude, double fps);
 
 /// One cyclic channel per joint: keysPerCycle + 1 Bézier keys over one period starting at
-/// startFrame, each holding rest + swimAngle, with aligned handles along the wave's exact slope
+/// startFrame, each holding rest + swimJointAngle, with aligned handles along the wave's exact slope
 /// (so value and slope join at the seam), extrapolation cycle.
 std::vector<Channel> swimCycleChannels(const SwimChain &chain,
                                        const SwimParameters &params,

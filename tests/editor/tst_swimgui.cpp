@@ -199,8 +199,8 @@ void TestSwimGui::collidingCycleIsRefused()
     QComboBox *styles = dialog->styleBox();
     styles->setCurrentIndex(styles->findData(int(SwimStyle::Anguilliform)));
     emit styles->activated(styles->currentIndex());
-    dialog->amplitudeBox()->setValue(0.45); // so large that the body folds onto itself
-    dialog->wavelengthBox()->setValue(0.3);
+    dialog->amplitudeBox()->setValue(0.6); // so large that the body folds onto itself
+    dialog->wavelengthBox()->setValue(0.65);
     QTest::mouseClick(dialog->okButton(), Qt::LeftButton);
     QTest::qWait(20);
     shoot("swim-refused");
