@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Open3D's ball pivoting on the same samples Nereid's skin uses (the octopus).
+"""Open3D's ball pivoting on the same samples Nereid's skin uses.
 
-    NEREID=build/skin-helper/tests/bench/skin
+    NEREID=build/h-skins/tests/bench/skin
     PROBE_XYZN=/tmp/octopus.xyzn $NEREID/skinprobe octopus        # prints Nereid's figures
     /usr/bin/python3 tests/bench/skin/compare_open3d.py /tmp/octopus.xyzn 84.787207
+
+(or a document: `skinprobe resources/creatures/octopus.nereid`; compare_skins.sh runs all.)
 
 Prints time, triangles, watertight / manifold / self-intersecting and volume error.
 """

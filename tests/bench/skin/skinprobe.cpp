@@ -1,10 +1,15 @@
-// Prints the stages, timings and checks of one skin build: `skinprobe [octopus|SEED SHAPE N]
-// [resolution] [out.obj]`. A diagnostic aid next to the benchmarks.
+// Prints the stages, timings and checks of one skin build: `skinprobe [octopus|FILE.nereid|SEED
+// SHAPE N] [resolution] [out.obj]` (a document is posed at frame 0). A diagnostic aid next to the
+// benchmarks; PROBE_XYZN=path writes the skin's vertices and normals for compare_open3d.py.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
+#include "skin/poseinput.h"
 #include "skin/solid.h"
+
+#include "model/documentio.h"
+#include "model/kinematics.h"
 
 #include "tests/skin/creatures.h"
 
@@ -26,6 +31,16 @@ int main(int argc, char **argv)
         arg = 4;
     } else if (argc > 1) {
         arg = 2;
+        const QString path = QString::fromLocal8Bit(argv[1]);
+        if (path.endsWith(QLatin1String(".nereid"))) {
+            const LoadResult loaded = loadDocument(path);
+            if (!loaded.document) {
+                std::fprintf(stderr, "%s\n", qPrintable(loaded.error));
+                return 1;
+            }
+            const BallGraph &graph = loaded.document->graph;
+            in = skinInputFromPose(graph, evaluatePose(graph, 0));
+        }
     }
     SkinOptions options;
     if (argc > arg)
