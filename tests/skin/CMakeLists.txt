@@ -4,6 +4,10 @@ nereid_add_test(NAME tst_meshverify SOURCES tst_meshverify.cpp creatures.h LIBS 
 nereid_add_test(NAME tst_skinscheduler SOURCES tst_skinscheduler.cpp creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_exampleskins SOURCES tst_exampleskins.cpp LIBS nereid_skin)
 nereid_add_resources(tst_exampleskins)
+# Both build a few hundred skins in one test function: more than QtTest's default 5 minutes on a
+# loaded machine or under sanitizers.
+set_property(TEST tst_skinproperties tst_exampleskins APPEND PROPERTY ENVIRONMENT
+             "QTEST_FUNCTION_TIMEOUT=1800000")
 
 # Until tests/bench/CMakeLists.txt exists (it will add_subdirectory(skin) itself), build the skin
 # benchmarks from here so they are never orphaned.
