@@ -436,12 +436,13 @@ void TestMainWindow::viewportRedrawsOnlyOnChange()
     // Idle: no frame is drawn.
     QTest::qWait(300);
     QCOMPARE(viewport->paintCount(), painted);
-    // A selection change redraws once and sends the GPU only one ball's colour (16 bytes), not
-    // the 99 balls (99 × 32 bytes).
+    // A selection change redraws once and sends the GPU only one ball's colour — the span over
+    // its four quad vertices (each 10 floats: corner, sphere, colour) — not the 99 balls.
+    constexpr qint64 ballVertexFloats = 4 * 10;
     m_window->document()->setSelection({5});
     QTRY_VERIFY(viewport->paintCount() > painted);
     QVERIFY(viewport->lastUploadBytes() > 0);
-    QVERIFY2(viewport->lastUploadBytes() <= qint64(4 * sizeof(float)),
+    QVERIFY2(viewport->lastUploadBytes() <= qint64(ballVertexFloats * sizeof(float)),
              qPrintable(QString::number(viewport->lastUploadBytes())));
     // A pose edit of a tentacle tip sends that ball and its strut only.
     const int tip
@@ -451,7 +452,7 @@ void TestMainWindow::viewportRedrawsOnlyOnChange()
         setDof(m_window->document()->scene(), tip, Dof::Theta2, 10, false), QStringLiteral("x")));
     QTRY_VERIFY(viewport->paintCount() > before);
     QVERIFY(viewport->lastUploadBytes() > 0);
-    QVERIFY2(viewport->lastUploadBytes() <= qint64(8 * sizeof(float) + 12 * sizeof(float)),
+    QVERIFY2(viewport->lastUploadBytes() <= qint64((ballVertexFloats + 12) * sizeof(float)),
              qPrintable(QString::number(viewport->lastUploadBytes())));
 }
 
