@@ -17,6 +17,15 @@
 using namespace nereid;
 using Vec = Eigen::Vector3d;
 
+#if defined(__SANITIZE_THREAD__)
+// QtTest's watchdog thread synchronises inside the uninstrumented libQt6Core, which
+// ThreadSanitizer cannot see; these reports involve no code of ours (as in tst_skinscheduler).
+extern "C" const char *__tsan_default_suppressions()
+{
+    return "race:QWaitCondition::~QWaitCondition\nrace:QTest::qRun\n";
+}
+#endif
+
 namespace {
 
 struct Arrays
