@@ -31,4 +31,30 @@ std::optional<std::vector<double>> parseFrameRange(const QString &text)
     return frames;
 }
 
+std::optional<std::vector<double>> parseFrameOptions(const QString &frameText,
+                                                     const QString &rangeText,
+                                                     QString *error)
+{
+    if (!frameText.isEmpty() && !rangeText.isEmpty()) {
+        *error = QStringLiteral("give --frame or --frames, not both");
+        return std::nullopt;
+    }
+    if (!rangeText.isEmpty()) {
+        auto frames = parseFrameRange(rangeText);
+        if (!frames)
+            *error = QStringLiteral("--frames needs A:B with whole frames A ≤ B, found \"%1\"")
+                         .arg(rangeText);
+        return frames;
+    }
+    if (!frameText.isEmpty()) {
+        const auto frame = parseFrame(frameText);
+        if (!frame) {
+            *error = QStringLiteral("--frame needs a number, found \"%1\"").arg(frameText);
+            return std::nullopt;
+        }
+        return std::vector<double>{*frame};
+    }
+    return std::vector<double>{0.0};
+}
+
 } // namespace nereid

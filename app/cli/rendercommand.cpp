@@ -114,23 +114,11 @@ CliOutput renderCommand(const QStringList &words)
         return usageError(QStringLiteral("render needs exactly one FILE"));
     if (output.isEmpty())
         return usageError(QStringLiteral("render needs -o OUT, e.g. -o frame_%04d.png"));
-    if (!frameText.isEmpty() && !rangeText.isEmpty())
-        return usageError(QStringLiteral("give either --frame or --frames, not both"));
-    std::vector<double> frames{0.0};
-    if (!rangeText.isEmpty()) {
-        const auto parsed = parseFrameRange(rangeText);
-        if (!parsed)
-            return usageError(
-                QStringLiteral("--frames needs A:B with whole frames A ≤ B, found \"%1\"")
-                    .arg(rangeText));
-        frames = *parsed;
-    } else if (!frameText.isEmpty()) {
-        const auto frame = parseFrame(frameText);
-        if (!frame)
-            return usageError(
-                QStringLiteral("--frame needs a number, found \"%1\"").arg(frameText));
-        frames = {*frame};
-    }
+    QString error;
+    const auto parsedFrames = parseFrameOptions(frameText, rangeText, &error);
+    if (!parsedFrames)
+        return usageError(error);
+    const std::vector<double> &frames = *parsedFrames;
     if (frames.size() > 1 && framePath(output, 0) == framePath(output, 1))
         return usageError(QStringLiteral("with --frames, OUT needs a pattern such as "
                                          "frame_%04d.png to make one image per frame"));
@@ -168,9 +156,9 @@ CliOutput renderCommand(const QStringList &words)
     CliOutput result;
     {
         ViewportRenderer renderer;
-        QString error;
-        if (!renderer.initialize(&error))
-            return needsDisplay(QStringLiteral("OpenGL: %1").arg(error.trimmed()));
+        QString glError;
+        if (!renderer.initialize(&glError))
+            return needsDisplay(QStringLiteral("OpenGL: %1").arg(glError.trimmed()));
 
         const double inf = std::numeric_limits<double>::infinity();
         Eigen::Vector3d low = Eigen::Vector3d::Constant(inf), high = -low;

@@ -76,25 +76,13 @@ CliOutput skinCommand(const QStringList &words)
     }
     if (positionals.size() != 1)
         return usageError(QStringLiteral("skin needs exactly one FILE"));
-    if (!frameText.isEmpty() && !rangeText.isEmpty())
-        return usageError(QStringLiteral("give --frame or --frames, not both"));
-
-    std::vector<double> frames{0.0};
-    if (!frameText.isEmpty()) {
-        const auto frame = parseFrame(frameText);
-        if (!frame)
-            return usageError(
-                QStringLiteral("--frame needs a number, found \"%1\"").arg(frameText));
-        frames = {*frame};
-    }
+    QString error;
+    const auto parsedFrames = parseFrameOptions(frameText, rangeText, &error);
+    if (!parsedFrames)
+        return usageError(error);
+    const std::vector<double> &frames = *parsedFrames;
     const bool range = !rangeText.isEmpty();
     if (range) {
-        const auto parsed = parseFrameRange(rangeText);
-        if (!parsed)
-            return usageError(
-                QStringLiteral("--frames needs A:B with whole frames A ≤ B, found \"%1\"")
-                    .arg(rangeText));
-        frames = *parsed;
         if (!output.isEmpty() && !output.contains(QLatin1String("%04d")))
             return usageError(QStringLiteral("with --frames, OUT must hold %04d (e.g. "
                                              "skin_%04d.obj) to make one file per frame"));
@@ -137,10 +125,10 @@ CliOutput skinCommand(const QStringList &words)
                 path.replace(QLatin1String("%04d"),
                              QStringLiteral("%1").arg(
                                  static_cast<long long>(frames[i]), 4, 10, QLatin1Char('0')));
-            QString error;
-            if (!exportMesh(skin.mesh, path, &error)) {
+            QString exportError;
+            if (!exportMesh(skin.mesh, path, &exportError)) {
                 result.exitCode = ExitUsage;
-                result.err += "nereid-cli: " + error.toUtf8() + "\n";
+                result.err += "nereid-cli: " + exportError.toUtf8() + "\n";
                 return result;
             }
         }

@@ -3,8 +3,8 @@
 #include "model/collisions.h"
 #include "model/documentio.h"
 #include "model/kinematics.h"
+#include "tests/support/builtincreatures.h"
 
-#include <QDirIterator>
 #include <QTest>
 
 #include <cmath>
@@ -21,24 +21,10 @@ private Q_SLOTS:
     void collisionFree();
 };
 
-namespace {
-
-QStringList builtInCreatures()
-{
-    QStringList paths;
-    QDirIterator it(QStringLiteral(":/creatures"), {QStringLiteral("*.nereid")}, QDir::Files);
-    while (it.hasNext())
-        paths << it.next();
-    paths.sort();
-    return paths;
-}
-
-} // namespace
-
 void TestExamples::reefIsComplete()
 {
     QStringList names;
-    for (const QString &path : builtInCreatures())
+    for (const QString &path : test::builtInCreatures())
         names << QFileInfo(path).completeBaseName();
     for (const char *name : {"eel", "fish", "jellyfish", "manta", "octopus"})
         QVERIFY2(names.contains(QLatin1String(name)), name);
@@ -47,7 +33,7 @@ void TestExamples::reefIsComplete()
 void TestExamples::collisionFree_data()
 {
     QTest::addColumn<QString>("path");
-    for (const QString &path : builtInCreatures())
+    for (const QString &path : test::builtInCreatures())
         QTest::newRow(qPrintable(QFileInfo(path).fileName())) << path;
 }
 

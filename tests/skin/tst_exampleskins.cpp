@@ -9,8 +9,8 @@
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/poseinput.h"
+#include "tests/support/builtincreatures.h"
 
-#include <QDirIterator>
 #include <QElapsedTimer>
 #include <QtTest>
 
@@ -28,16 +28,6 @@ constexpr int kMaxFrames = 4;
 constexpr int kMaxFrames = 14;
 #endif
 
-QStringList builtInCreatures()
-{
-    QStringList paths;
-    QDirIterator it(QStringLiteral(":/creatures"), {QStringLiteral("*.nereid")}, QDir::Files);
-    while (it.hasNext())
-        paths << it.next();
-    paths.sort();
-    return paths;
-}
-
 } // namespace
 
 class TestExampleSkins : public QObject
@@ -52,7 +42,7 @@ private slots:
 void TestExampleSkins::everyFrame_data()
 {
     QTest::addColumn<QString>("path");
-    const QStringList paths = builtInCreatures();
+    const QStringList paths = test::builtInCreatures();
     QVERIFY(paths.size() >= 5);
     for (const QString &path : paths)
         QTest::newRow(qPrintable(QFileInfo(path).completeBaseName())) << path;
