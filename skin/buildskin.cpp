@@ -12,6 +12,7 @@
 #include <QtGlobal>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -217,9 +218,14 @@ SkinMesh buildSkin(const SkinInput &input,
     std::optional<Surface> kept;
     std::vector<Eigen::Vector3d> keptPoints;
     double keptAlpha = alpha;
-    for (int pass = 0; pass < 2; ++pass) {
+    // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
+    // at the alpha found; if no pass has given a verified mesh yet, two more try a slightly
+    // different sampling, which moves the samples off whatever configuration defeated the first.
+    constexpr std::array<double, 4> kPassResolution{1.0, 1.0, 1.08, 0.93};
+    for (std::size_t pass = 0; pass < kPassResolution.size(); ++pass) {
         solid.setAlpha(alpha);
-        surface = meshSurface(solid, options.resolution, out.timings, cancel);
+        surface
+            = meshSurface(solid, options.resolution * kPassResolution[pass], out.timings, cancel);
         if (isCancelled(cancel)) {
             out.cancelled = true;
             return out;
@@ -245,16 +251,18 @@ SkinMesh buildSkin(const SkinInput &input,
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
         out.watertight
-            = surface.ok
-              && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
+            = surface.ok && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better; a verified mesh is never
         // traded for an unverified one.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
         alpha = found;
-        if (pass == 1) {
-            if (!out.watertight && kept) {
+        const bool lastPass = pass + 1 == kPassResolution.size();
+        if (out.watertight && (!moved || pass > 0))
+            break;
+        if (!out.watertight && (kept || lastPass)) {
+            if (kept) {
                 surface = std::move(*kept);
                 points = std::move(keptPoints);
                 alpha = keptAlpha;
@@ -262,8 +270,6 @@ SkinMesh buildSkin(const SkinInput &input,
             }
             break;
         }
-        if (out.watertight && !moved)
-            break;
         if (out.watertight) {
             kept = std::move(surface);
             keptPoints = points;

@@ -11,7 +11,8 @@ namespace nereid {
 // closing, then (with preserveVolume) the alpha search moving the vertices with their
 // primitives, and the checks that set `watertight`. Without alphaHint, a coarse pre-pass guesses
 // alpha first. If the moved mesh fails the checks, the surface is sampled and pivoted once more
-// at the alpha found (SkinMesh::remeshes). Returns a result with `cancelled` set (and an empty mesh) as soon
+// at the alpha found, and while no mesh has passed, up to twice more at a slightly different
+// sampling density (SkinMesh::remeshes counts the extra passes). Returns a result with `cancelled` set (and an empty mesh) as soon
 // as *cancel becomes true; safe to call from any thread.
 SkinMesh buildSkin(const SkinInput &input,
                    const SkinOptions &options,

@@ -40,7 +40,7 @@ struct SkinMesh
     bool watertight = false;
     bool cancelled = false; // the build was cancelled; the mesh is empty
     int holesClosed = 0;    // boundary loops the hole-closing pass had to fill
-    int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far)
+    int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far, checks failed)
     double ms = 0;          // total wall-clock time
     SkinTimings timings;
     int sampleCount = 0;

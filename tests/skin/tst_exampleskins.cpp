@@ -20,12 +20,12 @@ using namespace nereid;
 
 namespace {
 
-// Frames built per creature at most (the step grows with the cycle's length, so the whole cycle
-// is covered evenly); fewer under AddressSanitizer, which is about 3x slower.
+// Frames built per creature at most: every frame of the cycle (about 50 s in all on the 2-core
+// machine); under AddressSanitizer, which is about 3x slower, 4 spread evenly over the cycle.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kMaxFrames = 4;
 #else
-constexpr int kMaxFrames = 14;
+constexpr int kMaxFrames = 100000;
 #endif
 
 } // namespace
