@@ -4,14 +4,51 @@
 #include "model/edits.h"
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace nereid {
+
+namespace {
+
+// 4× multisampling on a GPU. On a software rasteriser (Mesa's llvmpipe, softpipe) it doubles the
+// cost of a moving view — 10 000 balls orbit at ~42 instead of ~80 frames/s — so there the view
+// stays smooth instead. NEREID_VIEWPORT_SAMPLES=N overrides either choice.
+int antialiasingSamples()
+{
+    static const int samples = [] {
+        bool given = false;
+        const int forced = qEnvironmentVariableIntValue("NEREID_VIEWPORT_SAMPLES", &given);
+        if (given)
+            return std::clamp(forced, 0, 16);
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QOffscreenSurface surface;
+        surface.setFormat(format);
+        surface.create();
+        QOpenGLContext context;
+        context.setFormat(format);
+        if (!surface.isValid() || !context.create() || !context.makeCurrent(&surface))
+            return 4;
+        const QByteArray renderer
+            = reinterpret_cast<const char *>(context.functions()->glGetString(GL_RENDERER));
+        context.doneCurrent();
+        const bool software = renderer.contains("llvmpipe") || renderer.contains("softpipe")
+                              || renderer.contains("swrast");
+        return software ? 0 : 4;
+    }();
+    return samples;
+}
+
+} // namespace
 
 Viewport::Viewport(QWidget *parent)
     : QOpenGLWidget(parent)
@@ -20,7 +57,7 @@ Viewport::Viewport(QWidget *parent)
     format.setVersion(3, 3);
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
-    format.setSamples(4);
+    format.setSamples(antialiasingSamples());
     setFormat(format);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(200, 150);
