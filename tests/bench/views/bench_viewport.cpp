@@ -200,6 +200,7 @@ void frameSelectionChange(benchmark::State &state)
 }
 BENCHMARK(frameSelectionChange)
     ->Arg(4)
+    ->Arg(0)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
