@@ -14,6 +14,7 @@ SkinExporter::SkinExporter(QObject *parent)
 {
     connect(&m_watcher, &QFutureWatcher<Outcome>::finished, this, [this] {
         const Outcome outcome = m_watcher.result();
+        m_busy = false;
         emit finished(outcome.ok, outcome.message);
     });
 }
@@ -40,6 +41,7 @@ bool SkinExporter::start(SkinInput input, SkinOptions options, const QString &pa
     if (isRunning())
         return false;
     m_cancel = std::make_shared<std::atomic<bool>>(false);
+    m_busy = true;
     m_watcher.setFuture(QtConcurrent::run(
         [input = std::move(input), options, path, cancel = m_cancel]() -> Outcome {
             const SkinMesh skin = buildSkin(input, options, cancel.get());

@@ -29,7 +29,9 @@ public:
     /// False when an export is already running.
     bool start(SkinInput input, SkinOptions options, const QString &path);
     void cancel();
-    bool isRunning() const { return m_watcher.isRunning(); }
+    /// From start() until finished() has been emitted (not only while the worker runs), so a
+    /// second export is refused until the first one's outcome has been reported.
+    bool isRunning() const { return m_busy; }
 
 signals:
     /// \a message names the file and the mesh, or says why nothing was written.
@@ -44,6 +46,7 @@ private:
     };
 
     QFutureWatcher<Outcome> m_watcher;
+    bool m_busy = false;
     std::shared_ptr<std::atomic<bool>> m_cancel;
 };
 
