@@ -160,13 +160,14 @@ CliOutput renderCommand(const QStringList &words)
         if (!renderer.initialize(&glError))
             return needsDisplay(QStringLiteral("OpenGL: %1").arg(glError.trimmed()));
 
+        // Posed twice (here for the box, below to draw) rather than kept: a long range of a
+        // large creature would not fit in memory.
         const double inf = std::numeric_limits<double>::infinity();
         Eigen::Vector3d low = Eigen::Vector3d::Constant(inf), high = -low;
-        std::vector<Pose> poses;
-        poses.reserve(frames.size());
+        Pose pose;
         for (double frame : frames) {
-            poses.push_back(evaluatePose(graph, frame));
-            growBox(graph, poses.back(), low, high);
+            evaluatePoseInto(pose, graph, frame);
+            growBox(graph, pose, low, high);
         }
         ViewCamera camera;
         camera.size = *pixels;
@@ -184,17 +185,18 @@ CliOutput renderCommand(const QStringList &words)
         SkinOptions skinOptions;
         skinOptions.preserveVolume = document.preserveVolume;
 #endif
-        for (std::size_t i = 0; i < poses.size(); ++i) {
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            evaluatePoseInto(pose, graph, frames[i]);
 #ifdef NEREID_HAVE_SKIN
             if (withSkin) {
-                const SkinMesh skin = buildSkin(skinInputFromPose(graph, poses[i]), skinOptions);
+                const SkinMesh skin = buildSkin(skinInputFromPose(graph, pose), skinOptions);
                 skinOptions.alphaHint = skin.alpha; // the next frame's pose is close to this one
                 renderer.setSkin(skinGeometry(skin.mesh));
             }
 #endif
             fbo.bind();
             context.functions()->glViewport(0, 0, pixels->width(), pixels->height());
-            renderer.setBalls(graph, poses[i], {});
+            renderer.setBalls(graph, pose, {});
             renderer.render(camera);
             const QImage image = fbo.toImage();
             const QString path = framePath(output, int(std::lround(frames[i])));
