@@ -1,6 +1,7 @@
 #include "app/editor/mainwindow.h"
 #include "model/documentio.h"
 #include "model/swimedit.h"
+#include "tests/support/randomcreature.h"
 #include "views/swimcycledialog.h"
 
 #include <QAction>
@@ -49,18 +50,7 @@ DocumentData straightTail(int n)
     data.name = QStringLiteral("tail");
     data.firstFrame = 0;
     data.lastFrame = 24;
-    std::vector<Ball> balls;
-    Ball root;
-    root.id = 0;
-    balls.push_back(root);
-    for (int i = 1; i <= n; ++i) {
-        Ball b;
-        b.id = i;
-        b.parents = {i - 1};
-        b.radius = Channel(1.0 - 0.04 * i);
-        balls.push_back(b);
-    }
-    data.graph = BallGraph(balls);
+    data.graph = test::taperedChain(n);
     return data;
 }
 

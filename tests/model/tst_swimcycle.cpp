@@ -3,6 +3,7 @@
 #include "model/documentio.h"
 #include "model/kinematics.h"
 #include "model/swimedit.h"
+#include "tests/support/randomcreature.h"
 
 #include <QTest>
 
@@ -37,23 +38,6 @@ SwimChain evenChain(int joints)
         chain.segmentLengths.push_back(1.0 / joints);
     }
     return chain;
-}
-
-/// A straight chain of \a n Ball1s (radius shrinking) on a root.
-BallGraph straightChain(int n)
-{
-    std::vector<Ball> balls;
-    Ball root;
-    root.id = 0;
-    balls.push_back(root);
-    for (int i = 1; i <= n; ++i) {
-        Ball b;
-        b.id = i;
-        b.parents = {i - 1};
-        b.radius = Channel(1.0 - 0.04 * i);
-        balls.push_back(b);
-    }
-    return BallGraph(balls);
 }
 
 } // namespace
@@ -127,7 +111,7 @@ void TestSwimCycle::strouhalPeriod()
 
 void TestSwimCycle::chainTailAmplitude()
 {
-    Scene scene(straightChain(12));
+    Scene scene(test::taperedChain(12));
     SwimParameters params;
     params.style = SwimStyle::Anguilliform;
     params.period = 24;
@@ -151,7 +135,7 @@ void TestSwimCycle::chainTailAmplitude()
 
 void TestSwimCycle::collidingCycleIsRefused()
 {
-    Scene scene(straightChain(20));
+    Scene scene(test::taperedChain(20));
     SwimParameters params;
     params.style = SwimStyle::Anguilliform;
     params.tailAmplitude = 0.6; // so large that the body folds onto itself

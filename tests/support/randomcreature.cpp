@@ -133,6 +133,22 @@ BallGraph randomCreature(std::uint32_t seed, int balls)
     return scene.takeGraph();
 }
 
+BallGraph taperedChain(int n)
+{
+    std::vector<Ball> balls;
+    Ball root;
+    root.id = 0;
+    balls.push_back(root);
+    for (int i = 1; i <= n; ++i) {
+        Ball b;
+        b.id = i;
+        b.parents = {i - 1};
+        b.radius = Channel(1.0 - 0.04 * i);
+        balls.push_back(b);
+    }
+    return BallGraph(balls);
+}
+
 BallGraph chain(int length, bool animate)
 {
     std::vector<Ball> balls;

@@ -25,6 +25,9 @@ BallGraph randomCreature(std::uint32_t seed, int balls);
 /// A chain of \a length Ball1s below one root, with every angle animated when \a animate.
 BallGraph chain(int length, bool animate);
 
+/// A straight, unanimated chain of \a n Ball1s on a unit root, radius shrinking by 0.04 a ball.
+BallGraph taperedChain(int n);
+
 /// How forest() lays its chains out.
 struct ForestOptions
 {
