@@ -21,11 +21,14 @@ uniform mat4 projection;
 uniform float nearPlane;
 out vec3 viewPosition;
 flat out vec3 viewCenter;
-flat out float radius;
+flat out float inverseRadius;
+flat out float centerTerm;
 flat out vec4 fragColor;
 void main() {
     viewCenter = (view * vec4(sphere.xyz, 1.0)).xyz;
-    radius = sphere.w;
+    float radius = sphere.w;
+    inverseRadius = 1.0 / radius;
+    centerTerm = dot(viewCenter, viewCenter) - radius * radius;
     fragColor = color;
     float d = length(viewCenter);
     if (d <= radius * 1.0001) {          // the eye is inside: skip the ball
@@ -44,27 +47,41 @@ void main() {
     gl_Position = projection * vec4(viewPosition, 1.0);
 })";
 
+// Kept cheap, as it runs for every covered pixel of every ball (on a software rasteriser that
+// is most of a frame): per-ball constants come from the vertex shader, the highlight's power
+// is five squarings, and the depth uses only the projection's two z terms. The depth written
+// is never nearer than the quad's (the quad touches the sphere's front), which lets a GPU keep
+// its early depth test.
 const char *kSphereFragmentShader = R"(#version 330 core
+#extension GL_ARB_conservative_depth : enable
+#ifdef GL_ARB_conservative_depth
+layout(depth_greater) out float gl_FragDepth;
+#endif
 in vec3 viewPosition;
 flat in vec3 viewCenter;
-flat in float radius;
+flat in float inverseRadius;
+flat in float centerTerm;   // |center|^2 - radius^2
 flat in vec4 fragColor;
-uniform mat4 projection;
+uniform vec2 depthTerms;    // projection(2,2) and projection(2,3)
 out vec4 outColor;
+const vec3 light = normalize(vec3(0.3, 0.5, 1.0));
 void main() {
     vec3 direction = normalize(viewPosition);
     float b = dot(direction, viewCenter);
-    float discriminant = b * b - dot(viewCenter, viewCenter) + radius * radius;
+    float discriminant = b * b - centerTerm;
     if (discriminant < 0.0)
         discard;
     vec3 hit = direction * (b - sqrt(discriminant));
-    vec3 n = (hit - viewCenter) / radius;
-    vec3 light = normalize(vec3(0.3, 0.5, 1.0));
+    vec3 n = (hit - viewCenter) * inverseRadius;
     float diffuse = max(dot(n, light), 0.0);
-    float specular = pow(max(dot(reflect(-light, n), -direction), 0.0), 32.0);
+    float specular = max(dot(reflect(-light, n), -direction), 0.0);
+    specular *= specular;
+    specular *= specular;
+    specular *= specular;
+    specular *= specular;
+    specular *= specular;
     outColor = vec4(fragColor.rgb * (0.25 + 0.75 * diffuse) + vec3(0.35 * specular), 1.0);
-    vec4 clip = projection * vec4(hit, 1.0);
-    gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+    gl_FragDepth = 0.5 - 0.5 * (depthTerms.x + depthTerms.y / hit.z);
 })";
 
 const char *kLineVertexShader = R"(#version 330 core
@@ -452,6 +469,7 @@ void ViewportRenderer::render(const ViewCamera &camera)
         m_sphereProgram->bind();
         m_sphereProgram->setUniformValue("view", view);
         m_sphereProgram->setUniformValue("projection", projection);
+        m_sphereProgram->setUniformValue("depthTerms", projection(2, 2), projection(2, 3));
         m_sphereProgram->setUniformValue("nearPlane", camera.nearPlane());
         m_sphereVao.bind();
         glDrawElements(GL_TRIANGLES, 6 * m_instanceCount, GL_UNSIGNED_INT, nullptr);

@@ -74,6 +74,10 @@ struct Fixture
         }
         camera.size = QSize(kWidth, kHeight);
         camera.frameBox(low, high);
+        // Mesa compiles shader variants at their first draw: keep that out of the timings.
+        for (int i = 0; i < 3; ++i)
+            renderer.render(camera);
+        finish();
         ok = true;
     }
     ~Fixture()
@@ -85,18 +89,39 @@ struct Fixture
         }
     }
     void finish() { context.functions()->glFinish(); }
+    /// Puts the forest at animation frame \a frame with nothing selected, seen framed whole
+    /// from \a yaw degrees, so every case starts from a known view.
+    void reset(double frame, double yaw = -60)
+    {
+        scene.setFrame(frame);
+        renderer.setBalls(scene.graph(), scene.pose(), {});
+        Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
+        for (int slot : scene.graph().order()) {
+            low = low.cwiseMin(scene.pose().centers[slot]);
+            high = high.cwiseMax(scene.pose().centers[slot]);
+        }
+        camera = ViewCamera{};
+        camera.size = QSize(kWidth, kHeight);
+        camera.yaw = yaw;
+        camera.frameBox(low, high);
+    }
 };
 
-/// One fixture per sample count (0: no multisampling; 4: what the Viewport asks for). Freed
-/// before the application object goes.
-std::map<int, std::unique_ptr<Fixture>> g_fixtures;
+/// The fixture of the running case's sample count (0: no multisampling; 4: what the Viewport
+/// asks for on a GPU). Only one exists at a time, as in the editor: a second context and
+/// framebuffer alive beside the first made Mesa's frames slower by up to half. Freed before the
+/// application object goes.
+std::unique_ptr<Fixture> g_fixture;
+int g_fixtureSamples = -1;
 
 Fixture &fixture(int samples = 4)
 {
-    std::unique_ptr<Fixture> &instance = g_fixtures[samples];
-    if (!instance)
-        instance = std::make_unique<Fixture>(samples);
-    return *instance;
+    if (!g_fixture || g_fixtureSamples != samples) {
+        g_fixture.reset();
+        g_fixture = std::make_unique<Fixture>(samples);
+        g_fixtureSamples = samples;
+    }
+    return *g_fixture;
 }
 
 void reportFps(benchmark::State &state)
@@ -205,6 +230,25 @@ BENCHMARK(frameSelectionChange)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+/// One view of the forest: args samples, animation frame, camera yaw (degrees).
+void frameView(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(int(state.range(0)));
+    f.reset(double(state.range(1)), double(state.range(2)));
+    for (auto _ : state) {
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    reportFps(state);
+}
+BENCHMARK(frameView)
+    ->ArgsProduct({{0}, {0, 12, 24, 36}, {-60, 0, 45, 90}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
 /// The CPU side of a pose update alone: filling and diffing the instance arrays, uploading.
 void updateBallsOnly(benchmark::State &state)
 {
@@ -237,6 +281,6 @@ int main(int argc, char **argv)
                                         fixture().context.functions()->glGetString(GL_RENDERER)));
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
-    g_fixtures.clear();
+    g_fixture.reset();
     return 0;
 }
