@@ -12,6 +12,7 @@ add_library(nereid_skin STATIC
     holeclosing.cpp holeclosing.h
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h
+    meshrefine.cpp meshrefine.h
     meshverify.cpp meshverify.h
     parallel.h
     pointindex.h

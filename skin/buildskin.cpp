@@ -3,6 +3,7 @@
 #include "skin/ballpivoting.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
+#include "skin/meshrefine.h"
 #include "skin/meshverify.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
@@ -50,7 +51,8 @@ struct Surface
 Surface meshSurface(SkinSolid &solid,
                     double resolution,
                     SkinTimings &t,
-                    const std::atomic<bool> *cancel)
+                    const std::atomic<bool> *cancel,
+                    bool refine = true)
 {
     Surface s;
     auto t0 = Clock::now();
@@ -157,6 +159,9 @@ Surface meshSurface(SkinSolid &solid,
               r.nonManifoldVertices,
               countSelfIntersections(points, s.faces));
     }
+    // Where pivoting or hole closing left the mesh coarse or off the solid, refine it there.
+    if (refine && holes.unclosed == 0)
+        refineMesh(solid, s.samples, points, s.faces, resolution, cancel);
     s.holes = holes.loops;
     s.ok = holes.unclosed == 0;
     // Keep only the samples the faces use.
@@ -202,7 +207,7 @@ SkinMesh buildSkin(const SkinInput &input,
         // is sampled close to the alpha it will end at.
         solid.setAlpha(alpha);
         SkinTimings coarseTimings;
-        Surface coarse = meshSurface(solid, 0.5 * options.resolution, coarseTimings, cancel);
+        Surface coarse = meshSurface(solid, 0.5 * options.resolution, coarseTimings, cancel, false);
         if (isCancelled(cancel)) {
             out.cancelled = true;
             return out;

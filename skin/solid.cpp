@@ -178,6 +178,23 @@ double SkinSolid::localRadius(const Eigen::Vector3d &p) const
     return radius;
 }
 
+double SkinSolid::distance(const Eigen::Vector3d &p, double *localRadius) const
+{
+    double best = std::numeric_limits<double>::max();
+    double nearest = std::numeric_limits<double>::max();
+    double radius = 0;
+    forEachNear(p, [&](int prim) {
+        const double d = primitiveDistance(prim, p);
+        best = std::min(best, d);
+        if (std::abs(d) < nearest) {
+            nearest = std::abs(d);
+            radius = primitiveRadius(prim);
+        }
+    });
+    *localRadius = radius;
+    return best;
+}
+
 Eigen::Vector3d SkinSolid::coneAxis(int prim) const
 {
     const auto [ia, ib] = coneBalls(prim);

@@ -55,6 +55,8 @@ public:
     double distance(const Eigen::Vector3d &p, int *nearestPrim = nullptr) const;
     // Local radius at p (spec of the Hausdorff bound): radius of the nearest primitive.
     double localRadius(const Eigen::Vector3d &p) const;
+    // distance(p) and localRadius(p) in one pass over the primitives.
+    double distance(const Eigen::Vector3d &p, double *localRadius) const;
     double margin() const { return m_margin; }
 
     // Point of a ball primitive for a fixed outward direction n (unit).

@@ -1,0 +1,702 @@
+#include "skin/meshrefine.h"
+
+#include "skin/meshchecks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <unordered_map>
+
+namespace nereid {
+
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+// An edge is split when longer than this many times its endpoints' smaller spacing...
+constexpr double kMaxEdge = 1.9;
+// ...or when its faces stand off the solid by more than this fraction of the local radius
+// (the property tests allow 0.05) at resolution 1; the chord error grows as the spacing squared,
+// so a coarser resolution allows more...
+constexpr double kMaxDeviation = 0.025;
+// ...unless it is already shorter than this many spacings (nothing more to gain there).
+constexpr double kMinEdge = 0.25;
+// A split may not make a triangle thinner than this (the property tests want at least 5 degrees).
+constexpr double kMinAngle = 8 * std::numbers::pi / 180;
+// Triangles with a smallest angle under this are offered a flip of their longest edge.
+constexpr double kFlipAngle = 25 * std::numbers::pi / 180;
+// A split point this close to an end of its edge (as a fraction of the edge) moves that end
+// there instead: a split would leave a sliver.
+constexpr double kMoveFraction = 0.25;
+// Rounds of splitting, moving and flipping.
+constexpr int kRounds = 4;
+
+std::uint64_t edgeKey(int a, int b)
+{
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+double smallestAngle(const Vec &a, const Vec &b, const Vec &c)
+{
+    const auto angle = [](const Vec &p, const Vec &q, const Vec &r) {
+        const Vec e1 = q - p, e2 = r - p;
+        return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+    };
+    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+// Faces by the cells their bounding boxes touch; entries may be stale (a face index reused for
+// a new triangle), so every hit is tested against the face's current corners.
+class FaceGrid
+{
+public:
+    FaceGrid(const std::vector<Vec> &p, const std::vector<SkinFace> &f, double cell)
+        : m_p(p)
+        , m_f(f)
+        , m_cell(cell)
+    {
+        for (size_t i = 0; i < f.size(); ++i)
+            insert(int(i));
+    }
+
+    void insert(int face)
+    {
+        forCells(face, [&](std::int64_t key) { m_cells[key].push_back(face); });
+    }
+
+    // Does face `face` cross some other face?
+    bool crosses(int face)
+    {
+        ++m_stamp;
+        if (m_seen.size() < m_f.size())
+            m_seen.resize(m_f.size() * 2, 0);
+        bool hit = false;
+        forCells(face, [&](std::int64_t key) {
+            if (hit)
+                return;
+            auto it = m_cells.find(key);
+            if (it == m_cells.end())
+                return;
+            for (int other : it->second) {
+                // Entries of faces taken back may point past the end.
+                if (other == face || size_t(other) >= m_f.size()
+                    || m_seen[size_t(other)] == m_stamp)
+                    continue;
+                m_seen[size_t(other)] = m_stamp;
+                if (trianglesIntersect(m_p, m_f[size_t(face)], m_f[size_t(other)])) {
+                    hit = true;
+                    return;
+                }
+            }
+        });
+        return hit;
+    }
+
+private:
+    template<typename F>
+    void forCells(int face, F &&f) const
+    {
+        const SkinFace &t = m_f[size_t(face)];
+        const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
+        const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
+        const auto cell = [&](double x) { return std::int64_t(std::floor(x / m_cell)); };
+        constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
+        for (auto x = cell(lo.x()); x <= cell(hi.x()); ++x)
+            for (auto y = cell(lo.y()); y <= cell(hi.y()); ++y)
+                for (auto z = cell(lo.z()); z <= cell(hi.z()); ++z)
+                    f(((x & mask) << 42) | ((y & mask) << 21) | (z & mask));
+    }
+
+    const std::vector<Vec> &m_p;
+    const std::vector<SkinFace> &m_f;
+    double m_cell;
+    std::unordered_map<std::int64_t, std::vector<int>> m_cells;
+    std::vector<int> m_seen;
+    int m_stamp = 0;
+};
+
+// The primitive that covers x most deeply, other than `own` and `skip`; -1 if none does.
+int coveringPrimitive(const SkinSolid &solid, const Vec &x, int own, int skip)
+{
+    int cover = -1;
+    double deepest = -1e-12 * solid.primitiveRadius(own);
+    solid.forEachNear(x, [&](int q) {
+        if (q == own || q == skip)
+            return;
+        const double d = solid.primitiveDistance(q, x);
+        if (d < deepest) {
+            deepest = d;
+            cover = q;
+        }
+    });
+    return cover;
+}
+
+// A sample at point q of the crease of primitives a and b.
+SkinSample creaseSample(const SkinSolid &solid, int a, int b, const Vec &q, double spacing)
+{
+    SkinSample s;
+    s.kind = SampleKind::Crease;
+    s.prim = std::min(a, b);
+    s.prim2 = std::max(a, b);
+    s.position = q;
+    Vec ga, gb;
+    solid.primitiveDistance(s.prim, q, &ga);
+    solid.primitiveDistance(s.prim2, q, &gb);
+    s.normal = (ga + gb).normalized();
+    s.spacing = spacing;
+    s.nearSeam = true;
+    return s;
+}
+
+// Distance from p to segment (a, b).
+double segmentDistance(const Vec &p, const Vec &a, const Vec &b)
+{
+    const Vec ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (a + t * ab - p).norm();
+}
+
+class Refiner
+{
+public:
+    Refiner(const SkinSolid &solid,
+            std::vector<SkinSample> &samples,
+            std::vector<Vec> &points,
+            std::vector<SkinFace> &faces,
+            double resolution)
+        : m_solid(solid)
+        , m_s(samples)
+        , m_p(points)
+        , m_f(faces)
+        , m_resolution(resolution)
+        , m_maxDeviation(kMaxDeviation / std::min(1.0, resolution * resolution))
+        , m_grid(points, faces, cellSize(points, faces))
+    {
+        m_edges.reserve(faces.size() * 4);
+        m_vertexFace.assign(points.size(), -1);
+        for (size_t i = 0; i < faces.size(); ++i)
+            link(int(i));
+    }
+
+    void run(const std::atomic<bool> *cancel)
+    {
+        // Bounded: refinement never more than doubles the mesh.
+        const size_t budget = m_f.size();
+        for (int round = 0; round < kRounds; ++round) {
+            const RefineStats before = stats;
+            splitPass(budget, cancel);
+            if (cancel && cancel->load(std::memory_order_relaxed))
+                return;
+            flipPass();
+            if (stats.splits == before.splits && stats.moves == before.moves
+                && stats.flips == before.flips)
+                break;
+        }
+    }
+
+    RefineStats stats;
+
+private:
+    static double cellSize(const std::vector<Vec> &p, const std::vector<SkinFace> &f)
+    {
+        if (f.empty())
+            return 1;
+        std::vector<double> lens;
+        lens.reserve(f.size());
+        for (const auto &t : f)
+            lens.push_back((p[size_t(t[0])] - p[size_t(t[1])]).norm());
+        std::nth_element(lens.begin(), lens.begin() + long(lens.size() / 2), lens.end());
+        return std::max(2 * lens[lens.size() / 2], 1e-12);
+    }
+
+    double deviation(const Vec &x) const
+    {
+        double r = 0;
+        const double d = m_solid.distance(x, &r);
+        return r > 0 ? std::abs(d) / r : 0;
+    }
+    Vec centre(const SkinFace &t) const
+    {
+        return (m_p[size_t(t[0])] + m_p[size_t(t[1])] + m_p[size_t(t[2])]) / 3;
+    }
+    double thinnest(const SkinFace &t) const
+    {
+        return smallestAngle(m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])]);
+    }
+    double spacingOf(int a, int b) const
+    {
+        return std::min(m_s[size_t(a)].spacing, m_s[size_t(b)].spacing);
+    }
+
+    // Splits faces that stand off the solid or have an edge long for its spacing: at the edge
+    // whose midpoint stands off most (or the longest), with the new point on the solid; where
+    // that point lies near an end of the edge, the end moves there instead.
+    void splitPass(size_t budget, const std::atomic<bool> *cancel)
+    {
+        std::vector<int> work(m_f.size());
+        for (size_t i = 0; i < work.size(); ++i)
+            work[i] = int(i);
+        std::vector<int> touched;
+        while (!work.empty() && size_t(stats.splits) < budget) {
+            if ((work.size() & 255) == 0 && cancel && cancel->load(std::memory_order_relaxed))
+                return;
+            const int f = work.back();
+            work.pop_back();
+            const SkinFace t = m_f[size_t(f)];
+            int worst = -1;
+            double longest = 0;
+            bool tooLong = false;
+            for (int k = 0; k < 3; ++k) {
+                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                const double len = (m_p[size_t(a)] - m_p[size_t(b)]).norm();
+                const double spacing = spacingOf(a, b);
+                if (len < kMinEdge * spacing || len <= longest)
+                    continue;
+                longest = len;
+                worst = k;
+                tooLong = len > kMaxEdge * spacing;
+            }
+            if (worst < 0)
+                continue;
+            touched.clear();
+            if (!tooLong) {
+                if (deviation(centre(t)) <= m_maxDeviation) {
+                    // On the solid, but maybe cutting a corner off a crease that runs by.
+                    SkinSample crease;
+                    int edge = -1;
+                    if (creaseOffFace(t, &crease, &edge)
+                        && refineEdge(t[size_t(edge)], t[size_t((edge + 1) % 3)], touched, &crease))
+                        work.insert(work.end(), touched.begin(), touched.end());
+                    continue;
+                }
+                double most = -1;
+                for (int k = 0; k < 3; ++k) {
+                    const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                    const double len = (m_p[size_t(a)] - m_p[size_t(b)]).norm();
+                    const double dev = deviation(0.5 * (m_p[size_t(a)] + m_p[size_t(b)]));
+                    if (len >= kMinEdge * spacingOf(a, b) && dev > most) {
+                        most = dev;
+                        worst = k;
+                    }
+                }
+            }
+            if (refineEdge(t[size_t(worst)], t[size_t((worst + 1) % 3)], touched))
+                work.insert(work.end(), touched.begin(), touched.end());
+        }
+    }
+
+    // Flips an edge where the other diagonal lies closer to the solid, or where it makes the
+    // thinnest of the two triangles fatter without standing further off the solid.
+    void flipPass()
+    {
+        for (size_t f = 0; f < m_f.size(); ++f) {
+            for (int k = 0; k < 3; ++k) {
+                const SkinFace t = m_f[f];
+                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                if (a < b && flipEdge(a, b))
+                    ++stats.flips;
+            }
+        }
+    }
+
+    void link(int f)
+    {
+        const SkinFace &t = m_f[size_t(f)];
+        for (int k = 0; k < 3; ++k) {
+            m_edges[edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)])] = f;
+            if (size_t(t[size_t(k)]) >= m_vertexFace.size())
+                m_vertexFace.resize(size_t(t[size_t(k)]) + 1, -1);
+            m_vertexFace[size_t(t[size_t(k)])] = f;
+        }
+    }
+    void unlink(int f)
+    {
+        const SkinFace &t = m_f[size_t(f)];
+        for (int k = 0; k < 3; ++k)
+            m_edges.erase(edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)]));
+    }
+    int faceOf(int a, int b) const
+    {
+        auto it = m_edges.find(edgeKey(a, b));
+        return it == m_edges.end() ? -1 : it->second;
+    }
+    static int third(const SkinFace &t, int a, int b)
+    {
+        for (int v : t)
+            if (v != a && v != b)
+                return v;
+        return -1;
+    }
+
+    // The faces around vertex v, in order; empty if the fan is not a closed cycle.
+    bool fanOf(int v, std::vector<int> &fan) const
+    {
+        fan.clear();
+        if (size_t(v) >= m_vertexFace.size() || m_vertexFace[size_t(v)] < 0)
+            return false;
+        const int start = m_vertexFace[size_t(v)];
+        int f = start;
+        for (int guard = 0; guard < 64; ++guard) {
+            const SkinFace &t = m_f[size_t(f)];
+            int k = 0;
+            while (k < 3 && t[size_t(k)] != v)
+                ++k;
+            if (k == 3)
+                return false; // stale: v left this face
+            fan.push_back(f);
+            // The face across v's incoming edge (prev -> v) holds v -> prev.
+            const int prev = t[size_t((k + 2) % 3)];
+            f = faceOf(v, prev);
+            if (f < 0)
+                return false;
+            if (f == start)
+                return true;
+        }
+        return false;
+    }
+
+    // Is face f non-degenerate and facing outwards: along the normal of vertex `key` (a vertex
+    // just placed on the solid), or else of its corners together? Corner by corner would be too
+    // strict: around a crease or in a filled hole the old faces often disagree with some corner.
+    bool isSound(int f, int key) const
+    {
+        const SkinFace &t = m_f[size_t(f)];
+        const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])], &c = m_p[size_t(t[2])];
+        const Vec n = (b - a).cross(c - a);
+        const double scale = std::max({(b - a).squaredNorm(), (c - a).squaredNorm()});
+        if (n.norm() <= 1e-9 * scale)
+            return false;
+        if (key >= 0)
+            return n.dot(m_s[size_t(key)].normal) > 0;
+        return n.dot(m_s[size_t(t[0])].normal + m_s[size_t(t[1])].normal + m_s[size_t(t[2])].normal)
+               > 0;
+    }
+
+    // Checks faces `used` (already in place) after an operation: sound and crossing nothing.
+    bool acceptable(const std::vector<int> &used, int key)
+    {
+        for (int f : used)
+            if (!isSound(f, key))
+                return false;
+        for (int f : used)
+            m_grid.insert(f);
+        for (int f : used)
+            if (m_grid.crosses(f))
+                return false;
+        return true;
+    }
+
+    // Replaces faces `ids` by `next` (reusing the indices, then appending) if no new triangle is
+    // thinner than kMinAngle (unless the old ones were) and the result is acceptable; otherwise
+    // leaves the mesh as it was. The faces now in place are appended to `touched`.
+    bool replace(const std::vector<int> &ids,
+                 const std::vector<SkinFace> &next,
+                 int key,
+                 std::vector<int> *touched)
+    {
+        double before = std::numbers::pi, after = std::numbers::pi;
+        for (int f : ids)
+            before = std::min(before, thinnest(m_f[size_t(f)]));
+        for (const SkinFace &t : next)
+            after = std::min(after, thinnest(t));
+        if (after < std::min(before, kMinAngle)) {
+            ++stats.rejected;
+            return false;
+        }
+        std::vector<SkinFace> old;
+        for (int f : ids) {
+            old.push_back(m_f[size_t(f)]);
+            unlink(f);
+        }
+        std::vector<int> used = ids;
+        for (size_t i = 0; i < next.size(); ++i) {
+            if (i < ids.size()) {
+                m_f[size_t(ids[i])] = next[i];
+            } else {
+                used.push_back(int(m_f.size()));
+                m_f.push_back(next[i]);
+            }
+        }
+        if (!acceptable(used, key)) {
+            for (size_t i = 0; i < ids.size(); ++i)
+                m_f[size_t(ids[i])] = old[i];
+            m_f.resize(m_f.size() - (next.size() - ids.size()));
+            for (int f : ids)
+                link(f);
+            ++stats.rejected;
+            return false;
+        }
+        for (int f : used)
+            link(f);
+        if (touched)
+            touched->insert(touched->end(), used.begin(), used.end());
+        return true;
+    }
+
+    // Where the crease of two primitives that face t's corners lie on runs across t but stands
+    // off it, the crease point nearest t's centre and the edge of t nearest that point.
+    bool creaseOffFace(const SkinFace &t, SkinSample *out, int *edge) const
+    {
+        int prims[6];
+        int n = 0;
+        for (int v : t) {
+            const SkinSample &s = m_s[size_t(v)];
+            for (int q : {s.prim, s.prim2})
+                if (q >= 0 && std::find(prims, prims + n, q) == prims + n)
+                    prims[n++] = q;
+        }
+        if (n < 2)
+            return false;
+        const Vec &p0 = m_p[size_t(t[0])], &p1 = m_p[size_t(t[1])], &p2 = m_p[size_t(t[2])];
+        const Vec c = (p0 + p1 + p2) / 3;
+        const Vec normal = (p1 - p0).cross(p2 - p0);
+        const double area2 = normal.squaredNorm();
+        if (area2 <= 0)
+            return false;
+        const double reach = std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+        double worst = m_maxDeviation;
+        bool found = false;
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j) {
+                if (m_solid.isSmoothNeighbour(prims[i], prims[j]))
+                    continue;
+                Vec x = c;
+                if (!projectToCrease(m_solid, prims[i], prims[j], x, reach)
+                    || coveringPrimitive(m_solid, x, prims[i], prims[j]) >= 0)
+                    continue;
+                // Over the face (barycentric coordinates of its projection not far outside)?
+                const double b0 = (p1 - x).cross(p2 - x).dot(normal) / area2;
+                const double b1 = (p2 - x).cross(p0 - x).dot(normal) / area2;
+                if (b0 < -0.1 || b1 < -0.1 || 1 - b0 - b1 < -0.1)
+                    continue;
+                const double off
+                    = std::abs((x - p0).dot(normal)) / std::sqrt(area2) / m_solid.localRadius(x);
+                if (off <= worst)
+                    continue;
+                worst = off;
+                found = true;
+                const double spacing = std::min({m_s[size_t(t[0])].spacing,
+                                                 m_s[size_t(t[1])].spacing,
+                                                 m_s[size_t(t[2])].spacing});
+                *out = creaseSample(m_solid, prims[i], prims[j], x, spacing);
+            }
+        if (!found)
+            return false;
+        double nearest = std::numeric_limits<double>::max();
+        for (int k = 0; k < 3; ++k) {
+            const double d = segmentDistance(
+                out->position, m_p[size_t(t[size_t(k)])], m_p[size_t(t[size_t((k + 1) % 3)])]);
+            if (d < nearest) {
+                nearest = d;
+                *edge = k;
+            }
+        }
+        return true;
+    }
+
+    // Puts a point of the solid onto edge (a, b): a split, or a move of the nearer end. The
+    // point is `given`, or the solid's point nearest the edge's midpoint.
+    bool refineEdge(int a, int b, std::vector<int> &touched, const SkinSample *given = nullptr)
+    {
+        const int f1 = faceOf(a, b), f2 = faceOf(b, a);
+        if (f1 < 0 || f2 < 0)
+            return false;
+        const Vec pa = m_p[size_t(a)], pb = m_p[size_t(b)];
+        const double len = (pa - pb).norm();
+        SkinSample s;
+        if (given)
+            s = *given;
+        else if (!sampleNear(m_solid, 0.5 * (pa + pb), 0.5 * len, m_resolution, &s))
+            return false;
+        s.spacing = std::min(s.spacing, spacingOf(a, b));
+        const double u = (s.position - pa).dot(pb - pa) / (len * len);
+        if (u > kMoveFraction && u < 1 - kMoveFraction && splitEdge(a, b, s, touched))
+            return true;
+        const int nearer = u < 0.5 ? a : b;
+        return moveVertex(nearer, s, touched);
+    }
+
+    bool splitEdge(int a, int b, const SkinSample &s, std::vector<int> &touched)
+    {
+        const int f1 = faceOf(a, b), f2 = faceOf(b, a);
+        const int c = third(m_f[size_t(f1)], a, b), d = third(m_f[size_t(f2)], a, b);
+        if (c == d)
+            return false;
+        const int m = int(m_p.size());
+        m_p.push_back(s.position);
+        m_s.push_back(s);
+        if (!replace({f1, f2}, {{a, m, c}, {m, b, c}, {b, m, d}, {m, a, d}}, m, &touched)) {
+            m_p.pop_back();
+            m_s.pop_back();
+            return false;
+        }
+        ++stats.splits;
+        return true;
+    }
+
+    // Moves vertex v to sample s if its faces stay sound, uncrossed, no thinner than kMinAngle
+    // (unless already) and no further off the solid than allowed (unless already).
+    bool moveVertex(int v, const SkinSample &s, std::vector<int> &touched)
+    {
+        std::vector<int> fan;
+        if (!fanOf(v, fan))
+            return false;
+        const auto measure = [&](double &angle, double &dev) {
+            angle = std::numbers::pi;
+            dev = 0;
+            for (int f : fan) {
+                angle = std::min(angle, thinnest(m_f[size_t(f)]));
+                dev = std::max(dev, deviation(centre(m_f[size_t(f)])));
+            }
+        };
+        double angleBefore, devBefore, angleAfter, devAfter;
+        measure(angleBefore, devBefore);
+        const Vec oldPosition = m_p[size_t(v)];
+        const SkinSample oldSample = m_s[size_t(v)];
+        m_p[size_t(v)] = s.position;
+        m_s[size_t(v)] = s;
+        measure(angleAfter, devAfter);
+        const bool better = devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle)
+                            && acceptable(fan, v);
+        if (!better) {
+            m_p[size_t(v)] = oldPosition;
+            m_s[size_t(v)] = oldSample;
+            ++stats.rejected;
+            return false;
+        }
+        touched.insert(touched.end(), fan.begin(), fan.end());
+        ++stats.moves;
+        return true;
+    }
+
+    bool flipEdge(int a, int b)
+    {
+        const int f1 = faceOf(a, b), f2 = faceOf(b, a);
+        if (f1 < 0 || f2 < 0)
+            return false;
+        const int c = third(m_f[size_t(f1)], a, b), d = third(m_f[size_t(f2)], a, b);
+        if (c == d || faceOf(c, d) >= 0 || faceOf(d, c) >= 0)
+            return false;
+        const Vec &pa = m_p[size_t(a)], &pb = m_p[size_t(b)], &pc = m_p[size_t(c)],
+                  &pd = m_p[size_t(d)];
+        const double angleBefore = std::min(smallestAngle(pa, pb, pc), smallestAngle(pb, pa, pd));
+        const double angleAfter = std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc));
+        const auto standOff = [&](const Vec &p, const Vec &q, const Vec &r, const Vec &x) {
+            return std::max(
+                {deviation(0.5 * (p + q)), deviation((p + q + r) / 3), deviation((p + q + x) / 3)});
+        };
+        const double devBefore = standOff(pa, pb, pc, pd);
+        const double devAfter = standOff(pc, pd, pa, pb);
+        // Closer to the solid where the old diagonal stood off, not much thinner...
+        const bool closer = devBefore > m_maxDeviation && devAfter < 0.8 * devBefore
+                            && angleAfter >= std::min(angleBefore, kMinAngle);
+        // ...or fatter where a triangle is thin, not standing off more.
+        const bool fatter = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3
+                            && devAfter <= std::max(m_maxDeviation, devBefore);
+        if (!closer && !fatter)
+            return false;
+        return replace({f1, f2}, {{c, a, d}, {d, b, c}}, -1, nullptr);
+    }
+
+    const SkinSolid &m_solid;
+    std::vector<SkinSample> &m_s;
+    std::vector<Vec> &m_p;
+    std::vector<SkinFace> &m_f;
+    double m_resolution;
+    double m_maxDeviation;
+    FaceGrid m_grid;
+    std::unordered_map<std::uint64_t, int> m_edges;
+    std::vector<int> m_vertexFace; // one face of each vertex (kept up to date by link())
+};
+
+} // namespace
+
+bool sampleNear(const SkinSolid &solid,
+                const Eigen::Vector3d &p,
+                double maxMove,
+                double resolution,
+                SkinSample *out)
+{
+    // The primitive whose surface is nearest; a ball wins a tie with its cone.
+    int prim = -1;
+    double best = std::numeric_limits<double>::max();
+    solid.forEachNear(p, [&](int q) {
+        const double d = std::abs(solid.primitiveDistance(q, p))
+                         + (solid.isCone(q) ? 1e-9 * solid.primitiveRadius(q) : 0);
+        if (d < best) {
+            best = d;
+            prim = q;
+        }
+    });
+    if (prim < 0)
+        return false;
+    SkinSample s;
+    const auto onPrimitive = [&](int q, const Vec &target) {
+        s = SkinSample{};
+        s.kind = solid.isCone(q) ? SampleKind::Cone : SampleKind::Ball;
+        s.prim = q;
+        s.spacing = spacingOn(solid, q, target, resolution);
+        moveOnPrimitive(solid, s, target);
+    };
+    onPrimitive(prim, p);
+    // Covered by a primitive tangent to this one: the surface there is that one's.
+    for (int hop = 0; hop < 3; ++hop) {
+        const int cover = coveringPrimitive(solid, s.position, s.prim, -1);
+        if (cover < 0)
+            break;
+        if (solid.isSmoothNeighbour(s.prim, cover)) {
+            onPrimitive(cover, p);
+            continue;
+        }
+        // A crease: the intersection curve of the two surfaces.
+        Vec q = p;
+        if (!projectToCrease(solid, s.prim, cover, q, maxMove)
+            || coveringPrimitive(solid, q, s.prim, cover) >= 0)
+            return false;
+        s = creaseSample(solid, s.prim, cover, q, s.spacing);
+        break;
+    }
+    // Near a crease (another primitive's surface passes close by), the crease itself: there the
+    // mesh needs its vertices to follow the valley instead of bridging it.
+    if (s.kind != SampleKind::Crease) {
+        int other = -1;
+        double closest = 0.5 * maxMove;
+        solid.forEachNear(s.position, [&](int q) {
+            if (q == s.prim || solid.isSmoothNeighbour(q, s.prim))
+                return;
+            const double d = std::abs(solid.primitiveDistance(q, s.position));
+            if (d < closest) {
+                closest = d;
+                other = q;
+            }
+        });
+        Vec q = s.position;
+        if (other >= 0 && projectToCrease(solid, s.prim, other, q, maxMove)
+            && coveringPrimitive(solid, q, s.prim, other) < 0 && (q - p).norm() <= maxMove)
+            s = creaseSample(solid, s.prim, other, q, s.spacing);
+    }
+    if (coveringPrimitive(solid, s.position, s.prim, s.prim2) >= 0
+        || (s.position - p).norm() > maxMove)
+        return false;
+    *out = s;
+    return true;
+}
+
+RefineStats refineMesh(const SkinSolid &solid,
+                       std::vector<SkinSample> &samples,
+                       std::vector<Eigen::Vector3d> &points,
+                       std::vector<SkinFace> &faces,
+                       double resolution,
+                       const std::atomic<bool> *cancel)
+{
+    if (faces.empty() || samples.size() != points.size())
+        return {};
+    Refiner refiner(solid, samples, points, faces, resolution);
+    refiner.run(cancel);
+    return refiner.stats;
+}
+
+} // namespace nereid
