@@ -19,7 +19,7 @@ using Vec = Eigen::Vector3d;
 constexpr double kMaxRoll = 0.8 * std::numbers::pi;
 // Ball radii of the successive passes, relative to the first: a smaller ball fits where two
 // sheets of the surface come close or a crease is sharp.
-constexpr double kPassFactors[] = {1.0, 0.7};
+constexpr double kPassFactors[] = {1.0, 0.7, 0.55, 0.45};
 // Largest distance of a face centre from the solid, in local radii (the tests allow 0.05).
 constexpr double kFaceTolerance = 0.04;
 

@@ -1,6 +1,7 @@
 #include "skin/meshrefine.h"
 
 #include "skin/meshchecks.h"
+#include "skin/pointindex.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +31,11 @@ constexpr double kFlipAngle = 25 * std::numbers::pi / 180;
 // A split point this close to an end of its edge (as a fraction of the edge) moves that end
 // there instead: a split would leave a sliver.
 constexpr double kMoveFraction = 0.25;
+// New faces may meet a neighbour at a dihedral angle up to about 145 degrees (normals' dot).
+constexpr double kMostFolded = -0.8;
+// A point goes into a face (rather than onto its nearest edge) when each barycentric
+// coordinate is above this.
+constexpr double kInsideFraction = 0.15;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
 
@@ -151,12 +157,29 @@ SkinSample creaseSample(const SkinSolid &solid, int a, int b, const Vec &q, doub
     return s;
 }
 
-// Distance from p to segment (a, b).
-double segmentDistance(const Vec &p, const Vec &a, const Vec &b)
+// The point of triangle (a, b, c) nearest p: its projection onto the plane if that lies inside,
+// else the nearest point of the nearest side.
+Vec nearestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
 {
-    const Vec ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    return (a + t * ab - p).norm();
+    const Vec n = (b - a).cross(c - a);
+    const double area2 = n.squaredNorm();
+    if (area2 > 0) {
+        const Vec q = p - (p - a).dot(n) / area2 * n;
+        const double u = (b - q).cross(c - q).dot(n) / area2;
+        const double v = (c - q).cross(a - q).dot(n) / area2;
+        if (u >= 0 && v >= 0 && u + v <= 1)
+            return q;
+    }
+    const auto onSegment = [&](const Vec &x, const Vec &y) {
+        const Vec d = y - x;
+        const double t = std::clamp((p - x).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+        return Vec(x + t * d);
+    };
+    Vec best = onSegment(a, b);
+    for (const Vec &q : {onSegment(b, c), onSegment(c, a)})
+        if ((q - p).squaredNorm() < (best - p).squaredNorm())
+            best = q;
+    return best;
 }
 
 class Refiner
@@ -183,6 +206,7 @@ public:
 
     void run(const std::atomic<bool> *cancel)
     {
+        insertMissedSamples();
         // Bounded: refinement never more than doubles the mesh.
         const size_t budget = m_f.size();
         for (int round = 0; round < kRounds; ++round) {
@@ -218,6 +242,23 @@ private:
         const double d = m_solid.distance(x, &r);
         return r > 0 ? std::abs(d) / r : 0;
     }
+    // Deviation of face f's centre, cached until the face changes.
+    double faceDeviation(int f)
+    {
+        if (m_faceDeviation.size() < m_f.size())
+            m_faceDeviation.resize(m_f.size(), -1);
+        float &cached = m_faceDeviation[size_t(f)];
+        if (cached < 0)
+            cached = float(deviation(centre(m_f[size_t(f)])));
+        return cached;
+    }
+    void forgetDeviation(const std::vector<int> &faces)
+    {
+        for (int f : faces)
+            if (size_t(f) < m_faceDeviation.size())
+                m_faceDeviation[size_t(f)] = -1;
+    }
+
     Vec centre(const SkinFace &t) const
     {
         return (m_p[size_t(t[0])] + m_p[size_t(t[1])] + m_p[size_t(t[2])]) / 3;
@@ -266,12 +307,11 @@ private:
                 if (deviation(centre(t)) <= m_maxDeviation) {
                     // On the solid, but maybe cutting a corner off a crease that runs by.
                     SkinSample crease;
-                    int edge = -1;
-                    if (creaseOffFace(t, &crease, &edge)
-                        && refineEdge(t[size_t(edge)], t[size_t((edge + 1) % 3)], touched, &crease))
+                    if (creaseOffFace(t, &crease) && insertPoint(f, crease, touched))
                         work.insert(work.end(), touched.begin(), touched.end());
                     continue;
                 }
+                // Off the solid: the edge whose midpoint stands off most.
                 double most = -1;
                 for (int k = 0; k < 3; ++k) {
                     const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
@@ -285,6 +325,101 @@ private:
             }
             if (refineEdge(t[size_t(worst)], t[size_t((worst + 1) % 3)], touched))
                 work.insert(work.end(), touched.begin(), touched.end());
+        }
+    }
+
+    // Puts sample s into face f: a split of the face where s lies well inside it, else of the
+    // edge nearest s (or a move of that edge's nearer end).
+    bool insertPoint(int f, const SkinSample &s, std::vector<int> &touched)
+    {
+        const SkinFace t = m_f[size_t(f)];
+        const Vec &p0 = m_p[size_t(t[0])], &p1 = m_p[size_t(t[1])], &p2 = m_p[size_t(t[2])];
+        const Vec normal = (p1 - p0).cross(p2 - p0);
+        const double area2 = normal.squaredNorm();
+        if (area2 <= 0)
+            return false;
+        const Vec &x = s.position;
+        const double b0 = (p1 - x).cross(p2 - x).dot(normal) / area2;
+        const double b1 = (p2 - x).cross(p0 - x).dot(normal) / area2;
+        const double b2 = 1 - b0 - b1;
+        if (std::min({b0, b1, b2}) > kInsideFraction && splitFace(f, s, touched))
+            return true;
+        // The edge opposite the smallest barycentric coordinate is the nearest.
+        const int k = b0 <= b1 && b0 <= b2 ? 1 : (b1 <= b2 ? 2 : 0);
+        return refineEdge(t[size_t(k)], t[size_t((k + 1) % 3)], touched, &s);
+    }
+
+    bool splitFace(int f, const SkinSample &s, std::vector<int> &touched)
+    {
+        const SkinFace t = m_f[size_t(f)];
+        const int m = int(m_p.size());
+        m_p.push_back(s.position);
+        m_s.push_back(s);
+        const Vec n = faceNormal(t);
+        if (!replace(
+                {f}, {{t[0], t[1], m}, {t[1], t[2], m}, {t[2], t[0], m}}, {n, n, n}, &touched)) {
+            m_p.pop_back();
+            m_s.pop_back();
+            return false;
+        }
+        ++stats.splits;
+        return true;
+    }
+
+    // Samples that pivoting passed over (in a crease's valley, say) and that lie off the mesh:
+    // each goes into the face nearest it, so the mesh reaches every part of the solid sampled.
+    void insertMissedSamples()
+    {
+        std::vector<char> used(m_p.size(), 0);
+        for (const SkinFace &t : m_f)
+            for (int v : t)
+                used[size_t(v)] = 1;
+        std::vector<Vec> usedPoints;
+        std::vector<int> usedIds;
+        for (size_t i = 0; i < used.size(); ++i)
+            if (used[i]) {
+                usedPoints.push_back(m_p[i]);
+                usedIds.push_back(int(i));
+            }
+        if (usedPoints.empty())
+            return;
+        const PointIndex index(usedPoints);
+        const size_t original = used.size();
+        std::vector<int> fan, touched;
+        for (size_t i = 0; i < original; ++i) {
+            if (used[i])
+                continue;
+            const SkinSample sample = m_s[i];
+            const Vec x = sample.position;
+            std::uint32_t nearest[6];
+            double d2[6];
+            const size_t found = index.nearest(x, 6, nearest, d2);
+            int bestFace = -1;
+            double best = std::numeric_limits<double>::max();
+            for (size_t k = 0; k < found; ++k) {
+                if (!fanOf(usedIds[nearest[k]], fan))
+                    continue;
+                for (int f : fan) {
+                    const SkinFace &t = m_f[size_t(f)];
+                    // Only a face of the same sheet (not one across a narrow gap).
+                    if (faceNormal(t).dot(sample.normal) < 0.5)
+                        continue;
+                    const double d
+                        = (nearestOnTriangle(
+                               x, m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])])
+                           - x)
+                              .norm();
+                    if (d < best) {
+                        best = d;
+                        bestFace = f;
+                    }
+                }
+            }
+            if (bestFace < 0 || best <= m_maxDeviation * m_solid.localRadius(x))
+                continue;
+            touched.clear();
+            if (insertPoint(bestFace, sample, touched))
+                ++stats.inserted;
         }
     }
 
@@ -358,10 +493,16 @@ private:
         return false;
     }
 
-    // Is face f non-degenerate and facing outwards: along the normal of vertex `key` (a vertex
-    // just placed on the solid), or else of its corners together? Corner by corner would be too
-    // strict: around a crease or in a filled hole the old faces often disagree with some corner.
-    bool isSound(int f, int key) const
+    Vec faceNormal(const SkinFace &t) const
+    {
+        const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])], &c = m_p[size_t(t[2])];
+        return (b - a).cross(c - a).normalized();
+    }
+
+    // Is face f non-degenerate, turned less than a right angle from `reference` (the normal of
+    // the face it replaces) and not folded against the faces across its edges? Together with
+    // the crossing test this keeps the surface embedded and its orientation.
+    bool isSound(int f, const Vec &reference, double foldFloor) const
     {
         const SkinFace &t = m_f[size_t(f)];
         const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])], &c = m_p[size_t(t[2])];
@@ -369,17 +510,42 @@ private:
         const double scale = std::max({(b - a).squaredNorm(), (c - a).squaredNorm()});
         if (n.norm() <= 1e-9 * scale)
             return false;
-        if (key >= 0)
-            return n.dot(m_s[size_t(key)].normal) > 0;
-        return n.dot(m_s[size_t(t[0])].normal + m_s[size_t(t[1])].normal + m_s[size_t(t[2])].normal)
-               > 0;
+        const Vec unit = n.normalized();
+        if (unit.dot(reference) <= 0)
+            return false;
+        for (int k = 0; k < 3; ++k) {
+            const int across = faceOf(t[size_t((k + 1) % 3)], t[size_t(k)]);
+            if (across >= 0 && across != f && unit.dot(faceNormal(m_f[size_t(across)])) < foldFloor)
+                return false;
+        }
+        return true;
     }
 
-    // Checks faces `used` (already in place) after an operation: sound and crossing nothing.
-    bool acceptable(const std::vector<int> &used, int key)
+    // The sharpest fold (smallest dot of normals) between any of `faces` and a face across
+    // one of its edges, but at most kMostFolded: an operation may keep a fold that was there.
+    double foldFloor(const std::vector<int> &faces) const
     {
-        for (int f : used)
-            if (!isSound(f, key))
+        double worst = kMostFolded;
+        for (int f : faces) {
+            const SkinFace &t = m_f[size_t(f)];
+            const Vec n = faceNormal(t);
+            for (int k = 0; k < 3; ++k) {
+                const int across = faceOf(t[size_t((k + 1) % 3)], t[size_t(k)]);
+                if (across >= 0 && across != f)
+                    worst = std::min(worst, n.dot(faceNormal(m_f[size_t(across)])) - 1e-9);
+            }
+        }
+        return worst;
+    }
+
+    // Checks faces `used` (already in place) after an operation: sound against their
+    // references and crossing nothing.
+    bool acceptable(const std::vector<int> &used,
+                    const std::vector<Vec> &references,
+                    double foldFloor)
+    {
+        for (size_t i = 0; i < used.size(); ++i)
+            if (!isSound(used[i], references[i], foldFloor))
                 return false;
         for (int f : used)
             m_grid.insert(f);
@@ -394,7 +560,7 @@ private:
     // leaves the mesh as it was. The faces now in place are appended to `touched`.
     bool replace(const std::vector<int> &ids,
                  const std::vector<SkinFace> &next,
-                 int key,
+                 const std::vector<Vec> &references,
                  std::vector<int> *touched)
     {
         double before = std::numbers::pi, after = std::numbers::pi;
@@ -406,6 +572,7 @@ private:
             ++stats.rejected;
             return false;
         }
+        const double floor = foldFloor(ids);
         std::vector<SkinFace> old;
         for (int f : ids) {
             old.push_back(m_f[size_t(f)]);
@@ -420,7 +587,7 @@ private:
                 m_f.push_back(next[i]);
             }
         }
-        if (!acceptable(used, key)) {
+        if (!acceptable(used, references, floor)) {
             for (size_t i = 0; i < ids.size(); ++i)
                 m_f[size_t(ids[i])] = old[i];
             m_f.resize(m_f.size() - (next.size() - ids.size()));
@@ -431,14 +598,15 @@ private:
         }
         for (int f : used)
             link(f);
+        forgetDeviation(used);
         if (touched)
             touched->insert(touched->end(), used.begin(), used.end());
         return true;
     }
 
     // Where the crease of two primitives that face t's corners lie on runs across t but stands
-    // off it, the crease point nearest t's centre and the edge of t nearest that point.
-    bool creaseOffFace(const SkinFace &t, SkinSample *out, int *edge) const
+    // off it, the crease point nearest t's centre.
+    bool creaseOffFace(const SkinFace &t, SkinSample *out) const
     {
         int prims[6];
         int n = 0;
@@ -483,18 +651,7 @@ private:
                                                  m_s[size_t(t[2])].spacing});
                 *out = creaseSample(m_solid, prims[i], prims[j], x, spacing);
             }
-        if (!found)
-            return false;
-        double nearest = std::numeric_limits<double>::max();
-        for (int k = 0; k < 3; ++k) {
-            const double d = segmentDistance(
-                out->position, m_p[size_t(t[size_t(k)])], m_p[size_t(t[size_t((k + 1) % 3)])]);
-            if (d < nearest) {
-                nearest = d;
-                *edge = k;
-            }
-        }
-        return true;
+        return found;
     }
 
     // Puts a point of the solid onto edge (a, b): a split, or a move of the nearer end. The
@@ -528,7 +685,11 @@ private:
         const int m = int(m_p.size());
         m_p.push_back(s.position);
         m_s.push_back(s);
-        if (!replace({f1, f2}, {{a, m, c}, {m, b, c}, {b, m, d}, {m, a, d}}, m, &touched)) {
+        const Vec n1 = faceNormal(m_f[size_t(f1)]), n2 = faceNormal(m_f[size_t(f2)]);
+        if (!replace({f1, f2},
+                     {{a, m, c}, {m, b, c}, {b, m, d}, {m, a, d}},
+                     {n1, n1, n2, n2},
+                     &touched)) {
             m_p.pop_back();
             m_s.pop_back();
             return false;
@@ -554,19 +715,24 @@ private:
         };
         double angleBefore, devBefore, angleAfter, devAfter;
         measure(angleBefore, devBefore);
+        std::vector<Vec> references;
+        for (int f : fan)
+            references.push_back(faceNormal(m_f[size_t(f)]));
+        const double floor = foldFloor(fan);
         const Vec oldPosition = m_p[size_t(v)];
         const SkinSample oldSample = m_s[size_t(v)];
         m_p[size_t(v)] = s.position;
         m_s[size_t(v)] = s;
         measure(angleAfter, devAfter);
         const bool better = devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle)
-                            && acceptable(fan, v);
+                            && acceptable(fan, references, floor);
         if (!better) {
             m_p[size_t(v)] = oldPosition;
             m_s[size_t(v)] = oldSample;
             ++stats.rejected;
             return false;
         }
+        forgetDeviation(fan);
         touched.insert(touched.end(), fan.begin(), fan.end());
         ++stats.moves;
         return true;
@@ -584,6 +750,10 @@ private:
                   &pd = m_p[size_t(d)];
         const double angleBefore = std::min(smallestAngle(pa, pb, pc), smallestAngle(pb, pa, pd));
         const double angleAfter = std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc));
+        // Cheap tests first: most edges have fat faces on the solid and stay.
+        const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
+        if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation)
+            return false;
         const auto standOff = [&](const Vec &p, const Vec &q, const Vec &r, const Vec &x) {
             return std::max(
                 {deviation(0.5 * (p + q)), deviation((p + q + r) / 3), deviation((p + q + x) / 3)});
@@ -594,11 +764,11 @@ private:
         const bool closer = devBefore > m_maxDeviation && devAfter < 0.8 * devBefore
                             && angleAfter >= std::min(angleBefore, kMinAngle);
         // ...or fatter where a triangle is thin, not standing off more.
-        const bool fatter = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3
-                            && devAfter <= std::max(m_maxDeviation, devBefore);
+        const bool fatter = thin && devAfter <= std::max(m_maxDeviation, devBefore);
         if (!closer && !fatter)
             return false;
-        return replace({f1, f2}, {{c, a, d}, {d, b, c}}, -1, nullptr);
+        const Vec n = (faceNormal(m_f[size_t(f1)]) + faceNormal(m_f[size_t(f2)])).normalized();
+        return replace({f1, f2}, {{c, a, d}, {d, b, c}}, {n, n}, nullptr);
     }
 
     const SkinSolid &m_solid;
@@ -609,7 +779,8 @@ private:
     double m_maxDeviation;
     FaceGrid m_grid;
     std::unordered_map<std::uint64_t, int> m_edges;
-    std::vector<int> m_vertexFace; // one face of each vertex (kept up to date by link())
+    std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
+    std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
 };
 
 } // namespace

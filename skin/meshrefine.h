@@ -14,6 +14,7 @@ namespace nereid {
 struct RefineStats
 {
     int splits = 0;   // edges split (each adds one vertex on the solid)
+    int inserted = 0; // samples pivoting passed over, put into the mesh
     int moves = 0;    // vertices moved onto the solid (or a crease) near an edge that stood off
     int flips = 0;    // edges flipped
     int rejected = 0; // operations undone because a face would cross another or fold over
