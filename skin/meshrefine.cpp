@@ -752,7 +752,8 @@ private:
         const double angleAfter = std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc));
         // Cheap tests first: most edges have fat faces on the solid and stay.
         const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
-        if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation)
+        if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation
+            && deviation(0.5 * (pa + pb)) <= m_maxDeviation)
             return false;
         const auto standOff = [&](const Vec &p, const Vec &q, const Vec &r, const Vec &x) {
             return std::max(

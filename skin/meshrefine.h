@@ -21,13 +21,16 @@ struct RefineStats
 };
 
 // Brings a closed mesh close to the solid where ball pivoting or hole closing left it coarse:
-// splits every edge that is long for its samples' spacing, or whose faces stand off the solid
-// by more than a small fraction of the local radius, putting the new vertex on the solid (as a
-// sample on the primitive, or on the crease, it lands on, so it follows alpha like the others);
-// then flips edges whose triangles have small angles where the flipped faces lie as close to
-// the solid. Each step keeps the mesh a closed, oriented 2-manifold (edges without a twin are
-// left alone) and is taken back if a new face would cross another or disagree with its
-// vertices' normals. `samples` and `points` are parallel; new vertices are appended to both.
+// first every unused sample that lies off the mesh (pivoting passed over it, in a crease's
+// valley say) goes into the face nearest it; then, for a few rounds, faces that stand off the
+// solid by more than a small fraction of the local radius, or have an edge long for its
+// samples' spacing, or cut a corner off a crease that runs past them, get a point of the solid
+// (a sample on the primitive or crease it lands on, so it follows alpha like the others): in
+// the face, on an edge, or by moving the edge's nearer end there; and edges flip where the
+// other diagonal lies closer to the solid or fattens a thin triangle. Each step keeps the mesh
+// a closed, oriented 2-manifold and is taken back if a new face would cross another, turn over
+// against the face it replaces or fold sharper against a neighbour than before. `samples` and
+// `points` are parallel; new vertices are appended to both.
 RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<SkinSample> &samples,
                        std::vector<Eigen::Vector3d> &points,
@@ -36,7 +39,7 @@ RefineStats refineMesh(const SkinSolid &solid,
                        const std::atomic<bool> *cancel = nullptr);
 
 // Puts p onto the solid's surface: onto the primitive nearest to it, or, where that point is
-// covered by another primitive, onto their crease. Returns false if no such point was found
+// covered by another primitive or another's surface passes close by, onto their crease. Returns false if no such point was found
 // within maxMove of p. On success `out` holds the sample (kind, parameters, normal, spacing).
 bool sampleNear(const SkinSolid &solid,
                 const Eigen::Vector3d &p,
