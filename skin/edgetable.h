@@ -28,6 +28,11 @@ public:
         const std::size_t s = slotOf(k);
         return m_keys[s] == k ? &m_values[s] : nullptr;
     }
+    const int *find(std::uint64_t k) const
+    {
+        const std::size_t s = slotOf(k);
+        return m_keys[s] == k ? &m_values[s] : nullptr;
+    }
     // Adds k -> value; false (and nothing changed) if k is present.
     bool insert(std::uint64_t k, int value)
     {

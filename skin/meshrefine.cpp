@@ -1,5 +1,6 @@
 #include "skin/meshrefine.h"
 
+#include "skin/edgetable.h"
 #include "skin/meshchecks.h"
 #include "skin/pointindex.h"
 
@@ -41,7 +42,7 @@ constexpr int kRounds = 4;
 
 std::uint64_t edgeKey(int a, int b)
 {
-    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+    return EdgeTable::key(a, b);
 }
 
 double smallestAngle(const Vec &a, const Vec &b, const Vec &c)
@@ -198,7 +199,7 @@ public:
         , m_maxDeviation(kMaxDeviation / std::min(1.0, resolution * resolution))
         , m_grid(points, faces, cellSize(points, faces))
     {
-        m_edges.reserve(faces.size() * 4);
+        m_edges = EdgeTable(faces.size() * 4);
         m_vertexFace.assign(points.size(), -1);
         for (size_t i = 0; i < faces.size(); ++i)
             link(int(i));
@@ -441,7 +442,11 @@ private:
     {
         const SkinFace &t = m_f[size_t(f)];
         for (int k = 0; k < 3; ++k) {
-            m_edges[edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)])] = f;
+            const std::uint64_t key = edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)]);
+            if (int *value = m_edges.find(key))
+                *value = f;
+            else
+                m_edges.insert(key, f);
             if (size_t(t[size_t(k)]) >= m_vertexFace.size())
                 m_vertexFace.resize(size_t(t[size_t(k)]) + 1, -1);
             m_vertexFace[size_t(t[size_t(k)])] = f;
@@ -455,8 +460,8 @@ private:
     }
     int faceOf(int a, int b) const
     {
-        auto it = m_edges.find(edgeKey(a, b));
-        return it == m_edges.end() ? -1 : it->second;
+        const int *value = m_edges.find(edgeKey(a, b));
+        return value ? *value : -1;
     }
     static int third(const SkinFace &t, int a, int b)
     {
@@ -779,7 +784,7 @@ private:
     double m_resolution;
     double m_maxDeviation;
     FaceGrid m_grid;
-    std::unordered_map<std::uint64_t, int> m_edges;
+    EdgeTable m_edges;                  // directed edge -> its face
     std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
     std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
 };
