@@ -3,7 +3,8 @@
 // for with glFinish: the same frame again, a redraw with the camera moved, a redraw after the
 // pose changed (playback: evaluate + upload + draw) and after the selection changed (one ball's
 // colour uploaded). CPU time is the whole process's (Mesa's rasteriser threads included), so on
-// a loaded machine CPU / cores bounds what the frame costs. Run under `xvfb-run -a`.
+// a loaded machine CPU / cores bounds what the frame costs. frameView sweeps fixed poses and
+// camera angles, frameCloseUp zooms in until the balls fill the view. Run under `xvfb-run -a`.
 #include "model/scene.h"
 #include "tests/support/randomcreature.h"
 #include "views/heapreuse.h"
@@ -245,6 +246,30 @@ void frameView(benchmark::State &state)
 }
 BENCHMARK(frameView)
     ->ArgsProduct({{0}, {0, 12, 24, 36}, {-60, 0, 45, 90}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+/// Zoomed in until the balls fill the whole view (the rasteriser's worst case: every pixel
+/// shaded, several layers deep). Arg: how far in, as a percentage of the framed distance.
+void frameCloseUp(benchmark::State &state)
+{
+    if (!ready(state))
+        return;
+    Fixture &f = fixture(0);
+    f.reset(0);
+    f.camera.distance *= double(state.range(0)) / 100.0;
+    for (auto _ : state) {
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    state.counters["fps"]
+        = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(frameCloseUp)
+    ->Arg(50)
+    ->Arg(25)
+    ->Arg(10)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
