@@ -1,5 +1,6 @@
 // Viewport benchmarks: one frame of the ViewportRenderer with 10 000 balls drawn into a
-// 1280 × 800 framebuffer object (argument: MSAA samples, 4 as the Viewport uses, or 0), waited
+// 1280 × 800 framebuffer object (argument: MSAA samples, 4 as the Viewport uses on a GPU, or 0
+// as on a software rasteriser), waited
 // for with glFinish: the same frame again, a redraw with the camera moved, a redraw after the
 // pose changed (playback: evaluate + upload + draw) and after the selection changed (one ball's
 // colour uploaded). CPU time is the whole process's (Mesa's rasteriser threads included), so on
