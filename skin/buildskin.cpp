@@ -160,8 +160,21 @@ Surface meshSurface(SkinSolid &solid,
               countSelfIntersections(points, s.faces));
     }
     // Where pivoting or hole closing left the mesh coarse or off the solid, refine it there.
-    if (refine && holes.unclosed == 0)
-        refineMesh(solid, s.samples, points, s.faces, resolution, cancel);
+    t.closing += msSince(t0);
+    t0 = Clock::now();
+    if (refine && holes.unclosed == 0) {
+        const RefineStats refined
+            = refineMesh(solid, s.samples, points, s.faces, resolution, cancel);
+        if (debug)
+            qInfo("refine: inserted %d splits %d moves %d flips %d rejected %d",
+                  refined.inserted,
+                  refined.splits,
+                  refined.moves,
+                  refined.flips,
+                  refined.rejected);
+    }
+    t.refinement += msSince(t0);
+    t0 = Clock::now();
     s.holes = holes.loops;
     s.ok = holes.unclosed == 0;
     // Keep only the samples the faces use.

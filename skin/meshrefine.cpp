@@ -243,6 +243,16 @@ private:
         const double d = m_solid.distance(x, &r);
         return r > 0 ? std::abs(d) / r : 0;
     }
+    // Do samples a and b lie on one smooth piece of the surface (one primitive, or a ball and
+    // a cone tangent to it)? Then the edge between them is a chord, not a bridge over a crease.
+    bool onOneSurface(int a, int b) const
+    {
+        const SkinSample &sa = m_s[size_t(a)], &sb = m_s[size_t(b)];
+        if (sa.kind == SampleKind::Crease || sb.kind == SampleKind::Crease)
+            return false;
+        return sa.prim == sb.prim || m_solid.isSmoothNeighbour(sa.prim, sb.prim);
+    }
+
     // Deviation of face f's centre, cached until the face changes.
     double faceDeviation(int f)
     {
@@ -758,7 +768,7 @@ private:
         // Cheap tests first: most edges have fat faces on the solid and stay.
         const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
         if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation
-            && deviation(0.5 * (pa + pb)) <= m_maxDeviation)
+            && (onOneSurface(a, b) || deviation(0.5 * (pa + pb)) <= m_maxDeviation))
             return false;
         const auto standOff = [&](const Vec &p, const Vec &q, const Vec &r, const Vec &x) {
             return std::max(

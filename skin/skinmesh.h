@@ -18,14 +18,15 @@ using SkinTriMesh = OpenMesh::TriMesh_ArrayKernelT<SkinMeshTraits>;
 // Wall-clock time of each stage of buildSkin, in milliseconds.
 struct SkinTimings
 {
-    double estimate = 0;  // the coarse pre-pass that guesses alpha (no alphaHint given)
-    double sampling = 0;  // candidates, coverage, crease points, thinning
-    double repulsion = 0; // relaxation of the samples near seams
-    double pivoting = 0;  // ball pivoting
-    double closing = 0;   // hole closing
-    double volume = 0;    // alpha search (moving the vertices with their primitives)
-    double checks = 0;    // verification (closed, manifold, oriented, self-intersections)
-    double output = 0;    // building the OpenMesh mesh
+    double estimate = 0;   // the coarse pre-pass that guesses alpha (no alphaHint given)
+    double sampling = 0;   // candidates, coverage, crease points, thinning
+    double repulsion = 0;  // relaxation of the samples near seams
+    double pivoting = 0;   // ball pivoting
+    double closing = 0;    // hole closing
+    double refinement = 0; // bringing the closed mesh onto the solid (meshrefine.h)
+    double volume = 0;     // alpha search (moving the vertices with their primitives)
+    double checks = 0;     // verification (closed, manifold, oriented, self-intersections)
+    double output = 0;     // building the OpenMesh mesh
 };
 
 // The result of buildSkin. `watertight` is the verdict of the checks in meshchecks.h on the

@@ -168,6 +168,15 @@ void BM_BuildSkinOctopus(benchmark::State &state)
     state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
     state.counters["alpha"] = last.alpha;
     state.counters["peak_MB"] = peakMegabytes();
+    // The stages of the last build, in milliseconds.
+    state.counters["sampling_ms"] = last.timings.sampling;
+    state.counters["repulsion_ms"] = last.timings.repulsion;
+    state.counters["pivoting_ms"] = last.timings.pivoting;
+    state.counters["closing_ms"] = last.timings.closing;
+    state.counters["refinement_ms"] = last.timings.refinement;
+    state.counters["volume_ms"] = last.timings.volume;
+    state.counters["checks_ms"] = last.timings.checks;
+    state.counters["output_ms"] = last.timings.output;
 }
 
 // End to end from scratch (no hint: a coarse pre-pass guesses alpha first).

@@ -74,14 +74,15 @@ int main(int argc, char **argv)
                 m.holesClosed,
                 m.remeshes);
     std::printf(
-        "ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f volume %.1f "
-        "checks %.1f output %.1f\n",
+        "ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f refinement "
+        "%.1f volume %.1f checks %.1f output %.1f\n",
         m.ms,
         m.timings.estimate,
         m.timings.sampling,
         m.timings.repulsion,
         m.timings.pivoting,
         m.timings.closing,
+        m.timings.refinement,
         m.timings.volume,
         m.timings.checks,
         m.timings.output);
