@@ -334,7 +334,14 @@ private:
                     }
                 }
             }
-            if (refineEdge(t[size_t(worst)], t[size_t((worst + 1) % 3)], touched))
+            bool done = refineEdge(t[size_t(worst)], t[size_t((worst + 1) % 3)], touched);
+            // Failing that, a face off the solid gets the solid's point nearest its centre
+            // (where it bridges a patch of a primitive none of its corners lies on).
+            SkinSample inner;
+            if (!done && !tooLong
+                && sampleNear(m_solid, centre(t), 0.5 * longest, m_resolution, &inner))
+                done = insertPoint(f, inner, touched);
+            if (done)
                 work.insert(work.end(), touched.begin(), touched.end());
         }
     }
