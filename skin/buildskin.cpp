@@ -173,6 +173,8 @@ Surface meshSurface(SkinSolid &solid,
                   refined.flips,
                   refined.rejected);
     }
+    // A piece cut off in closing or refining (a doubled triangle, say) encloses nothing.
+    removeTinyPieces(s.faces, points.size(), 8);
     t.refinement += msSince(t0);
     t0 = Clock::now();
     s.holes = holes.loops;

@@ -20,36 +20,6 @@ std::uint64_t edgeKey(int a, int b)
     return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
-// Drops connected pieces (through shared vertices) with fewer than minFaces faces.
-int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces)
-{
-    std::vector<int> parent(vertexCount);
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto find = [&](int x) {
-        while (parent[size_t(x)] != x) {
-            parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-            x = parent[size_t(x)];
-        }
-        return x;
-    };
-    for (const auto &f : faces) {
-        const int r0 = find(f[0]);
-        parent[size_t(find(f[1]))] = r0;
-        parent[size_t(find(f[2]))] = r0;
-    }
-    std::unordered_map<int, int> size;
-    for (const auto &f : faces)
-        ++size[find(f[0])];
-    int removedPieces = 0;
-    for (const auto &[root, n] : size)
-        if (n < minFaces)
-            ++removedPieces;
-    if (removedPieces == 0)
-        return 0;
-    std::erase_if(faces, [&](const SkinFace &f) { return size[find(f[0])] < minFaces; });
-    return removedPieces;
-}
-
 // Simple closed loops of missing directed edges (each hole edge v->u where u->v is a face edge
 // without a twin), split at repeated vertices.
 std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces,
@@ -237,6 +207,35 @@ bool fillLoop(const std::vector<Vec> &p,
 }
 
 } // namespace
+
+int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces)
+{
+    std::vector<int> parent(vertexCount);
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto find = [&](int x) {
+        while (parent[size_t(x)] != x) {
+            parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+            x = parent[size_t(x)];
+        }
+        return x;
+    };
+    for (const auto &f : faces) {
+        const int r0 = find(f[0]);
+        parent[size_t(find(f[1]))] = r0;
+        parent[size_t(find(f[2]))] = r0;
+    }
+    std::unordered_map<int, int> size;
+    for (const auto &f : faces)
+        ++size[find(f[0])];
+    int removedPieces = 0;
+    for (const auto &[root, n] : size)
+        if (n < minFaces)
+            ++removedPieces;
+    if (removedPieces == 0)
+        return 0;
+    std::erase_if(faces, [&](const SkinFace &f) { return size[find(f[0])] < minFaces; });
+    return removedPieces;
+}
 
 HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
                      std::vector<SkinFace> &faces,

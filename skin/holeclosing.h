@@ -19,6 +19,10 @@ struct HoleStats
     int fans = 0;          // stuck loops closed by a fan around a new centre vertex
 };
 
+// Drops connected pieces (through shared vertices) with fewer than minFaces faces; returns how
+// many went.
+int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces);
+
 // Closes every hole that ball pivoting left. Boundary loops are walked along the missing
 // directed edges, split at repeated (pinched) vertices into simple loops, and each is filled by
 // ear clipping: always the ear of smallest angle whose triangle faces the loop's outward side

@@ -114,6 +114,8 @@ TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &fa
         auto &l = link[v];
         if (l.empty())
             continue;
+        if (l.size() < 3)
+            ++r.twoFaceVertices;
         std::sort(l.begin(), l.end());
         bool ok = true;
         for (size_t i = 1; i < l.size(); ++i)

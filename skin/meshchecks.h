@@ -17,14 +17,15 @@ struct TopologyReport
     int nonManifoldEdges = 0;    // directed edges used by more than one face
     int nonManifoldVertices = 0; // used vertices whose faces do not form one single fan
     int degenerateFaces = 0;     // faces repeating a vertex
+    int twoFaceVertices = 0;     // used vertices in fewer than three faces (a doubled triangle)
     int components = 0;          // connected pieces (through edges)
     bool isClosed() const { return boundaryEdges == 0; }
     // Each edge in exactly two faces with opposite directions (so orientation is consistent),
-    // each vertex a single fan.
+    // each vertex a single fan of at least three faces.
     bool isClosedManifold() const
     {
         return boundaryEdges == 0 && nonManifoldEdges == 0 && nonManifoldVertices == 0
-               && degenerateFaces == 0;
+               && degenerateFaces == 0 && twoFaceVertices == 0;
     }
 };
 

@@ -247,6 +247,8 @@ bool isClosedManifold(std::size_t vertexCount, const std::vector<SkinFace> &face
         const std::uint32_t b = start[v], e = start[v + 1];
         if (b == e)
             continue;
+        if (e - b < 3)
+            return false; // two faces on the same three vertices: a doubled, flat piece
         for (std::uint32_t s = b; s < e; ++s) {
             // Each directed edge v->x once, and its twin x->v present.
             for (std::uint32_t t = s + 1; t < e; ++t)

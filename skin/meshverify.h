@@ -22,7 +22,8 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Eigen::
                                                        std::size_t maxPairs = 1000000);
 
 // Same result as checkTopology(points.size(), faces).isClosedManifold(): no degenerate face,
-// every directed edge used once and its twin present, every used vertex a single fan.
+// every directed edge used once and its twin present, every used vertex a single fan of at
+// least three faces (two faces on the same three vertices make a flat, doubled piece).
 bool isClosedManifold(std::size_t vertexCount, const std::vector<SkinFace> &faces);
 
 // Same verdict as isWatertight() in meshchecks.h: at least four faces, a closed 2-manifold,

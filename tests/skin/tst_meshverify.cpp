@@ -143,6 +143,16 @@ void TestMeshVerify::handmade()
     std::vector<SkinFace> open(tetra.begin(), tetra.end() - 1);
     QVERIFY(!isClosedManifold(p.size(), open));
     QVERIFY(!verifyWatertight(p, open));
+    // A flat doubled triangle beside the tetrahedron: every edge has its twin, every vertex one
+    // fan, yet it encloses nothing (the skin once carried such a piece).
+    std::vector<SkinFace> doubled = tetra;
+    doubled.push_back({4, 5, 1});
+    doubled.push_back({4, 1, 5});
+    QVERIFY(!isClosedManifold(p.size(), doubled));
+    QVERIFY(!checkTopology(p.size(), doubled).isClosedManifold());
+    // Vertices 4 and 5 (1 is in the tetrahedron's faces too).
+    QCOMPARE(checkTopology(p.size(), doubled).twoFaceVertices, 2);
+    QVERIFY(!verifyWatertight(p, doubled));
     // A face through the bottom of the tetrahedron (vertex 4 below it, 5 inside).
     std::vector<SkinFace> crossing = tetra;
     crossing.push_back({4, 5, 3});

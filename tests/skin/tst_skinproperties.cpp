@@ -5,9 +5,12 @@
 // exact solid (analytic signed distance), no triangle angle under 5 degrees.
 // Asserted: every mesh is watertight (closed 2-manifold, outward, no self-intersections, by
 // these independent checks), its `watertight` flag says so, it meets the volume bound, and its
-// alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are measured and
-// printed, not asserted: they are not met everywhere yet. NEREID_SKIN_VERBOSE=2 says where the
-// worst points of each failing mesh lie.
+// alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are not met by
+// every mesh yet (about 73% meet every property): they are printed, and held to floors that
+// keep what has been reached — at least 65% of the meshes meet every property, no point is
+// further than 0.3 local radii from the other surface, and fewer than one triangle in 10 000
+// has an angle under 5 degrees. NEREID_SKIN_VERBOSE=2 says where the worst points of each
+// failing mesh lie.
 // NEREID_SKIN_CREATURES overrides the creature count (200; 60 under ASan), NEREID_SKIN_FIRST the
 // first seed.
 
@@ -21,6 +24,7 @@
 #include <QtTest>
 
 #include <numbers>
+#include <numeric>
 
 using namespace nereid;
 using Vec = Eigen::Vector3d;
@@ -357,6 +361,20 @@ void TestSkinProperties::randomCreatures()
     QVERIFY2(
         watertight == meshes,
         qPrintable(QStringLiteral("only %1 of %2 meshes watertight").arg(watertight).arg(meshes)));
+    // Floors below the bounds (see the top of the file): they catch a step back.
+    QVERIFY2(meshes - failures >= 0.65 * meshes,
+             qPrintable(QStringLiteral("only %1 of %2 meshes meet every property")
+                            .arg(meshes - failures)
+                            .arg(meshes)));
+    QVERIFY2(worstMesh <= 0.3 && worstSolid <= 0.3,
+             qPrintable(QStringLiteral("worst Hausdorff distance %1 / %2 local radii")
+                            .arg(worstMesh)
+                            .arg(worstSolid)));
+    const int triangles = std::accumulate(histogram.begin(), histogram.end(), 0);
+    QVERIFY2(histogram[0] * 10000 < triangles,
+             qPrintable(QStringLiteral("%1 of %2 triangles have an angle under 5 degrees")
+                            .arg(histogram[0])
+                            .arg(triangles)));
 }
 
 QTEST_GUILESS_MAIN(TestSkinProperties)
