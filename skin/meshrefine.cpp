@@ -210,15 +210,30 @@ public:
         insertMissedSamples();
         // Bounded: refinement never more than doubles the mesh.
         const size_t budget = m_f.size();
+        // The first round looks at every face, later ones at the faces the last one changed.
+        std::vector<int> work(m_f.size());
+        for (size_t i = 0; i < work.size(); ++i)
+            work[i] = int(i);
         for (int round = 0; round < kRounds; ++round) {
             const RefineStats before = stats;
-            splitPass(budget, cancel);
+            m_changed.clear();
+            std::vector<int> looked = round == 0 ? std::vector<int>{} : work;
+            splitPass(std::move(work), budget, cancel);
             if (cancel && cancel->load(std::memory_order_relaxed))
                 return;
-            flipPass();
+            if (round == 0) {
+                flipPass();
+            } else {
+                // The faces looked at and those the splits made.
+                looked.insert(looked.end(), m_changed.begin(), m_changed.end());
+                flipAround(looked);
+            }
             if (stats.splits == before.splits && stats.moves == before.moves
                 && stats.flips == before.flips)
                 break;
+            std::sort(m_changed.begin(), m_changed.end());
+            m_changed.erase(std::unique(m_changed.begin(), m_changed.end()), m_changed.end());
+            work = m_changed;
         }
     }
 
@@ -263,8 +278,10 @@ private:
             cached = float(deviation(centre(m_f[size_t(f)])));
         return cached;
     }
+    // Called for every face an operation changed or made.
     void forgetDeviation(const std::vector<int> &faces)
     {
+        m_changed.insert(m_changed.end(), faces.begin(), faces.end());
         for (int f : faces)
             if (size_t(f) < m_faceDeviation.size())
                 m_faceDeviation[size_t(f)] = -1;
@@ -286,11 +303,8 @@ private:
     // Splits faces that stand off the solid or have an edge long for its spacing: at the edge
     // whose midpoint stands off most (or the longest), with the new point on the solid; where
     // that point lies near an end of the edge, the end moves there instead.
-    void splitPass(size_t budget, const std::atomic<bool> *cancel)
+    void splitPass(std::vector<int> work, size_t budget, const std::atomic<bool> *cancel)
     {
-        std::vector<int> work(m_f.size());
-        for (size_t i = 0; i < work.size(); ++i)
-            work[i] = int(i);
         std::vector<int> touched;
         while (!work.empty() && size_t(stats.splits) < budget) {
             if ((work.size() & 255) == 0 && cancel && cancel->load(std::memory_order_relaxed))
@@ -315,7 +329,7 @@ private:
                 continue;
             touched.clear();
             if (!tooLong) {
-                if (deviation(centre(t)) <= m_maxDeviation) {
+                if (faceDeviation(f) <= m_maxDeviation) {
                     // On the solid, but maybe cutting a corner off a crease that runs by.
                     SkinSample crease;
                     if (creaseOffFace(t, &crease) && insertPoint(f, crease, touched))
@@ -438,6 +452,20 @@ private:
             touched.clear();
             if (insertPoint(bestFace, sample, touched))
                 ++stats.inserted;
+        }
+    }
+
+    // flipPass() for the edges of some faces only.
+    void flipAround(const std::vector<int> &faces)
+    {
+        for (int f : faces) {
+            if (size_t(f) >= m_f.size())
+                continue;
+            for (int k = 0; k < 3; ++k) {
+                const SkinFace t = m_f[size_t(f)];
+                if (flipEdge(t[size_t(k)], t[size_t((k + 1) % 3)]))
+                    ++stats.flips;
+            }
         }
     }
 
@@ -804,6 +832,7 @@ private:
     EdgeTable m_edges;                  // directed edge -> its face
     std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
     std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
+    std::vector<int> m_changed;         // faces changed or made in this round
 };
 
 } // namespace
