@@ -2,6 +2,7 @@
 
 #include "skin/edgetable.h"
 #include "skin/meshchecks.h"
+#include "skin/parallel.h"
 #include "skin/pointindex.h"
 
 #include <algorithm>
@@ -37,6 +38,8 @@ constexpr double kMostFolded = -0.8;
 // A point goes into a face (rather than onto its nearest edge) when each barycentric
 // coordinate is above this.
 constexpr double kInsideFraction = 0.15;
+// Faces per thread when every face's deviation is measured up front.
+constexpr std::size_t kDeviationChunk = 4096;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
 
@@ -210,6 +213,12 @@ public:
         insertMissedSamples();
         // Bounded: refinement never more than doubles the mesh.
         const size_t budget = m_f.size();
+        // Every face's deviation at once, on all cores (a pure function of the geometry).
+        m_faceDeviation.resize(m_f.size());
+        parallelChunks(m_f.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
+            for (size_t f = begin; f < end; ++f)
+                m_faceDeviation[f] = float(deviation(centre(m_f[f])));
+        });
         // The first round looks at every face, later ones at the faces the last one changed.
         std::vector<int> work(m_f.size());
         for (size_t i = 0; i < work.size(); ++i)
