@@ -13,6 +13,7 @@
 
 #include "tests/skin/creatures.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -23,7 +24,11 @@ int main(int argc, char **argv)
 {
     SkinInput in = testing::octopus();
     int arg = 1;
-    if (argc > 3 && std::string(argv[1]) != "octopus") {
+    const std::string first = argc > 1 ? argv[1] : "";
+    const bool seed = !first.empty() && std::all_of(first.begin(), first.end(), [](char c) {
+        return c >= '0' && c <= '9';
+    });
+    if (argc > 3 && seed) {
         const auto cr = testing::randomCreature(1000 + std::strtoull(argv[1], nullptr, 10),
                                                 testing::CreatureShape(std::atoi(argv[2])),
                                                 std::atoi(argv[3]));
