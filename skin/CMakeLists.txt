@@ -23,6 +23,7 @@ add_library(nereid_skin STATIC
     skinmesh.h
     skinscheduler.cpp skinscheduler.h
     solid.cpp solid.h
+    unionfind.h
     volumesearch.cpp volumesearch.h
 )
 target_link_libraries(nereid_skin PUBLIC nereid_options nereid_model Qt6::Core Qt6::Concurrent Eigen3::Eigen

@@ -2,6 +2,7 @@
 
 #include "skin/meshchecks.h"
 #include "skin/pointindex.h"
+#include "skin/unionfind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -210,30 +211,21 @@ bool fillLoop(const std::vector<Vec> &p,
 
 int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces)
 {
-    std::vector<int> parent(vertexCount);
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto find = [&](int x) {
-        while (parent[size_t(x)] != x) {
-            parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-            x = parent[size_t(x)];
-        }
-        return x;
-    };
+    UnionFind pieces(vertexCount);
     for (const auto &f : faces) {
-        const int r0 = find(f[0]);
-        parent[size_t(find(f[1]))] = r0;
-        parent[size_t(find(f[2]))] = r0;
+        pieces.unite(f[0], f[1]);
+        pieces.unite(f[0], f[2]);
     }
     std::unordered_map<int, int> size;
     for (const auto &f : faces)
-        ++size[find(f[0])];
+        ++size[pieces.find(f[0])];
     int removedPieces = 0;
     for (const auto &[root, n] : size)
         if (n < minFaces)
             ++removedPieces;
     if (removedPieces == 0)
         return 0;
-    std::erase_if(faces, [&](const SkinFace &f) { return size[find(f[0])] < minFaces; });
+    std::erase_if(faces, [&](const SkinFace &f) { return size[pieces.find(f[0])] < minFaces; });
     return removedPieces;
 }
 
@@ -346,13 +338,7 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
         if (list.size() < 2)
             continue;
         // Union the faces around v that share an edge at v.
-        std::vector<int> group(list.size());
-        std::iota(group.begin(), group.end(), 0);
-        const auto find = [&](int x) {
-            while (group[size_t(x)] != x)
-                x = group[size_t(x)] = group[size_t(group[size_t(x)])];
-            return x;
-        };
+        UnionFind group(list.size());
         const auto next
             = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 1) % 3)]; };
         const auto prev
@@ -360,10 +346,10 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
         for (size_t i = 0; i < list.size(); ++i)
             for (size_t j = i + 1; j < list.size(); ++j)
                 if (next(list[i]) == prev(list[j]) || next(list[j]) == prev(list[i]))
-                    group[size_t(find(int(i)))] = find(int(j));
+                    group.unite(int(j), int(i));
         std::vector<int> roots;
         for (size_t i = 0; i < list.size(); ++i)
-            if (find(int(i)) == int(i))
+            if (group.find(int(i)) == int(i))
                 roots.push_back(int(i));
         if (roots.size() < 2)
             continue;
@@ -372,7 +358,7 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
             Vec centre = Vec::Zero();
             int n = 0;
             for (size_t i = 0; i < list.size(); ++i)
-                if (find(int(i)) == roots[g]) {
+                if (group.find(int(i)) == roots[g]) {
                     centre += points[size_t(next(list[i]))] + points[size_t(prev(list[i]))];
                     n += 2;
                 }
@@ -389,7 +375,7 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
             }
             pulled.push_back({target, p, moved});
             for (size_t i = 0; i < list.size(); ++i)
-                if (find(int(i)) == roots[g])
+                if (group.find(int(i)) == roots[g])
                     faces[size_t(list[i].face)][size_t(list[i].slot)] = target;
         }
     }

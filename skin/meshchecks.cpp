@@ -1,5 +1,7 @@
 #include "skin/meshchecks.h"
 
+#include "skin/unionfind.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -101,15 +103,7 @@ TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &fa
     for (const auto &f : faces)
         for (int i = 0; i < 3; ++i)
             link[size_t(f[size_t(i)])].emplace_back(f[size_t((i + 1) % 3)], f[size_t((i + 2) % 3)]);
-    std::vector<int> parent(vertexCount);
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto find = [&](int x) {
-        while (parent[size_t(x)] != x) {
-            parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-            x = parent[size_t(x)];
-        }
-        return x;
-    };
+    UnionFind pieces(vertexCount);
     for (size_t v = 0; v < vertexCount; ++v) {
         auto &l = link[v];
         if (l.empty())
@@ -163,10 +157,10 @@ TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &fa
         if (!ok)
             ++r.nonManifoldVertices;
         for (const auto &[x, y] : l)
-            parent[size_t(find(x))] = find(int(v));
+            pieces.unite(int(v), x);
     }
     for (size_t v = 0; v < vertexCount; ++v)
-        if (!link[v].empty() && find(int(v)) == int(v))
+        if (!link[v].empty() && pieces.find(int(v)) == int(v))
             ++r.components;
     return r;
 }

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace nereid {
+
+// Disjoint sets over 0..n-1 with path halving: the connected pieces of a mesh, the fans around
+// a vertex.
+class UnionFind
+{
+public:
+    explicit UnionFind(std::size_t n)
+        : m_parent(n)
+    {
+        std::iota(m_parent.begin(), m_parent.end(), 0);
+    }
+
+    int find(int x)
+    {
+        while (m_parent[std::size_t(x)] != x) {
+            m_parent[std::size_t(x)] = m_parent[std::size_t(m_parent[std::size_t(x)])];
+            x = m_parent[std::size_t(x)];
+        }
+        return x;
+    }
+
+    // Puts b's set under a's root.
+    void unite(int a, int b) { m_parent[std::size_t(find(b))] = find(a); }
+
+private:
+    std::vector<int> m_parent;
+};
+
+} // namespace nereid
