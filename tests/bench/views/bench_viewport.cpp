@@ -133,6 +133,16 @@ void reportFps(benchmark::State &state)
     state.counters["balls"] = fixture(int(state.range(0))).renderer.instanceCount();
 }
 
+/// Draws the fixture's frame again and again, nothing changed.
+void drawRepeatedly(benchmark::State &state, Fixture &f)
+{
+    for (auto _ : state) {
+        f.renderer.render(f.camera);
+        f.finish();
+    }
+    reportFps(state);
+}
+
 bool ready(benchmark::State &state)
 {
     if (!fixture(int(state.range(0))).ok) {
@@ -167,12 +177,7 @@ void frameRepeat(benchmark::State &state)
 {
     if (!ready(state))
         return;
-    Fixture &f = fixture(int(state.range(0)));
-    for (auto _ : state) {
-        f.renderer.render(f.camera);
-        f.finish();
-    }
-    reportFps(state);
+    drawRepeatedly(state, fixture(int(state.range(0))));
 }
 BENCHMARK(frameRepeat)
     ->Arg(4)
@@ -239,11 +244,7 @@ void frameView(benchmark::State &state)
         return;
     Fixture &f = fixture(int(state.range(0)));
     f.reset(double(state.range(1)), double(state.range(2)));
-    for (auto _ : state) {
-        f.renderer.render(f.camera);
-        f.finish();
-    }
-    reportFps(state);
+    drawRepeatedly(state, f);
 }
 BENCHMARK(frameView)
     ->ArgsProduct({{0}, {0, 12, 24, 36}, {-60, 0, 45, 90}})
@@ -252,25 +253,19 @@ BENCHMARK(frameView)
     ->UseRealTime();
 
 /// Zoomed in until the balls fill the whole view (the rasteriser's worst case: every pixel
-/// shaded, several layers deep). Arg: how far in, as a percentage of the framed distance.
+/// shaded, several layers deep). Args: samples, how far in as a percentage of the framed
+/// distance.
 void frameCloseUp(benchmark::State &state)
 {
     if (!ready(state))
         return;
-    Fixture &f = fixture(0);
+    Fixture &f = fixture(int(state.range(0)));
     f.reset(0);
-    f.camera.distance *= double(state.range(0)) / 100.0;
-    for (auto _ : state) {
-        f.renderer.render(f.camera);
-        f.finish();
-    }
-    state.counters["fps"]
-        = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    f.camera.distance *= double(state.range(1)) / 100.0;
+    drawRepeatedly(state, f);
 }
 BENCHMARK(frameCloseUp)
-    ->Arg(50)
-    ->Arg(25)
-    ->Arg(10)
+    ->ArgsProduct({{0}, {50, 25, 10}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
