@@ -1,6 +1,7 @@
 #include "app/editor/mainwindow.h"
 #include "model/commands/channeledits.h"
 #include "model/documentio.h"
+#include "tests/support/windowactivation.h"
 #include "views/curveeditordock.h"
 #include "views/curveeditorwidget.h"
 #include "views/timelinedock.h"
@@ -46,8 +47,7 @@ void TestAnimationGui::init()
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
     QVERIFY2(m_window->viewport(), "no OpenGL 3.3 on this display");
-    m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(test::activateAndWait(m_window.get()));
     QTest::qWait(50);
 }
 

@@ -1,5 +1,6 @@
 #include "app/editor/mainwindow.h"
 #include "model/edits.h"
+#include "tests/support/windowactivation.h"
 #include "views/propertiesdock.h"
 #include "views/viewport.h"
 
@@ -48,8 +49,7 @@ void TestEditorGui::init()
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
     QVERIFY2(m_window->viewport(), "no OpenGL 3.3 on this display");
-    m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(test::activateAndWait(m_window.get()));
     m_window->viewport()->setFocus();
     QTest::qWait(50);
 }

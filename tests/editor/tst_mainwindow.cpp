@@ -3,6 +3,7 @@
 // properties dock, the display modes with the live skin, and the skin export.
 #include "app/editor/mainwindow.h"
 #include "model/documentio.h"
+#include "tests/support/windowactivation.h"
 #include "views/liveskin.h"
 #include "views/propertiesdock.h"
 #include "views/viewport.h"
@@ -472,8 +473,7 @@ void TestMainWindow::displayModeToggle()
                           {"actionDisplayBalls", Qt::Key_1, DisplayMode::Balls}};
     QCOMPARE(m_window->displayMode(), DisplayMode::Balls);
     // Shortcuts reach the active window only.
-    m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(test::activateAndWait(m_window.get()));
     for (const Mode &mode : modes) {
         QAction *action = m_window->findChild<QAction *>(QString::fromLatin1(mode.action));
         QVERIFY(action);
