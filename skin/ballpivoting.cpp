@@ -21,7 +21,7 @@ constexpr double kMaxRoll = 0.8 * std::numbers::pi;
 // sheets of the surface come close or a crease is sharp.
 constexpr double kPassFactors[] = {1.0, 0.7, 0.55, 0.45};
 // Largest distance of a face centre from the solid, in local radii (the tests allow 0.05).
-constexpr double kFaceTolerance = 0.04;
+constexpr double kFaceTolerance = 0.025;
 
 std::uint64_t edgeKey(int a, int b)
 {
