@@ -23,7 +23,7 @@ constexpr double kMaxEdge = 1.9;
 // ...or when its faces stand off the solid by more than this fraction of the local radius
 // (the property tests allow 0.05) at resolution 1; the chord error grows as the spacing squared,
 // so a coarser resolution allows more...
-constexpr double kMaxDeviation = 0.025;
+constexpr double kMaxDeviation = 0.02;
 // ...unless it is already shorter than this many spacings (nothing more to gain there).
 constexpr double kMinEdge = 0.25;
 // A split may not make a triangle thinner than this (the property tests want at least 5 degrees).
