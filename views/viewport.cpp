@@ -2,10 +2,9 @@
 
 #include "model/document.h"
 #include "model/edits.h"
+#include "views/offscreengl.h"
 
 #include <QMouseEvent>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
@@ -28,19 +27,12 @@ int antialiasingSamples()
         const int forced = qEnvironmentVariableIntValue("NEREID_VIEWPORT_SAMPLES", &given);
         if (given)
             return std::clamp(forced, 0, 16);
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QOffscreenSurface surface;
-        surface.setFormat(format);
-        surface.create();
-        QOpenGLContext context;
-        context.setFormat(format);
-        if (!surface.isValid() || !context.create() || !context.makeCurrent(&surface))
+        OffscreenGL gl;
+        if (!gl.create())
             return 4;
         const QByteArray renderer
-            = reinterpret_cast<const char *>(context.functions()->glGetString(GL_RENDERER));
-        context.doneCurrent();
+            = reinterpret_cast<const char *>(gl.context().functions()->glGetString(GL_RENDERER));
+        gl.doneCurrent();
         const bool software = renderer.contains("llvmpipe") || renderer.contains("softpipe")
                               || renderer.contains("swrast");
         return software ? 0 : 4;

@@ -7,6 +7,7 @@
 #include "app/cli/framerange.h"
 #include "model/documentio.h"
 #include "model/kinematics.h"
+#include "views/offscreengl.h"
 #include "views/viewcamera.h"
 #include "views/viewportrenderer.h"
 
@@ -18,11 +19,8 @@
 
 #include <QGuiApplication>
 #include <QImage>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QRegularExpression>
-#include <QSurfaceFormat>
 
 #include <cmath>
 #include <limits>
@@ -141,16 +139,8 @@ CliOutput renderCommand(const QStringList &words)
 
     if (!qobject_cast<QGuiApplication *>(QCoreApplication::instance()))
         return needsDisplay(QStringLiteral("none was found"));
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QOffscreenSurface surface;
-    surface.setFormat(format);
-    surface.create();
-    QOpenGLContext context;
-    context.setFormat(format);
-    if (!surface.isValid() || !context.create() || !context.makeCurrent(&surface))
+    OffscreenGL gl;
+    if (!gl.create(24))
         return needsDisplay(QStringLiteral("no OpenGL 3.3 context could be made"));
 
     CliOutput result;
@@ -195,7 +185,7 @@ CliOutput renderCommand(const QStringList &words)
             }
 #endif
             fbo.bind();
-            context.functions()->glViewport(0, 0, pixels->width(), pixels->height());
+            gl.context().functions()->glViewport(0, 0, pixels->width(), pixels->height());
             renderer.setBalls(graph, pose, {});
             renderer.render(camera);
             const QImage image = fbo.toImage();
@@ -208,7 +198,7 @@ CliOutput renderCommand(const QStringList &words)
         }
         renderer.release();
     }
-    context.doneCurrent();
+    gl.doneCurrent();
     return result;
 }
 

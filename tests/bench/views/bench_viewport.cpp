@@ -9,18 +9,15 @@
 #include "model/scene.h"
 #include "tests/support/randomcreature.h"
 #include "views/heapreuse.h"
+#include "views/offscreengl.h"
 #include "views/viewportrenderer.h"
 
 #include <QGuiApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <map>
 #include <memory>
 
 using namespace nereid;
@@ -40,8 +37,7 @@ BallGraph forest(int roots, int length)
 /// showing the forest framed whole.
 struct Fixture
 {
-    QOffscreenSurface surface;
-    QOpenGLContext context;
+    OffscreenGL gl;
     std::unique_ptr<QOpenGLFramebufferObject> fbo;
     ViewportRenderer renderer;
     Scene scene{forest(100, 99)};
@@ -50,32 +46,18 @@ struct Fixture
 
     explicit Fixture(int samples)
     {
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        format.setDepthBufferSize(24);
-        surface.setFormat(format);
-        surface.create();
-        context.setFormat(format);
-        if (!context.create() || !context.makeCurrent(&surface))
+        if (!gl.create(24))
             return;
         QOpenGLFramebufferObjectFormat fboFormat;
         fboFormat.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
         fboFormat.setSamples(samples);
         fbo = std::make_unique<QOpenGLFramebufferObject>(kWidth, kHeight, fboFormat);
         fbo->bind();
-        context.functions()->glViewport(0, 0, kWidth, kHeight);
+        gl.context().functions()->glViewport(0, 0, kWidth, kHeight);
         QString error;
         if (!renderer.initialize(&error))
             return;
-        renderer.setBalls(scene.graph(), scene.pose(), {});
-        Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
-        for (int slot : scene.graph().order()) {
-            low = low.cwiseMin(scene.pose().centers[slot]);
-            high = high.cwiseMax(scene.pose().centers[slot]);
-        }
-        camera.size = QSize(kWidth, kHeight);
-        camera.frameBox(low, high);
+        reset(0);
         // Mesa compiles shader variants at their first draw: keep that out of the timings.
         for (int i = 0; i < 3; ++i)
             renderer.render(camera);
@@ -84,13 +66,13 @@ struct Fixture
     }
     ~Fixture()
     {
-        if (context.makeCurrent(&surface)) {
+        if (gl.makeCurrent()) {
             renderer.release();
             fbo.reset();
-            context.doneCurrent();
+            gl.doneCurrent();
         }
     }
-    void finish() { context.functions()->glFinish(); }
+    void finish() { gl.context().functions()->glFinish(); }
     /// Puts the forest at animation frame \a frame with nothing selected, seen framed whole
     /// from \a yaw degrees, so every case starts from a known view.
     void reset(double frame, double yaw = -60)
@@ -297,9 +279,10 @@ int main(int argc, char **argv)
         keepFreedHeapForReuse();
     QGuiApplication app(argc, argv);
     if (fixture().ok)
-        benchmark::AddCustomContext("gl_renderer",
-                                    reinterpret_cast<const char *>(
-                                        fixture().context.functions()->glGetString(GL_RENDERER)));
+        benchmark::AddCustomContext(
+            "gl_renderer",
+            reinterpret_cast<const char *>(
+                fixture().gl.context().functions()->glGetString(GL_RENDERER)));
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     g_fixture.reset();
