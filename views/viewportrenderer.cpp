@@ -9,9 +9,14 @@ namespace nereid {
 
 namespace {
 
-// Sphere impostors: each ball is a quad facing the eye, placed in front of the sphere and
-// just large enough to cover its silhouette; the fragment shader intersects the eye ray with
-// the sphere, so silhouette, shading and depth are exact at any zoom.
+// Sphere impostors: each ball is a point sprite or a quad covering its silhouette, and the
+// fragment shader intersects the eye ray through the pixel with the sphere, so silhouette,
+// shading and depth are exact at any zoom. Most balls are points: one vertex instead of a quad's
+// four, which spares a software rasteriser (whose vertex stage and set-up run on one thread)
+// part of its work. A ball too large for the largest point, reaching off screen (a point whose
+// centre is off screen may be dropped) or near the near plane is drawn as a quad instead.
+
+// The quad faces the eye, in front of the sphere, just large enough for its silhouette.
 const char *kSphereVertexShader = R"(#version 330 core
 layout(location = 0) in vec2 corner;   // -1..1, one of the quad's four
 layout(location = 1) in vec4 sphere;   // world center, radius (the same on all four)
@@ -19,7 +24,6 @@ layout(location = 2) in vec4 color;
 uniform mat4 view;
 uniform mat4 projection;
 uniform float nearPlane;
-out vec3 viewPosition;
 flat out vec3 viewCenter;
 flat out float inverseRadius;
 flat out float centerTerm;
@@ -33,7 +37,6 @@ void main() {
     float d = length(viewCenter);
     if (d <= radius * 1.0001) {          // the eye is inside: skip the ball
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
-        viewPosition = vec3(0.0);
         return;
     }
     vec3 axis = viewCenter / d;
@@ -43,30 +46,64 @@ void main() {
     // The plane in front of the sphere, and the radius of the tangent cone there.
     float t = max(d - radius, nearPlane * 1.001);
     float halfSize = t * radius / sqrt(d * d - radius * radius);
-    viewPosition = axis * t + (corner.x * right + corner.y * up) * halfSize;
+    vec3 viewPosition = axis * t + (corner.x * right + corner.y * up) * halfSize;
     gl_Position = projection * vec4(viewPosition, 1.0);
+})";
+
+// The point is centred on the projected centre and sized by sphereScreenHalfSize() (see
+// spherescreenbounds.cpp for the formula); the renderer draws as points only balls clear of the
+// near plane, wholly on screen and well under the largest point size.
+const char *kPointVertexShader = R"(#version 330 core
+layout(location = 1) in vec4 sphere;   // world center, radius
+layout(location = 2) in vec4 color;
+uniform mat4 view;
+uniform mat4 projection;
+uniform vec2 pixelScale;               // width / 2 * P00, height / 2 * P11
+flat out vec3 viewCenter;
+flat out float inverseRadius;
+flat out float centerTerm;
+flat out vec4 fragColor;
+float silhouetteSlope(float offset, float depth, float radius) {
+    float clearance = offset * offset + depth * depth - radius * radius;
+    float t = abs(offset) / depth;
+    float u = radius * inversesqrt(clearance);
+    return u * (1.0 + t * t) / (1.0 - t * u);
+}
+void main() {
+    viewCenter = (view * vec4(sphere.xyz, 1.0)).xyz;
+    float radius = sphere.w;
+    inverseRadius = 1.0 / radius;
+    centerTerm = dot(viewCenter, viewCenter) - radius * radius;
+    fragColor = color;
+    float depth = -viewCenter.z;
+    float halfSize = max(silhouetteSlope(viewCenter.x, depth, radius) * pixelScale.x,
+                         silhouetteSlope(viewCenter.y, depth, radius) * pixelScale.y);
+    gl_PointSize = 2.0 * halfSize + 2.0;
+    // Moved along its eye ray to the sphere's front: the same place on screen, and a depth no
+    // farther than any the fragment shader writes (which it declares).
+    gl_Position = projection * vec4(viewCenter * ((depth - radius) / depth), 1.0);
 })";
 
 // Kept cheap, as it runs for every covered pixel of every ball (on a software rasteriser that
 // is most of a frame): per-ball constants come from the vertex shader, the highlight's power
 // is five squarings, and the depth uses only the projection's two z terms. The depth written
-// is never nearer than the quad's (the quad touches the sphere's front), which lets a GPU keep
-// its early depth test.
+// is never nearer than the quad's or point's (both touch the sphere's front), which lets a GPU
+// keep its early depth test.
 const char *kSphereFragmentShader = R"(#version 330 core
 #extension GL_ARB_conservative_depth : enable
 #ifdef GL_ARB_conservative_depth
 layout(depth_greater) out float gl_FragDepth;
 #endif
-in vec3 viewPosition;
 flat in vec3 viewCenter;
 flat in float inverseRadius;
 flat in float centerTerm;   // |center|^2 - radius^2
 flat in vec4 fragColor;
 uniform vec2 depthTerms;    // projection(2,2) and projection(2,3)
+uniform vec4 rayTransform;  // window position to the eye ray's slope: scale (xy), offset (zw)
 out vec4 outColor;
 const vec3 light = normalize(vec3(0.3, 0.5, 1.0));
 void main() {
-    vec3 direction = normalize(viewPosition);
+    vec3 direction = normalize(vec3(gl_FragCoord.xy * rayTransform.xy + rayTransform.zw, -1.0));
     float b = dot(direction, viewCenter);
     float discriminant = b * b - centerTerm;
     if (discriminant < 0.0)
@@ -171,20 +208,27 @@ bool ViewportRenderer::initialize(QString *error)
     release();
     initializeOpenGLFunctions();
     m_sphereProgram = std::make_unique<QOpenGLShaderProgram>();
+    m_pointProgram = std::make_unique<QOpenGLShaderProgram>();
     m_lineProgram = std::make_unique<QOpenGLShaderProgram>();
     m_skinProgram = std::make_unique<QOpenGLShaderProgram>();
     if (!buildProgram(*m_sphereProgram, kSphereVertexShader, kSphereFragmentShader)
+        || !buildProgram(*m_pointProgram, kPointVertexShader, kSphereFragmentShader)
         || !buildProgram(*m_lineProgram, kLineVertexShader, kLineFragmentShader)
         || !buildProgram(*m_skinProgram, kSkinVertexShader, kSkinFragmentShader)) {
         if (error)
-            *error = m_sphereProgram->log() + m_lineProgram->log() + m_skinProgram->log();
+            *error = m_sphereProgram->log() + m_pointProgram->log() + m_lineProgram->log()
+                     + m_skinProgram->log();
         release();
         return false;
     }
 
-    // Each ball is four vertices of one big indexed draw rather than an instance: software
-    // rasterisers (llvmpipe) run the vertex stage once per instance, which cost more than all the
-    // pixels at 10 000 balls; a real GPU does either equally well.
+    // Each ball is four vertices (the quad's corners, the same sphere and colour on each) in one
+    // buffer. Quads are an indexed draw over the balls that need one rather than instances:
+    // software rasterisers (llvmpipe) run the vertex stage once per instance, which cost more than
+    // all the pixels at 10 000 balls. Points read every fourth vertex of the same buffer.
+    GLfloat pointSizes[2] = {1, 1};
+    glGetFloatv(GL_POINT_SIZE_RANGE, pointSizes);
+    m_maxPointSize = pointSizes[1];
     m_sphereVao.create();
     m_sphereVao.bind();
     m_sphereVertices.buffer.create();
@@ -202,6 +246,18 @@ bool ViewportRenderer::initialize(QString *error)
     m_sphereIndices.create();
     m_sphereIndices.bind();
     m_sphereVao.release();
+    m_pointVao.create();
+    m_pointVao.bind();
+    m_sphereVertices.buffer.bind();
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(
+        1, 4, GL_FLOAT, GL_FALSE, 4 * stride, reinterpret_cast<void *>(2 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(
+        2, 4, GL_FLOAT, GL_FALSE, 4 * stride, reinterpret_cast<void *>(6 * sizeof(float)));
+    m_pointIndices.create();
+    m_pointIndices.bind();
+    m_pointVao.release();
 
     const auto lineVao = [this](QOpenGLVertexArrayObject &vao, QOpenGLBuffer &buffer) {
         vao.create();
@@ -238,7 +294,9 @@ bool ViewportRenderer::initialize(QString *error)
 
     m_sphereVertices.uploaded.clear();
     m_struts.uploaded.clear();
-    m_instanceCount = m_strutVertexCount = m_gridVertexCount = m_sphereIndexCapacity = 0;
+    m_uploadedQuadBalls.clear();
+    m_uploadedPointBalls.clear();
+    m_instanceCount = m_strutVertexCount = m_gridVertexCount = 0;
     m_gridKey = {};
     m_skinUploaded = false;
     m_ready = true;
@@ -250,16 +308,19 @@ void ViewportRenderer::release()
     if (!m_sphereProgram && !m_ready)
         return;
     m_sphereVao.destroy();
+    m_pointVao.destroy();
     m_strutVao.destroy();
     m_gridVao.destroy();
     m_skinVao.destroy();
     m_sphereVertices.buffer.destroy();
     m_sphereIndices.destroy();
+    m_pointIndices.destroy();
     m_struts.buffer.destroy();
     m_grid.destroy();
     m_skinVertices.destroy();
     m_skinIndices.destroy();
     m_sphereProgram.reset();
+    m_pointProgram.reset();
     m_lineProgram.reset();
     m_skinProgram.reset();
     m_sphereVertices.uploaded.clear();
@@ -325,8 +386,12 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
                                          color[1],
                                          color[2],
                                          color[3]});
+        // A strut between balls that touch or overlap lies inside them and could only show
+        // through where they meet: only links whose balls have come apart are drawn.
         for (int parentSlot : graph.parentSlots(slot))
-            if (parentSlot >= 0 && parentSlot < pose.slotCount())
+            if (parentSlot >= 0 && parentSlot < pose.slotCount()
+                && (c - pose.centers[parentSlot]).norm()
+                       > (pose.radii[slot] + pose.radii[parentSlot]) * (1 + 1e-6))
                 pushLine(m_nextStruts, c, pose.centers[parentSlot], {0.1f, 0.1f, 0.12f});
     }
     if (!m_ready)
@@ -334,23 +399,91 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
     m_lastUploadBytes
         = upload(m_sphereVertices, m_nextSphereVertices) + upload(m_struts, m_nextStruts);
     m_instanceCount = int(m_nextSphereVertices.size() / (4 * kFloatsPerSphereVertex));
-    ensureSphereIndices(m_instanceCount);
     m_strutVertexCount = int(m_nextStruts.size() / 6);
 }
 
-void ViewportRenderer::ensureSphereIndices(int balls)
+void ViewportRenderer::selectImpostors(const QMatrix4x4 &view, const ScreenProjection &screen)
 {
-    if (balls <= m_sphereIndexCapacity)
+    const Eigen::Map<const Eigen::Matrix4f> eyeFromWorld(view.constData());
+    const std::vector<float> &vertices = m_sphereVertices.uploaded;
+    constexpr std::size_t ballFloats = 4 * kFloatsPerSphereVertex;
+    m_pointBalls.clear();
+    m_quadBalls.clear();
+    for (std::size_t ball = 0; ball < std::size_t(m_instanceCount); ++ball) {
+        const float *sphere = vertices.data() + ball * ballFloats + 2;
+        const Eigen::Vector3f center
+            = (eyeFromWorld * Eigen::Vector4f(sphere[0], sphere[1], sphere[2], 1)).head<3>();
+        const ImpostorKind kind = m_pointSprites
+                                      ? impostorFor(center, sphere[3], screen, m_maxPointSize)
+                                      : ImpostorKind::Quad;
+        if (kind == ImpostorKind::Point) {
+            m_pointBalls.push_back(quint32(ball));
+        } else if (kind == ImpostorKind::Quad) {
+            // Two triangles over the ball's four corners.
+            const auto base = quint32(4 * ball);
+            m_quadBalls.insert(m_quadBalls.end(),
+                               {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+        }
+    }
+    const auto send = [](QOpenGLVertexArrayObject &vao,
+                         QOpenGLBuffer &buffer,
+                         const std::vector<quint32> &next,
+                         std::vector<quint32> &uploaded) {
+        if (next == uploaded)
+            return;
+        uploaded = next;
+        vao.bind();
+        buffer.bind();
+        buffer.allocate(next.data(), int(next.size() * sizeof(quint32)));
+        vao.release();
+    };
+    send(m_pointVao, m_pointIndices, m_pointBalls, m_uploadedPointBalls);
+    send(m_sphereVao, m_sphereIndices, m_quadBalls, m_uploadedQuadBalls);
+}
+
+void ViewportRenderer::drawBalls(const ViewCamera &camera,
+                                 const QMatrix4x4 &view,
+                                 const QMatrix4x4 &projection)
+{
+    // The framebuffer's own pixels (device pixels on a high-density screen), as the shaders see
+    // them in gl_FragCoord and gl_PointSize.
+    GLint viewport[4] = {0, 0, 1, 1};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    const float width = float(std::max(viewport[2], 1));
+    const float height = float(std::max(viewport[3], 1));
+    const float p00 = projection(0, 0);
+    const float p11 = projection(1, 1);
+    ScreenProjection screen;
+    screen.pixelScale = {width / 2 * p00, height / 2 * p11};
+    screen.viewportSize = {width, height};
+    screen.nearPlane = camera.nearPlane();
+    selectImpostors(view, screen);
+
+    const QVector4D rayTransform(2 / (width * p00),
+                                 2 / (height * p11),
+                                 -(1 + 2 * float(viewport[0]) / width) / p00,
+                                 -(1 + 2 * float(viewport[1]) / height) / p11);
+    const auto common = [&](QOpenGLShaderProgram &program) {
+        program.bind();
+        program.setUniformValue("view", view);
+        program.setUniformValue("projection", projection);
+        program.setUniformValue("depthTerms", projection(2, 2), projection(2, 3));
+        program.setUniformValue("rayTransform", rayTransform);
+    };
+    common(*m_pointProgram);
+    m_pointProgram->setUniformValue("pixelScale",
+                                    QVector2D(screen.pixelScale.x(), screen.pixelScale.y()));
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    m_pointVao.bind();
+    glDrawElements(GL_POINTS, GLsizei(m_pointBalls.size()), GL_UNSIGNED_INT, nullptr);
+    m_pointVao.release();
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    if (m_quadBalls.empty())
         return;
-    // Two triangles per ball over its four vertices; grown by doubling, never shrunk.
-    m_sphereIndexCapacity = std::max(balls, 2 * m_sphereIndexCapacity);
-    std::vector<quint32> indices;
-    indices.reserve(std::size_t(m_sphereIndexCapacity) * 6);
-    for (quint32 base = 0; base < quint32(m_sphereIndexCapacity) * 4; base += 4)
-        indices.insert(indices.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+    common(*m_sphereProgram);
+    m_sphereProgram->setUniformValue("nearPlane", camera.nearPlane());
     m_sphereVao.bind();
-    m_sphereIndices.bind();
-    m_sphereIndices.allocate(indices.data(), int(indices.size() * sizeof(quint32)));
+    glDrawElements(GL_TRIANGLES, GLsizei(m_quadBalls.size()), GL_UNSIGNED_INT, nullptr);
     m_sphereVao.release();
 }
 
@@ -465,16 +598,8 @@ void ViewportRenderer::render(const ViewCamera &camera)
         glDrawArrays(GL_LINES, 0, m_strutVertexCount);
         m_strutVao.release();
     }
-    if (showBalls && m_instanceCount > 0) {
-        m_sphereProgram->bind();
-        m_sphereProgram->setUniformValue("view", view);
-        m_sphereProgram->setUniformValue("projection", projection);
-        m_sphereProgram->setUniformValue("depthTerms", projection(2, 2), projection(2, 3));
-        m_sphereProgram->setUniformValue("nearPlane", camera.nearPlane());
-        m_sphereVao.bind();
-        glDrawElements(GL_TRIANGLES, 6 * m_instanceCount, GL_UNSIGNED_INT, nullptr);
-        m_sphereVao.release();
-    }
+    if (showBalls && m_instanceCount > 0)
+        drawBalls(camera, view, projection);
     switch (m_mode) {
     case DisplayMode::Balls:
         break;

@@ -2,6 +2,7 @@
 
 #include "model/ballgraph.h"
 #include "model/pose.h"
+#include "views/spherescreenbounds.h"
 #include "views/viewcamera.h"
 
 #include <QOpenGLBuffer>
@@ -27,8 +28,9 @@ struct SkinGeometry
 };
 
 /// Draws a posed ball graph (and optionally its skin) with OpenGL 3.3 core into whatever
-/// framebuffer is bound: balls as ray-cast sphere impostors (two triangles each, exact
-/// silhouette and depth, all balls in one indexed draw), struts and a ground grid as lines. GPU buffers are kept between frames:
+/// framebuffer is bound: balls as ray-cast sphere impostors (point sprites, or quads for the few
+/// too large or too close for a point; exact silhouette and depth either way), struts between
+/// linked balls that have come apart and a ground grid as lines. GPU buffers are kept between frames:
 /// setBalls() uploads only the range of ball vertices and struts that changed, with one
 /// glBufferSubData each, so a redraw that changes nothing uploads nothing. No widget: the
 /// Viewport and the benchmark both drive it. Every function needs the renderer's context current.
@@ -51,6 +53,9 @@ public:
     void setSkin(std::shared_ptr<const SkinGeometry> skin);
     void setDisplayMode(DisplayMode mode) { m_mode = mode; }
     DisplayMode displayMode() const { return m_mode; }
+    /// Whether balls that fit a point sprite are drawn as one (the default); off, every ball is
+    /// a quad (the reference the tests compare with).
+    void setPointSprites(bool on) { m_pointSprites = on; }
     /// Height of the ground grid.
     void setGroundZ(double z) { m_groundZ = z; }
 
@@ -71,7 +76,10 @@ private:
     static constexpr int kFloatsPerSphereVertex = 10; ///< corner (2), sphere (4), colour (4)
 
     qint64 upload(MirroredBuffer &target, const std::vector<float> &next);
-    void ensureSphereIndices(int balls);
+    /// Sorts this frame's balls into points, quads and those wholly off screen, and uploads the
+    /// point and quad index lists that changed.
+    void selectImpostors(const QMatrix4x4 &view, const ScreenProjection &screen);
+    void drawBalls(const ViewCamera &camera, const QMatrix4x4 &view, const QMatrix4x4 &projection);
     void updateGrid(const ViewCamera &camera);
     void drawSkin(const QMatrix4x4 &view,
                   const QMatrix4x4 &projection,
@@ -82,15 +90,18 @@ private:
     DisplayMode m_mode = DisplayMode::Balls;
     double m_groundZ = 0;
 
-    std::unique_ptr<QOpenGLShaderProgram> m_sphereProgram;
+    std::unique_ptr<QOpenGLShaderProgram> m_sphereProgram; ///< quads
+    std::unique_ptr<QOpenGLShaderProgram> m_pointProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_skinProgram;
-    QOpenGLVertexArrayObject m_sphereVao;
+    QOpenGLVertexArrayObject m_sphereVao; ///< the quads' corners, indexed by m_sphereIndices
+    QOpenGLVertexArrayObject m_pointVao;  ///< every fourth vertex of the same buffer
     QOpenGLVertexArrayObject m_strutVao;
     QOpenGLVertexArrayObject m_gridVao;
     QOpenGLVertexArrayObject m_skinVao;
     MirroredBuffer m_sphereVertices;
     QOpenGLBuffer m_sphereIndices{QOpenGLBuffer::IndexBuffer};
+    QOpenGLBuffer m_pointIndices{QOpenGLBuffer::IndexBuffer};
     MirroredBuffer m_struts;
     QOpenGLBuffer m_grid{QOpenGLBuffer::VertexBuffer};
     QOpenGLBuffer m_skinVertices{QOpenGLBuffer::VertexBuffer};
@@ -100,9 +111,14 @@ private:
     std::vector<float> m_nextSphereVertices;
     std::vector<float> m_nextStruts;
     std::vector<char> m_selectedSlots;
+    std::vector<quint32> m_quadBalls;          ///< this frame's quad corner indices
+    std::vector<quint32> m_uploadedQuadBalls;  ///< the ones m_sphereIndices holds
+    std::vector<quint32> m_pointBalls;         ///< this frame's point balls
+    std::vector<quint32> m_uploadedPointBalls; ///< the ones m_pointIndices holds
 
     int m_instanceCount = 0; ///< balls in the sphere buffer
-    int m_sphereIndexCapacity = 0;
+    float m_maxPointSize = 1;
+    bool m_pointSprites = true;
     int m_strutVertexCount = 0;
     int m_gridVertexCount = 0;
     std::array<double, 4> m_gridKey{}; ///< spacing and centre the grid buffer was made for
