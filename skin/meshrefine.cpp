@@ -42,6 +42,11 @@ constexpr double kInsideFraction = 0.15;
 constexpr std::size_t kDeviationChunk = 4096;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
+// Triangles still thinner than this afterwards get their corners relaxed (the property tests
+// want at least 5 degrees)...
+constexpr double kSliverAngle = 6 * std::numbers::pi / 180;
+// ...for at most this many passes.
+constexpr int kSliverPasses = 3;
 
 std::uint64_t edgeKey(int a, int b)
 {
@@ -204,6 +209,7 @@ public:
     {
         m_edges = EdgeTable(faces.size() * 4);
         m_vertexFace.assign(points.size(), -1);
+        m_faceCount.assign(points.size(), 0);
         for (size_t i = 0; i < faces.size(); ++i)
             link(int(i));
     }
@@ -244,6 +250,7 @@ public:
             m_changed.erase(std::unique(m_changed.begin(), m_changed.end()), m_changed.end());
             work = m_changed;
         }
+        relaxSlivers();
     }
 
     RefineStats stats;
@@ -501,16 +508,22 @@ private:
                 *value = f;
             else
                 m_edges.insert(key, f);
-            if (size_t(t[size_t(k)]) >= m_vertexFace.size())
-                m_vertexFace.resize(size_t(t[size_t(k)]) + 1, -1);
-            m_vertexFace[size_t(t[size_t(k)])] = f;
+            const auto v = size_t(t[size_t(k)]);
+            if (v >= m_vertexFace.size()) {
+                m_vertexFace.resize(v + 1, -1);
+                m_faceCount.resize(v + 1, 0);
+            }
+            m_vertexFace[v] = f;
+            ++m_faceCount[v];
         }
     }
     void unlink(int f)
     {
         const SkinFace &t = m_f[size_t(f)];
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
             m_edges.erase(edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)]));
+            --m_faceCount[size_t(t[size_t(k)])];
+        }
     }
     int faceOf(int a, int b) const
     {
@@ -524,8 +537,17 @@ private:
                 return v;
         return -1;
     }
+    // The corner after v in t's order.
+    static int next(const SkinFace &t, int v)
+    {
+        for (int k = 0; k < 3; ++k)
+            if (t[size_t(k)] == v)
+                return t[size_t((k + 1) % 3)];
+        return -1;
+    }
 
-    // The faces around vertex v, in order; empty if the fan is not a closed cycle.
+    // The faces around vertex v, in order; false if they are not one closed cycle (a face
+    // missing, or a pinch: v's faces form several fans, and changing v would change them all).
     bool fanOf(int v, std::vector<int> &fan) const
     {
         fan.clear();
@@ -547,7 +569,7 @@ private:
             if (f < 0)
                 return false;
             if (f == start)
-                return true;
+                return int(fan.size()) == m_faceCount[size_t(v)];
         }
         return false;
     }
@@ -757,9 +779,59 @@ private:
         return true;
     }
 
-    // Moves vertex v to sample s if its faces stay sound, uncrossed, no thinner than kMinAngle
-    // (unless already) and no further off the solid than allowed (unless already).
-    bool moveVertex(int v, const SkinSample &s, std::vector<int> &touched)
+    // The slivers left after the rounds (from pivoting or hole closing, in folded spots where no
+    // flip passes the fold test) get fatter by moving a corner: each corner in turn is offered
+    // the solid's point nearest the centre of its neighbours, where a smooth mesh's vertex sits.
+    void relaxSlivers()
+    {
+        std::vector<int> fan, touched;
+        for (int pass = 0; pass < kSliverPasses; ++pass) {
+            bool moved = false;
+            for (size_t f = 0; f < m_f.size(); ++f) {
+                if (thinnest(m_f[f]) >= kSliverAngle)
+                    continue;
+                const SkinFace t = m_f[f];
+                for (int v : t) {
+                    if (!fanOf(v, fan))
+                        continue;
+                    Vec middle = Vec::Zero();
+                    for (int g : fan)
+                        middle += m_p[size_t(next(m_f[size_t(g)], v))];
+                    middle /= double(fan.size());
+                    const double reach = (middle - m_p[size_t(v)]).norm();
+                    SkinSample sample;
+                    if (reach <= 0
+                        || !sampleNear(m_solid, middle, 2 * reach + 1e-12, m_resolution, &sample))
+                        continue;
+                    sample.spacing = m_s[size_t(v)].spacing;
+                    if (moveVertex(v, sample, touched, MoveGoal::Fatter)) {
+                        ++stats.relaxed;
+                        moved = true;
+                        break;
+                    }
+                }
+                for (int k = 0; k < 3 && thinnest(m_f[f]) < kSliverAngle; ++k) {
+                    const SkinFace now = m_f[f];
+                    if (flipEdge(now[size_t(k)], now[size_t((k + 1) % 3)]))
+                        ++stats.flips;
+                }
+            }
+            if (!moved)
+                break;
+        }
+    }
+
+    // What a vertex move must achieve besides keeping the mesh sound and uncrossed.
+    enum class MoveGoal {
+        Closer, ///< its faces stand less off the solid, none thinner than kMinAngle (unless already)
+        Fatter, ///< its thinnest face gets fatter, none standing off more than allowed (unless already)
+    };
+
+    // Moves vertex v to sample s if its faces stay sound and uncrossed and the move meets `goal`.
+    bool moveVertex(int v,
+                    const SkinSample &s,
+                    std::vector<int> &touched,
+                    MoveGoal goal = MoveGoal::Closer)
     {
         std::vector<int> fan;
         if (!fanOf(v, fan))
@@ -783,8 +855,12 @@ private:
         m_p[size_t(v)] = s.position;
         m_s[size_t(v)] = s;
         measure(angleAfter, devAfter);
-        const bool better = devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle)
-                            && acceptable(fan, references, floor);
+        const bool meets
+            = goal == MoveGoal::Closer
+                  ? devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle)
+                  : angleAfter > angleBefore + 1e-3
+                        && devAfter <= std::max(m_maxDeviation, devBefore);
+        const bool better = meets && acceptable(fan, references, floor);
         if (!better) {
             m_p[size_t(v)] = oldPosition;
             m_s[size_t(v)] = oldSample;
@@ -840,6 +916,7 @@ private:
     FaceGrid m_grid;
     EdgeTable m_edges;                  // directed edge -> its face
     std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
+    std::vector<int> m_faceCount;       // faces of each vertex (more than its fan's at a pinch)
     std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
     std::vector<int> m_changed;         // faces changed or made in this round
 };

@@ -17,6 +17,7 @@ struct RefineStats
     int inserted = 0; // samples pivoting passed over, put into the mesh
     int moves = 0;    // vertices moved onto the solid (or a crease) near an edge that stood off
     int flips = 0;    // edges flipped
+    int relaxed = 0;  // corners of slivers moved towards the middle of their neighbours
     int rejected = 0; // operations undone because a face would cross another or fold over
 };
 
