@@ -16,24 +16,32 @@ namespace {
 // part of its work. A ball too large for the largest point, reaching off screen (a point whose
 // centre is off screen may be dropped) or near the near plane is drawn as a quad instead.
 
-// The quad faces the eye, in front of the sphere, just large enough for its silhouette.
-const char *kSphereVertexShader = R"(#version 330 core
-layout(location = 0) in vec2 corner;   // -1..1, one of the quad's four
-layout(location = 1) in vec4 sphere;   // world center, radius (the same on all four)
+// What both ball vertex shaders start with: the ball's attributes, and the per-ball terms the
+// fragment shader takes from them.
+const char *kBallVertexCommon = R"(#version 330 core
+layout(location = 1) in vec4 sphere;   // world center, radius
 layout(location = 2) in vec4 color;
 uniform mat4 view;
 uniform mat4 projection;
-uniform float nearPlane;
 flat out vec3 viewCenter;
 flat out float inverseRadius;
 flat out float centerTerm;
 flat out vec4 fragColor;
-void main() {
+void passBall() {
     viewCenter = (view * vec4(sphere.xyz, 1.0)).xyz;
-    float radius = sphere.w;
-    inverseRadius = 1.0 / radius;
-    centerTerm = dot(viewCenter, viewCenter) - radius * radius;
+    inverseRadius = 1.0 / sphere.w;
+    centerTerm = dot(viewCenter, viewCenter) - sphere.w * sphere.w;
     fragColor = color;
+}
+)";
+
+// The quad faces the eye, in front of the sphere, just large enough for its silhouette.
+const char *kSphereVertexShader = R"(
+layout(location = 0) in vec2 corner;   // -1..1, one of the quad's four
+uniform float nearPlane;
+void main() {
+    passBall();
+    float radius = sphere.w;
     float d = length(viewCenter);
     if (d <= radius * 1.0001) {          // the eye is inside: skip the ball
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
@@ -53,16 +61,8 @@ void main() {
 // The point is centred on the projected centre and sized by sphereScreenHalfSize() (see
 // spherescreenbounds.cpp for the formula); the renderer draws as points only balls clear of the
 // near plane, wholly on screen and well under the largest point size.
-const char *kPointVertexShader = R"(#version 330 core
-layout(location = 1) in vec4 sphere;   // world center, radius
-layout(location = 2) in vec4 color;
-uniform mat4 view;
-uniform mat4 projection;
+const char *kPointVertexShader = R"(
 uniform vec2 pixelScale;               // width / 2 * P00, height / 2 * P11
-flat out vec3 viewCenter;
-flat out float inverseRadius;
-flat out float centerTerm;
-flat out vec4 fragColor;
 float silhouetteSlope(float offset, float depth, float radius) {
     float clearance = offset * offset + depth * depth - radius * radius;
     float t = abs(offset) / depth;
@@ -70,11 +70,8 @@ float silhouetteSlope(float offset, float depth, float radius) {
     return u * (1.0 + t * t) / (1.0 - t * u);
 }
 void main() {
-    viewCenter = (view * vec4(sphere.xyz, 1.0)).xyz;
+    passBall();
     float radius = sphere.w;
-    inverseRadius = 1.0 / radius;
-    centerTerm = dot(viewCenter, viewCenter) - radius * radius;
-    fragColor = color;
     float depth = -viewCenter.z;
     float halfSize = max(silhouetteSlope(viewCenter.x, depth, radius) * pixelScale.x,
                          silhouetteSlope(viewCenter.y, depth, radius) * pixelScale.y);
@@ -195,7 +192,9 @@ void pushLine(std::vector<float> &lines,
                      {float(p->x()), float(p->y()), float(p->z()), color[0], color[1], color[2]});
 }
 
-bool buildProgram(QOpenGLShaderProgram &program, const char *vertex, const char *fragment)
+bool buildProgram(QOpenGLShaderProgram &program,
+                  const QByteArray &vertex,
+                  const QByteArray &fragment)
 {
     return program.addShaderFromSourceCode(QOpenGLShader::Vertex, vertex)
            && program.addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program.link();
@@ -211,8 +210,9 @@ bool ViewportRenderer::initialize(QString *error)
     m_pointProgram = std::make_unique<QOpenGLShaderProgram>();
     m_lineProgram = std::make_unique<QOpenGLShaderProgram>();
     m_skinProgram = std::make_unique<QOpenGLShaderProgram>();
-    if (!buildProgram(*m_sphereProgram, kSphereVertexShader, kSphereFragmentShader)
-        || !buildProgram(*m_pointProgram, kPointVertexShader, kSphereFragmentShader)
+    const QByteArray ballCommon(kBallVertexCommon);
+    if (!buildProgram(*m_sphereProgram, ballCommon + kSphereVertexShader, kSphereFragmentShader)
+        || !buildProgram(*m_pointProgram, ballCommon + kPointVertexShader, kSphereFragmentShader)
         || !buildProgram(*m_lineProgram, kLineVertexShader, kLineFragmentShader)
         || !buildProgram(*m_skinProgram, kSkinVertexShader, kSkinFragmentShader)) {
         if (error)
