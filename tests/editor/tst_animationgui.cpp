@@ -1,7 +1,7 @@
 #include "app/editor/mainwindow.h"
 #include "model/commands/channeledits.h"
 #include "model/documentio.h"
-#include "tests/support/windowactivation.h"
+#include "tests/support/editorwindow.h"
 #include "views/curveeditordock.h"
 #include "views/curveeditorwidget.h"
 #include "views/timelinedock.h"
@@ -34,21 +34,15 @@ private:
 
 void TestAnimationGui::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_animationgui"));
+    test::useTestSettings(QStringLiteral("tst_animationgui"));
 }
 
 void TestAnimationGui::init()
 {
     m_window = std::make_unique<MainWindow>();
     QVERIFY(m_window->openFile(QStringLiteral(":/creatures/octopus.nereid"), true));
-    m_window->resize(1400, 1000);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    QVERIFY2(m_window->viewport(), "no OpenGL 3.3 on this display");
-    QVERIFY(test::activateAndWait(m_window.get()));
-    QTest::qWait(50);
+    const QString failed = test::showAndActivate(*m_window, {1400, 1000});
+    QVERIFY2(failed.isEmpty(), qPrintable(failed));
 }
 
 void TestAnimationGui::cleanup()

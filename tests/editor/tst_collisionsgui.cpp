@@ -1,6 +1,7 @@
 // Animation ▸ Check Animation for Collisions in the real editor window: every whole frame is
 // checked, the colliding frames are listed, and clicking one goes there and selects the pair.
 #include "app/editor/mainwindow.h"
+#include "tests/support/editorwindow.h"
 #include "views/collisionsdock.h"
 
 #include <QAction>
@@ -55,9 +56,7 @@ DocumentData swingingPair()
 
 void TestCollisionsGui::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_collisionsgui"));
+    test::useTestSettings(QStringLiteral("tst_collisionsgui"));
 }
 
 void TestCollisionsGui::listsCollidingFramesAndGoesThere()

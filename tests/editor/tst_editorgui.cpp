@@ -1,6 +1,6 @@
 #include "app/editor/mainwindow.h"
 #include "model/edits.h"
-#include "tests/support/windowactivation.h"
+#include "tests/support/editorwindow.h"
 #include "views/propertiesdock.h"
 #include "views/viewport.h"
 
@@ -36,20 +36,15 @@ private:
 
 void TestEditorGui::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_editorgui"));
+    test::useTestSettings(QStringLiteral("tst_editorgui"));
 }
 
 void TestEditorGui::init()
 {
     m_window = std::make_unique<MainWindow>();
     QVERIFY(m_window->openFile(QStringLiteral(":/creatures/octopus.nereid"), true));
-    m_window->resize(1400, 900);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    QVERIFY2(m_window->viewport(), "no OpenGL 3.3 on this display");
-    QVERIFY(test::activateAndWait(m_window.get()));
+    const QString failed = test::showAndActivate(*m_window, {1400, 900});
+    QVERIFY2(failed.isEmpty(), qPrintable(failed));
     m_window->viewport()->setFocus();
     QTest::qWait(50);
 }

@@ -2,6 +2,7 @@
 // with "Save changes?" asked first as for Open.
 #include "app/editor/mainwindow.h"
 #include "model/edits.h"
+#include "tests/support/editorwindow.h"
 
 #include <QAction>
 #include <QApplication>
@@ -24,9 +25,7 @@ private slots:
 
 void TestExamplesMenu::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_examplesmenu"));
+    test::useTestSettings(QStringLiteral("tst_examplesmenu"));
 }
 
 void TestExamplesMenu::opensEachCreature_data()

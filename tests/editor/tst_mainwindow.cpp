@@ -3,7 +3,7 @@
 // properties dock, the display modes with the live skin, and the skin export.
 #include "app/editor/mainwindow.h"
 #include "model/documentio.h"
-#include "tests/support/windowactivation.h"
+#include "tests/support/editorwindow.h"
 #include "views/liveskin.h"
 #include "views/propertiesdock.h"
 #include "views/viewport.h"
@@ -86,9 +86,7 @@ private:
 
 void TestMainWindow::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
+    test::useTestSettings(QStringLiteral("tst_mainwindow"));
 }
 
 void TestMainWindow::init()

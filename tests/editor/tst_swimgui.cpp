@@ -1,6 +1,7 @@
 #include "app/editor/mainwindow.h"
 #include "model/documentio.h"
 #include "model/swimedit.h"
+#include "tests/support/editorwindow.h"
 #include "tests/support/randomcreature.h"
 #include "views/swimcycledialog.h"
 
@@ -72,9 +73,7 @@ QAction *action(MainWindow *window, const char *name)
 
 void TestSwimGui::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_swimgui"));
+    test::useTestSettings(QStringLiteral("tst_swimgui"));
 }
 
 void TestSwimGui::init()

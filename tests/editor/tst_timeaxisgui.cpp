@@ -1,4 +1,5 @@
 #include "app/editor/mainwindow.h"
+#include "tests/support/editorwindow.h"
 #include "views/curveeditordock.h"
 #include "views/curveeditorwidget.h"
 #include "views/timeaxis.h"
@@ -74,18 +75,15 @@ void wheel(QWidget *widget, QPoint at, int delta, Qt::KeyboardModifiers modifier
 
 void TestTimeAxisGui::initTestCase()
 {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("NereidTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_timeaxisgui"));
+    test::useTestSettings(QStringLiteral("tst_timeaxisgui"));
 }
 
 void TestTimeAxisGui::init()
 {
     m_window = std::make_unique<MainWindow>();
     QVERIFY(m_window->openFile(QStringLiteral(":/creatures/octopus.nereid"), true));
-    m_window->resize(1400, 1000);
-    m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    const QString failed = test::showAndActivate(*m_window, {1400, 1000});
+    QVERIFY2(failed.isEmpty(), qPrintable(failed));
     m_window->document()->setSelection({3}); // an arm's first ball: animated
     QTest::qWait(50);
 }
