@@ -5,6 +5,7 @@ add_library(nereid_animation STATIC
     curvemath.h
     key.cpp
     key.h
+    keylist.h
     quatchannel.cpp
     quatchannel.h
     swimcycle.cpp

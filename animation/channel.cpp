@@ -1,6 +1,7 @@
 #include "animation/channel.h"
 
 #include "animation/curvemath.h"
+#include "animation/keylist.h"
 
 #include <algorithm>
 #include <cassert>
@@ -190,13 +191,7 @@ double Channel::slope(double frame) const
 
 int Channel::keyIndexAt(double frame) const
 {
-    const auto it = std::lower_bound(m_keys.begin(),
-                                     m_keys.end(),
-                                     frame - keyFrameTolerance,
-                                     [](const Key &key, double f) { return key.frame < f; });
-    if (it != m_keys.end() && std::abs(it->frame - frame) <= keyFrameTolerance)
-        return static_cast<int>(it - m_keys.begin());
-    return -1;
+    return keylist::indexAt(m_keys, frame, keyFrameTolerance);
 }
 
 int Channel::setKey(double frame, double value, Interpolation interp)
@@ -210,13 +205,7 @@ int Channel::setKey(double frame, double value, Interpolation interp)
         key.value = value;
         key.interp = interp;
         key.handles = HandleType::AutoClamped;
-        const auto it
-            = std::upper_bound(m_keys.begin(), m_keys.end(), frame, [](double f, const Key &k) {
-                  return f < k.frame;
-              });
-        // Take the position before inserting: insert() may reallocate.
-        index = static_cast<int>(it - m_keys.begin());
-        m_keys.insert(it, key);
+        index = keylist::insertSorted(m_keys, key);
     }
     recomputeHandles();
     return index;
@@ -224,8 +213,8 @@ int Channel::setKey(double frame, double value, Interpolation interp)
 
 void Channel::removeKey(int index)
 {
-    assert(index >= 0 && static_cast<std::size_t>(index) < m_keys.size());
-    if (index < 0 || static_cast<std::size_t>(index) >= m_keys.size())
+    assert(keylist::isIndex(m_keys, index));
+    if (!keylist::isIndex(m_keys, index))
         return;
     if (m_keys.size() == 1)
         m_staticValue = m_keys.front().value;
@@ -235,15 +224,11 @@ void Channel::removeKey(int index)
 
 void Channel::replaceKey(int index, const Key &key)
 {
-    assert(index >= 0 && static_cast<std::size_t>(index) < m_keys.size());
-    if (index < 0 || static_cast<std::size_t>(index) >= m_keys.size())
+    assert(keylist::isIndex(m_keys, index));
+    if (!keylist::isIndex(m_keys, index))
         return;
     m_keys.erase(m_keys.begin() + index);
-    const auto it
-        = std::upper_bound(m_keys.begin(), m_keys.end(), key.frame, [](double f, const Key &k) {
-              return f < k.frame;
-          });
-    m_keys.insert(it, key);
+    keylist::insertSorted(m_keys, key);
     recomputeHandles();
 }
 

@@ -1,5 +1,7 @@
 #include "animation/quatchannel.h"
 
+#include "animation/keylist.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -148,13 +150,7 @@ Eigen::Quaterniond QuatChannel::evaluate(double frame) const
 
 int QuatChannel::keyIndexAt(double frame) const
 {
-    const auto it = std::lower_bound(m_keys.begin(),
-                                     m_keys.end(),
-                                     frame - keyFrameTolerance,
-                                     [](const Key &key, double f) { return key.frame < f; });
-    if (it != m_keys.end() && std::abs(it->frame - frame) <= keyFrameTolerance)
-        return static_cast<int>(it - m_keys.begin());
-    return -1;
+    return keylist::indexAt(m_keys, frame, keyFrameTolerance);
 }
 
 int QuatChannel::setKey(double frame, const Eigen::Quaterniond &q, Interpolation interp)
@@ -163,13 +159,7 @@ int QuatChannel::setKey(double frame, const Eigen::Quaterniond &q, Interpolation
     if (index >= 0) {
         m_keys[static_cast<std::size_t>(index)].value = unitQuaternion(q);
     } else {
-        const auto it
-            = std::upper_bound(m_keys.begin(), m_keys.end(), frame, [](double f, const Key &k) {
-                  return f < k.frame;
-              });
-        // Take the position before inserting: insert() may reallocate.
-        index = static_cast<int>(it - m_keys.begin());
-        m_keys.insert(it, Key{frame, unitQuaternion(q), interp});
+        index = keylist::insertSorted(m_keys, Key{frame, unitQuaternion(q), interp});
     }
     rebuild();
     return index;
@@ -177,8 +167,8 @@ int QuatChannel::setKey(double frame, const Eigen::Quaterniond &q, Interpolation
 
 void QuatChannel::removeKey(int index)
 {
-    assert(index >= 0 && static_cast<std::size_t>(index) < m_keys.size());
-    if (index < 0 || static_cast<std::size_t>(index) >= m_keys.size())
+    assert(keylist::isIndex(m_keys, index));
+    if (!keylist::isIndex(m_keys, index))
         return;
     if (m_keys.size() == 1)
         m_staticValue = m_keys.front().value;
@@ -188,17 +178,13 @@ void QuatChannel::removeKey(int index)
 
 void QuatChannel::replaceKey(int index, const Key &key)
 {
-    assert(index >= 0 && static_cast<std::size_t>(index) < m_keys.size());
-    if (index < 0 || static_cast<std::size_t>(index) >= m_keys.size())
+    assert(keylist::isIndex(m_keys, index));
+    if (!keylist::isIndex(m_keys, index))
         return;
     m_keys.erase(m_keys.begin() + index);
-    const auto it
-        = std::upper_bound(m_keys.begin(), m_keys.end(), key.frame, [](double f, const Key &k) {
-              return f < k.frame;
-          });
     Key normalized = key;
     normalized.value = unitQuaternion(normalized.value);
-    m_keys.insert(it, normalized);
+    keylist::insertSorted(m_keys, normalized);
     rebuild();
 }
 
