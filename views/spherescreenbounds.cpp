@@ -58,7 +58,8 @@ ImpostorKind impostorFor(const Eigen::Vector3f &viewCenter,
             return ImpostorKind::Hidden;
         inside = inside && offset + halfSize + 2 <= halfViewport;
     }
-    // The shader asks for 2 · halfSize + 2 pixels and drops the sphere above maxPointSize.
+    // The shader asks for 2 · halfSize + 2 pixels; OpenGL would clamp a larger point to
+    // maxPointSize and cut the silhouette.
     return inside && 2 * halfSize + 2 <= 0.9f * maxPointSize ? ImpostorKind::Point
                                                              : ImpostorKind::Quad;
 }

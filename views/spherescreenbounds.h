@@ -30,8 +30,8 @@ enum class ImpostorKind {
 };
 
 /// The impostor for a sphere, for point sprites up to \a maxPointSize pixels. A point is chosen
-/// with room to spare (size, near plane, screen edges) so that the shader, working in its own
-/// precision, never drops a sphere this function gives to the points.
+/// with room to spare (size, near plane, screen edges) so that the size the shader computes in
+/// its own precision still fits.
 ImpostorKind impostorFor(const Eigen::Vector3f &viewCenter,
                          float radius,
                          const ScreenProjection &projection,
