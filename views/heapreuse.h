@@ -2,11 +2,12 @@
 
 namespace nereid {
 
-/// Keeps up to 64 MB of freed heap memory in the process for reuse instead of handing it back to
-/// the kernel after every free. Mesa's software OpenGL (llvmpipe, the renderer without a GPU)
-/// allocates and frees megabytes of binning memory each frame, and glibc's default trimming made
-/// every frame fault those pages in again: at 10 000 balls that was ~25 of the ~30 ms the
-/// drawing thread spent per frame. Harmless with a GPU. Call once, early in main().
+/// Makes glibc keep freed heap memory in the process for reuse instead of handing it back to the
+/// kernel, which would have every new block's pages faulted in and zeroed again. Two users make
+/// and free tens of megabytes over and over: Mesa's software OpenGL (llvmpipe, the renderer
+/// without a GPU) its binning memory every frame (with glibc's default trimming, ~25 of the ~30 ms
+/// the drawing thread spent per frame at 10 000 balls), and the skin its samples, indices and
+/// meshes at every build. Harmless with a GPU. Call once, early in main().
 void keepFreedHeapForReuse();
 
 } // namespace nereid

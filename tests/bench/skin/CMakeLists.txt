@@ -2,7 +2,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_skin bench_skin.cpp ../../skin/creatures.h)
-target_link_libraries(bench_skin PRIVATE nereid_options nereid_skin benchmark::benchmark)
+target_link_libraries(bench_skin PRIVATE nereid_options nereid_skin nereid_views benchmark::benchmark)
 
 add_executable(skinprobe skinprobe.cpp)
 target_link_libraries(skinprobe PRIVATE nereid_options nereid_skin)

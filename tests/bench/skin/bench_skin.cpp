@@ -13,8 +13,12 @@
 #include "skin/volumesearch.h"
 
 #include "tests/skin/creatures.h"
+#include "views/heapreuse.h"
 
 #include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
 
 #include <sys/resource.h>
 
@@ -205,4 +209,15 @@ BENCHMARK(BM_ChecksReference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersections)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopus)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopusCold)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+    benchmark::Initialize(&argc, argv);
+    // As the editor and the command line do; NEREID_BENCH_DEFAULT_HEAP=1 measures with glibc's
+    // default heap trimming.
+    const char *defaultHeap = std::getenv("NEREID_BENCH_DEFAULT_HEAP");
+    if (!defaultHeap || std::string(defaultHeap) != "1")
+        nereid::keepFreedHeapForReuse();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
