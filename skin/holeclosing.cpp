@@ -1,5 +1,6 @@
 #include "skin/holeclosing.h"
 
+#include "skin/edgetable.h"
 #include "skin/meshchecks.h"
 #include "skin/pointindex.h"
 #include "skin/unionfind.h"
@@ -8,7 +9,6 @@
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace nereid {
 
@@ -23,15 +23,14 @@ std::uint64_t edgeKey(int a, int b)
 
 // Simple closed loops of missing directed edges (each hole edge v->u where u->v is a face edge
 // without a twin), split at repeated vertices.
-std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces,
-                                        const std::unordered_set<std::uint64_t> &edges)
+std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, const EdgeTable &edges)
 {
     std::unordered_multimap<int, int> out; // hole edges by start vertex
     for (const auto &f : faces)
         for (int i = 0; i < 3; ++i) {
             const int u = f[size_t(i)];
             const int v = f[size_t((i + 1) % 3)];
-            if (!edges.count(edgeKey(v, u)))
+            if (!edges.contains(edgeKey(v, u)))
                 out.emplace(v, u);
         }
     std::vector<std::vector<int>> loops;
@@ -122,7 +121,7 @@ struct Neighbourhood
 bool fillLoop(const std::vector<Vec> &p,
               std::vector<int> &loop,
               std::vector<SkinFace> &faces,
-              std::unordered_set<std::uint64_t> &edges,
+              EdgeTable &edges,
               int *added,
               const std::vector<Vec> *normals,
               const FaceFits &fits,
@@ -140,7 +139,7 @@ bool fillLoop(const std::vector<Vec> &p,
             const int a = loop[i];
             const int b = loop[(i + 1) % n];
             const int c = loop[(i + 2) % n];
-            if (edges.count(edgeKey(c, a)) || edges.count(edgeKey(a, c)))
+            if (edges.contains(edgeKey(c, a)) || edges.contains(edgeKey(a, c)))
                 continue;
             const Vec &pa = p[size_t(a)];
             const Vec &pb = p[size_t(b)];
@@ -173,7 +172,7 @@ bool fillLoop(const std::vector<Vec> &p,
             std::vector<std::pair<double, size_t>> ranked;
             for (size_t i = 0; i < n; ++i) {
                 const int a = loop[i], b = loop[(i + 1) % n], c = loop[(i + 2) % n];
-                if (edges.count(edgeKey(c, a)) || edges.count(edgeKey(a, c)))
+                if (edges.contains(edgeKey(c, a)) || edges.contains(edgeKey(a, c)))
                     continue;
                 const Vec e1 = p[size_t(a)] - p[size_t(b)], e2 = p[size_t(c)] - p[size_t(b)];
                 ranked.emplace_back(std::atan2(e1.cross(e2).norm(), e1.dot(e2)), i);
@@ -190,19 +189,20 @@ bool fillLoop(const std::vector<Vec> &p,
         const int c = loop[(best + 2) % n];
         faces.push_back({a, b, c});
         near.added(int(faces.size()) - 1);
-        edges.insert(edgeKey(a, b));
-        edges.insert(edgeKey(b, c));
-        edges.insert(edgeKey(c, a));
+        edges.insert(edgeKey(a, b), 0);
+        edges.insert(edgeKey(b, c), 0);
+        edges.insert(edgeKey(c, a), 0);
         ++*added;
         loop.erase(loop.begin() + long((best + 1) % n));
     }
     const int a = loop[0], b = loop[1], c = loop[2];
-    if (edges.count(edgeKey(a, b)) || edges.count(edgeKey(b, c)) || edges.count(edgeKey(c, a)))
+    if (edges.contains(edgeKey(a, b)) || edges.contains(edgeKey(b, c))
+        || edges.contains(edgeKey(c, a)))
         return false;
     faces.push_back({a, b, c});
-    edges.insert(edgeKey(a, b));
-    edges.insert(edgeKey(b, c));
-    edges.insert(edgeKey(c, a));
+    edges.insert(edgeKey(a, b), 0);
+    edges.insert(edgeKey(b, c), 0);
+    edges.insert(edgeKey(c, a), 0);
     ++*added;
     return true;
 }
@@ -238,11 +238,10 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
 {
     HoleStats stats;
     stats.removedPieces = removeTinyPieces(faces, points.size(), minPieceFaces);
-    std::unordered_set<std::uint64_t> edges;
-    edges.reserve(faces.size() * 3);
+    EdgeTable edges(faces.size() * 3);
     for (const auto &f : faces)
         for (int i = 0; i < 3; ++i)
-            edges.insert(edgeKey(f[size_t(i)], f[size_t((i + 1) % 3)]));
+            edges.insert(edgeKey(f[size_t(i)], f[size_t((i + 1) % 3)]), 0);
     for (int round = 0; round < 3; ++round) {
         const auto loops = holeLoops(faces, edges);
         if (loops.empty())
@@ -273,9 +272,9 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
             for (size_t i = 0; i < loop.size(); ++i) {
                 const int a = loop[i], b = loop[(i + 1) % loop.size()];
                 faces.push_back({a, b, c});
-                edges.insert(edgeKey(a, b));
-                edges.insert(edgeKey(b, c));
-                edges.insert(edgeKey(c, a));
+                edges.insert(edgeKey(a, b), 0);
+                edges.insert(edgeKey(b, c), 0);
+                edges.insert(edgeKey(c, a), 0);
                 ++stats.facesAdded;
             }
             ++stats.fans;
