@@ -55,11 +55,15 @@ std::uint64_t edgeKey(int a, int b)
 
 double smallestAngle(const Vec &a, const Vec &b, const Vec &c)
 {
-    const auto angle = [](const Vec &p, const Vec &q, const Vec &r) {
-        const Vec e1 = q - p, e2 = r - p;
-        return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
-    };
-    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+    // The angle opposite the shortest side, by the law of cosines: one square root and one acos
+    // instead of three atan2 (this runs for every edge the flip pass looks at).
+    const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+    const double shortest = std::min({ab, bc, ca});
+    const double product = ab * bc * ca / std::max(shortest, 1e-300); // the other two, multiplied
+    if (!(product > 0))
+        return 0;
+    const double cosine = (ab + bc + ca - 2 * shortest) / (2 * std::sqrt(product));
+    return std::acos(std::clamp(cosine, -1.0, 1.0));
 }
 
 // Faces by the cells their bounding boxes touch; entries may be stale (a face index reused for
