@@ -6,10 +6,10 @@
 
 namespace nereid {
 
-// A hash table from directed edges (a, b) of vertex indices to ints, for the hot loops of the
-// skin: open addressing with linear probing in two flat arrays, backward-shift deletion, grown
-// at half load, so no allocation per entry (std::unordered_map's node per entry dominated ball
-// pivoting's profile).
+// A hash table from directed edges (a, b) of vertex indices (or any 64-bit key but all ones) to
+// ints, for the hot loops of the skin: open addressing with linear probing in two flat arrays,
+// backward-shift deletion, grown at half load, so no allocation per entry (std::unordered_map's
+// node per entry dominated ball pivoting's profile).
 class EdgeTable
 {
 public:

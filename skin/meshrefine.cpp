@@ -67,7 +67,9 @@ double smallestAngle(const Vec &a, const Vec &b, const Vec &c)
 }
 
 // Faces by the cells their bounding boxes touch; entries may be stale (a face index reused for
-// a new triangle), so every hit is tested against the face's current corners.
+// a new triangle), so every hit is tested against the face's current corners. Each cell is a
+// list threaded through one flat array, headed from a flat hash table (a vector per cell made
+// building the grid a third of the refinement's time).
 class FaceGrid
 {
 public:
@@ -75,14 +77,25 @@ public:
         : m_p(p)
         , m_f(f)
         , m_cell(cell)
+        , m_heads(f.size() * 2)
     {
+        m_entries.reserve(f.size() * 3);
         for (size_t i = 0; i < f.size(); ++i)
             insert(int(i));
     }
 
     void insert(int face)
     {
-        forCells(face, [&](std::int64_t key) { m_cells[key].push_back(face); });
+        forCells(face, [&](std::uint64_t key) {
+            const int entry = int(m_entries.size());
+            if (int *head = m_heads.find(key)) {
+                m_entries.push_back({face, *head});
+                *head = entry;
+            } else {
+                m_entries.push_back({face, -1});
+                m_heads.insert(key, entry);
+            }
+        });
     }
 
     // Does face `face` cross some other face?
@@ -92,13 +105,12 @@ public:
         if (m_seen.size() < m_f.size())
             m_seen.resize(m_f.size() * 2, 0);
         bool hit = false;
-        forCells(face, [&](std::int64_t key) {
+        forCells(face, [&](std::uint64_t key) {
             if (hit)
                 return;
-            auto it = m_cells.find(key);
-            if (it == m_cells.end())
-                return;
-            for (int other : it->second) {
+            const int *head = m_heads.find(key);
+            for (int entry = head ? *head : -1; entry >= 0; entry = m_entries[size_t(entry)].next) {
+                const int other = m_entries[size_t(entry)].face;
                 // Entries of faces taken back may point past the end.
                 if (other == face || size_t(other) >= m_f.size()
                     || m_seen[size_t(other)] == m_stamp)
@@ -125,13 +137,19 @@ private:
         for (auto x = cell(lo.x()); x <= cell(hi.x()); ++x)
             for (auto y = cell(lo.y()); y <= cell(hi.y()); ++y)
                 for (auto z = cell(lo.z()); z <= cell(hi.z()); ++z)
-                    f(((x & mask) << 42) | ((y & mask) << 21) | (z & mask));
+                    f(std::uint64_t(((x & mask) << 42) | ((y & mask) << 21) | (z & mask)));
     }
 
     const std::vector<Vec> &m_p;
     const std::vector<SkinFace> &m_f;
     double m_cell;
-    std::unordered_map<std::int64_t, std::vector<int>> m_cells;
+    struct Entry
+    {
+        int face;
+        int next; ///< the cell's next entry, or -1
+    };
+    EdgeTable m_heads; ///< cell key -> its first entry
+    std::vector<Entry> m_entries;
     std::vector<int> m_seen;
     int m_stamp = 0;
 };
