@@ -285,14 +285,6 @@ private:
         return std::abs(distance) <= kFaceTolerance * radius;
     }
 
-    struct Candidate
-    {
-        double angle;
-        int k;
-        Vec center;
-    };
-    std::vector<Candidate> m_candidates;
-
     // Rolls the ball of face (a, b, opposite) over front edge a->b (m_pool[index]) to the
     // first sample it touches.
     void pivot(size_t index)
@@ -311,8 +303,10 @@ private:
         Vec v0 = start - m;
         v0 -= v0.dot(axis) * axis;
         const int src = m_s[size_t(a)].spacing >= m_s[size_t(b)].spacing ? a : b;
-        // Candidates in the order the rolling ball meets them.
-        m_candidates.clear();
+        // The first sample the rolling ball meets (least rotation; the first found of a tie).
+        int best = -1;
+        double bestAngle = std::numeric_limits<double>::infinity();
+        Vec bestCenter = Vec::Zero();
         for (size_t i = m_nbrStart[size_t(src)]; i < m_nbrStart[size_t(src) + 1]; ++i) {
             const int k = m_nbrs[i];
             if (k == a || k == b || k == e.opposite)
@@ -335,26 +329,16 @@ private:
             angle = std::max(angle, 0.0);
             // A ball rolling this far round the edge has left the surface: such a face would
             // fold back over its neighbour.
-            if (angle > kMaxRoll)
+            if (angle > kMaxRoll || !(angle < bestAngle))
                 continue;
-            m_candidates.push_back({angle, k, c});
+            bestAngle = angle;
+            best = k;
+            bestCenter = c;
         }
-        std::sort(m_candidates.begin(),
-                  m_candidates.end(),
-                  [](const Candidate &x, const Candidate &y) { return x.angle < y.angle; });
-        // The first sample the ball meets, unless its face would stand off the solid (a bridge
-        // over a narrow gap or a sharp crease, where the ball is too big): then the ball is let
-        // through that sample to the next few.
-        int best = -1;
-        Vec bestCenter = Vec::Zero();
-        for (size_t i = 0; i < m_candidates.size() && i < 1; ++i) {
-            const Candidate &c = m_candidates[i];
-            if (!isOnSolid(pa, pb, m_points[size_t(c.k)]))
-                continue;
-            best = c.k;
-            bestCenter = c.center;
-            break;
-        }
+        // Its face must lie on the solid: one that stands off it (a bridge over a narrow gap or
+        // a sharp crease, where the ball is too big) is left to hole closing and refinement.
+        if (best >= 0 && !isOnSolid(pa, pb, m_points[size_t(best)]))
+            best = -1;
         if (best < 0) {
             markBoundary(e);
             return;
