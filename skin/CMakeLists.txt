@@ -13,6 +13,8 @@ add_library(nereid_skin STATIC
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h
     meshrefine.cpp meshrefine.h
+    slivercollapse.cpp slivercollapse.h
+    triangleangle.h
     meshverify.cpp meshverify.h
     parallel.h
     pointindex.h

@@ -7,6 +7,7 @@
 #include "skin/meshverify.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
+#include "skin/slivercollapse.h"
 #include "skin/solid.h"
 #include "skin/volumesearch.h"
 
@@ -16,6 +17,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace nereid {
@@ -38,6 +40,9 @@ bool isCancelled(const std::atomic<bool> *cancel)
 constexpr double kRemeshAlphaChange = 0.03;
 // Ball radius of the pivoting, relative to the local sample spacing.
 constexpr double kPivotFactor = 1.3;
+// Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
+// at the end where that keeps the mesh sound.
+constexpr double kSliverAngle = 5 * std::numbers::pi / 180;
 
 // Samples, faces over the used samples only, and pass statistics.
 struct Surface
@@ -270,6 +275,8 @@ SkinMesh buildSkin(const SkinInput &input,
         splitPinchedVertices(points, surface.faces, &origin);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
+        // With each sheet on its own vertex, the slivers left in pockets there can go.
+        collapseSlivers(points, surface.faces, kSliverAngle);
         out.watertight
             = surface.ok && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
         out.timings.checks += msSince(t0);

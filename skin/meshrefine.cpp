@@ -4,6 +4,7 @@
 #include "skin/meshchecks.h"
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
+#include "skin/triangleangle.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,19 +52,6 @@ constexpr int kSliverPasses = 3;
 std::uint64_t edgeKey(int a, int b)
 {
     return EdgeTable::key(a, b);
-}
-
-double smallestAngle(const Vec &a, const Vec &b, const Vec &c)
-{
-    // The angle opposite the shortest side, by the law of cosines: one square root and one acos
-    // instead of three atan2 (this runs for every edge the flip pass looks at).
-    const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
-    const double shortest = std::min({ab, bc, ca});
-    const double product = ab * bc * ca / std::max(shortest, 1e-300); // the other two, multiplied
-    if (!(product > 0))
-        return 0;
-    const double cosine = (ab + bc + ca - 2 * shortest) / (2 * std::sqrt(product));
-    return std::acos(std::clamp(cosine, -1.0, 1.0));
 }
 
 // Faces by the cells their bounding boxes touch; entries may be stale (a face index reused for

@@ -1,0 +1,198 @@
+#include "skin/slivercollapse.h"
+
+#include "skin/meshchecks.h"
+#include "skin/triangleangle.h"
+
+#include <algorithm>
+#include <array>
+
+namespace nereid {
+
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+constexpr SkinFace kRemoved{-1, -1, -1};
+
+class Collapser
+{
+public:
+    Collapser(const std::vector<Vec> &points, std::vector<SkinFace> &faces)
+        : m_p(points)
+        , m_f(faces)
+        , m_facesOf(points.size())
+    {
+        for (size_t f = 0; f < faces.size(); ++f)
+            for (int v : faces[f])
+                m_facesOf[size_t(v)].push_back(int(f));
+    }
+
+    int run(double minAngle)
+    {
+        int collapsed = 0;
+        for (size_t f = 0; f < m_f.size(); ++f) {
+            if (m_f[f] == kRemoved || thinnest(m_f[f]) >= minAngle)
+                continue;
+            // Its edges, shortest first; each collapsed either way.
+            const SkinFace t = m_f[f];
+            std::array<std::pair<double, int>, 3> edges;
+            for (int k = 0; k < 3; ++k)
+                edges[size_t(k)] = {
+                    (m_p[size_t(t[size_t(k)])] - m_p[size_t(t[size_t((k + 1) % 3)])]).squaredNorm(),
+                    k};
+            std::sort(edges.begin(), edges.end());
+            for (const auto &[length, k] : edges) {
+                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                if (collapse(a, b, minAngle) || collapse(b, a, minAngle)) {
+                    ++collapsed;
+                    break;
+                }
+            }
+        }
+        m_f.erase(std::remove(m_f.begin(), m_f.end(), kRemoved), m_f.end());
+        return collapsed;
+    }
+
+private:
+    double thinnest(const SkinFace &t) const
+    {
+        return smallestAngle(m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])]);
+    }
+    Vec normal(const SkinFace &t) const
+    {
+        return (m_p[size_t(t[1])] - m_p[size_t(t[0])]).cross(m_p[size_t(t[2])] - m_p[size_t(t[0])]);
+    }
+    static bool has(const SkinFace &t, int v)
+    {
+        return std::find(t.begin(), t.end(), v) != t.end();
+    }
+
+    // The vertices sharing a face with v.
+    std::vector<int> neighbours(int v) const
+    {
+        std::vector<int> out;
+        for (int f : m_facesOf[size_t(v)])
+            for (int w : m_f[size_t(f)])
+                if (w != v)
+                    out.push_back(w);
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        return out;
+    }
+
+    // Does face `face` (already in place) cross any other live face?
+    bool crossesAny(int face) const
+    {
+        const SkinFace &t = m_f[size_t(face)];
+        const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
+        const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
+        for (size_t g = 0; g < m_f.size(); ++g) {
+            const SkinFace &o = m_f[g];
+            if (int(g) == face || o == kRemoved)
+                continue;
+            const Vec olo
+                = m_p[size_t(o[0])].cwiseMin(m_p[size_t(o[1])]).cwiseMin(m_p[size_t(o[2])]);
+            const Vec ohi
+                = m_p[size_t(o[0])].cwiseMax(m_p[size_t(o[1])]).cwiseMax(m_p[size_t(o[2])]);
+            if ((olo.array() > hi.array()).any() || (ohi.array() < lo.array()).any())
+                continue;
+            if (trianglesIntersect(m_p, t, o))
+                return true;
+        }
+        return false;
+    }
+
+    // Collapses u into v (see collapseSlivers()); false, and nothing changed, where it may not.
+    bool collapse(int u, int v, double minAngle)
+    {
+        std::vector<int> gone, moved;
+        for (int f : m_facesOf[size_t(u)])
+            (has(m_f[size_t(f)], v) ? gone : moved).push_back(f);
+        if (gone.size() != 2 || moved.empty())
+            return false;
+        // The link condition: u and v share exactly the two vertices across their edge.
+        std::vector<int> across;
+        for (int f : gone)
+            for (int w : m_f[size_t(f)])
+                if (w != u && w != v)
+                    across.push_back(w);
+        std::sort(across.begin(), across.end());
+        const std::vector<int> nu = neighbours(u), nv = neighbours(v);
+        std::vector<int> common;
+        std::set_intersection(
+            nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
+        if (across.size() != 2 || across[0] == across[1] || common != across)
+            return false;
+        // Every vertex keeps at least three faces (the two across lose one each; on a
+        // tetrahedron this is what refuses every collapse).
+        for (int w : across)
+            if (m_facesOf[size_t(w)].size() < 4)
+                return false;
+        if (m_facesOf[size_t(v)].size() - 2 + moved.size() < 3)
+            return false;
+        // The moved faces with v for u: none turned over, none thinner than allowed (unless it
+        // already was), and crossing nothing.
+        double before = minAngle;
+        for (int f : moved)
+            before = std::min(before, thinnest(m_f[size_t(f)]));
+        std::vector<SkinFace> old;
+        for (int f : moved) {
+            SkinFace t = m_f[size_t(f)];
+            old.push_back(t);
+            std::replace(t.begin(), t.end(), u, v);
+            const Vec n = normal(t);
+            if (!(n.dot(normal(old.back())) > 0) || thinnest(t) < before)
+                return false;
+        }
+        for (int f : gone) {
+            m_removed.push_back(m_f[size_t(f)]);
+            m_f[size_t(f)] = kRemoved;
+        }
+        for (int f : moved)
+            std::replace(m_f[size_t(f)].begin(), m_f[size_t(f)].end(), u, v);
+        bool crossing = false;
+        for (int f : moved)
+            crossing = crossing || crossesAny(f);
+        if (crossing) {
+            for (size_t i = 0; i < moved.size(); ++i)
+                m_f[size_t(moved[i])] = old[i];
+            for (size_t i = 0; i < gone.size(); ++i)
+                m_f[size_t(gone[i])] = m_removed[m_removed.size() - gone.size() + i];
+            m_removed.resize(m_removed.size() - gone.size());
+            return false;
+        }
+        m_removed.clear();
+        // The faces each vertex lies in.
+        for (int w : across)
+            std::erase_if(m_facesOf[size_t(w)], [&](int f) { return m_f[size_t(f)] == kRemoved; });
+        std::erase_if(m_facesOf[size_t(v)], [&](int f) { return m_f[size_t(f)] == kRemoved; });
+        m_facesOf[size_t(v)].insert(m_facesOf[size_t(v)].end(), moved.begin(), moved.end());
+        m_facesOf[size_t(u)].clear();
+        return true;
+    }
+
+    const std::vector<Vec> &m_p;
+    std::vector<SkinFace> &m_f;
+    std::vector<std::vector<int>> m_facesOf; ///< per vertex, the faces it lies in
+    std::vector<SkinFace> m_removed;         ///< the faces an unfinished collapse took out
+};
+
+} // namespace
+
+int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
+                    std::vector<SkinFace> &faces,
+                    double minAngle)
+{
+    if (faces.empty())
+        return 0;
+    // Most meshes have no sliver at all: look before building anything.
+    const bool any = std::any_of(faces.begin(), faces.end(), [&](const SkinFace &t) {
+        return smallestAngle(points[size_t(t[0])], points[size_t(t[1])], points[size_t(t[2])])
+               < minAngle;
+    });
+    if (!any)
+        return 0;
+    return Collapser(points, faces).run(minAngle);
+}
+
+} // namespace nereid

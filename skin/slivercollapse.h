@@ -1,0 +1,24 @@
+#pragma once
+
+#include "skin/ballpivoting.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace nereid {
+
+// Removes triangles with an angle under `minAngle` (radians) from a closed, manifold mesh by
+// collapsing one of their edges: its first end goes into the second, the two faces on the edge
+// go, and the first end's other faces take the second end. Tried for each edge of a sliver,
+// shortest first, and kept only where the mesh stays closed and manifold (the edge's ends share
+// no neighbours but the two across it), no face turns over or comes out thinner than the ones it
+// replaces, and none of the new faces crosses another. For the slivers pivoting and hole closing
+// leave in pockets at pinched vertices, once splitPinchedVertices() has given each sheet its own
+// vertex. The collapsed vertices stay in `points`, referenced by no face. Returns the number of
+// edges collapsed.
+int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
+                    std::vector<SkinFace> &faces,
+                    double minAngle);
+
+} // namespace nereid
