@@ -339,35 +339,32 @@ void CurveEditorWidget::pasteKeys()
 
 void CurveEditorWidget::setSelectedInterpolation(Interpolation interp)
 {
-    if (!m_document)
-        return;
-    std::map<ChannelRef, std::vector<Key>> keysOf;
-    for (const KeyPoint &kp : m_selection) {
-        if (kp.part != Part::Key || isLocked(kp.channel))
-            continue;
-        auto it = keysOf.try_emplace(kp.channel, channel(kp.channel)->keys()).first;
-        it->second[kp.index].interp = interp;
-    }
-    std::vector<std::pair<ChannelRef, Channel>> changed;
-    for (auto &[ref, keys] : keysOf) {
-        Channel next = *channel(ref);
-        next.setKeys(std::move(keys));
-        changed.emplace_back(ref, std::move(next));
-    }
-    perform(replaceChannels(m_document->scene(), changed),
-            tr("Set Interpolation to %1").arg(QString::fromLatin1(interpolationName(interp))));
+    editSelectedKeys(
+        true,
+        [interp](Key &key) { key.interp = interp; },
+        tr("Set Interpolation to %1").arg(QString::fromLatin1(interpolationName(interp))));
 }
 
 void CurveEditorWidget::setSelectedHandleType(HandleType type)
+{
+    editSelectedKeys(
+        false,
+        [type](Key &key) { key.handles = type; },
+        tr("Set Handles to %1").arg(QString::fromLatin1(handleTypeName(type))));
+}
+
+void CurveEditorWidget::editSelectedKeys(bool keysOnly,
+                                         const std::function<void(Key &)> &edit,
+                                         const QString &text)
 {
     if (!m_document)
         return;
     std::map<ChannelRef, std::vector<Key>> keysOf;
     for (const KeyPoint &kp : m_selection) {
-        if (isLocked(kp.channel))
+        if ((keysOnly && kp.part != Part::Key) || isLocked(kp.channel))
             continue;
         auto it = keysOf.try_emplace(kp.channel, channel(kp.channel)->keys()).first;
-        it->second[kp.index].handles = type;
+        edit(it->second[kp.index]);
     }
     std::vector<std::pair<ChannelRef, Channel>> changed;
     for (auto &[ref, keys] : keysOf) {
@@ -375,8 +372,7 @@ void CurveEditorWidget::setSelectedHandleType(HandleType type)
         next.setKeys(std::move(keys));
         changed.emplace_back(ref, std::move(next));
     }
-    perform(replaceChannels(m_document->scene(), changed),
-            tr("Set Handles to %1").arg(QString::fromLatin1(handleTypeName(type))));
+    perform(replaceChannels(m_document->scene(), changed), text);
 }
 
 void CurveEditorWidget::toggleExtrapolation()

@@ -6,6 +6,7 @@
 #include <QPointer>
 #include <QWidget>
 
+#include <functional>
 #include <map>
 #include <set>
 
@@ -87,6 +88,11 @@ private:
     void dragTo(const QPointF &pos, Qt::KeyboardModifiers modifiers);
     void fitValues(const std::vector<std::pair<double, double>> &points, bool fitTime);
     void perform(const EditResult &edit, const QString &text, int mergeKey = -1);
+    /// Applies \a edit to each selected key (with \a keysOnly, not to keys picked by a handle)
+    /// of the unlocked channels, as one undo step named \a text.
+    void editSelectedKeys(bool keysOnly,
+                          const std::function<void(Key &)> &edit,
+                          const QString &text);
     void showMenu(bool interpolation);
 
     TimeAxis *m_axis;
