@@ -134,6 +134,7 @@ void TestAnimationGui::playbackShortcuts()
     Document *document = m_window->document();
     TimelineDock *timeline = m_window->timelineDock();
     m_window->viewport()->setFocus();
+    QVERIFY(test::activateAndWait(m_window.get())); // shortcuts reach only the active window
     QTest::keyClick(m_window->viewport(), Qt::Key_Right, Qt::ShiftModifier);
     QCOMPARE(document->frame(), document->lastFrame());
     QTest::keyClick(m_window->viewport(), Qt::Key_Left, Qt::ShiftModifier);

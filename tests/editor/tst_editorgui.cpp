@@ -109,6 +109,9 @@ void TestEditorGui::paperKeys()
     Document *document = m_window->document();
     document->setSelection({ball});
     const QByteArray before = document->serialize();
+    // Shortcuts reach only the active window; on a loaded display it can lose that between
+    // init() and here.
+    QVERIFY(test::activateAndWait(m_window.get()));
     QTest::keyClick(m_window->viewport(), Qt::Key(key));
     QUndoStack *stack = document->undoStack();
     const QString status = m_window->statusBar()->currentMessage();
