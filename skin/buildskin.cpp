@@ -42,7 +42,7 @@ constexpr double kRemeshAlphaChange = 0.03;
 constexpr double kPivotFactor = 1.3;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
-constexpr double kSliverAngle = 5 * std::numbers::pi / 180;
+constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
 
 // Samples, faces over the used samples only, and pass statistics.
 struct Surface
@@ -276,7 +276,7 @@ SkinMesh buildSkin(const SkinInput &input,
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
         // With each sheet on its own vertex, the slivers left in pockets there can go.
-        collapseSlivers(points, surface.faces, kSliverAngle);
+        collapseSlivers(points, surface.faces, kCollapseAngle);
         out.watertight
             = surface.ok && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
         out.timings.checks += msSince(t0);

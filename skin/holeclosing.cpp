@@ -18,7 +18,7 @@ using Vec = Eigen::Vector3d;
 
 std::uint64_t edgeKey(int a, int b)
 {
-    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+    return EdgeTable::key(a, b);
 }
 
 // Simple closed loops of missing directed edges (each hole edge v->u where u->v is a face edge
