@@ -144,8 +144,9 @@ private:
             if (!(n.dot(normal(old.back())) > 0) || thinnest(t) < before)
                 return false;
         }
+        std::vector<SkinFace> goneFaces;
         for (int f : gone) {
-            m_removed.push_back(m_f[size_t(f)]);
+            goneFaces.push_back(m_f[size_t(f)]);
             m_f[size_t(f)] = kRemoved;
         }
         for (int f : moved)
@@ -157,11 +158,9 @@ private:
             for (size_t i = 0; i < moved.size(); ++i)
                 m_f[size_t(moved[i])] = old[i];
             for (size_t i = 0; i < gone.size(); ++i)
-                m_f[size_t(gone[i])] = m_removed[m_removed.size() - gone.size() + i];
-            m_removed.resize(m_removed.size() - gone.size());
+                m_f[size_t(gone[i])] = goneFaces[i];
             return false;
         }
-        m_removed.clear();
         // The faces each vertex lies in.
         for (int w : across)
             std::erase_if(m_facesOf[size_t(w)], [&](int f) { return m_f[size_t(f)] == kRemoved; });
@@ -174,7 +173,6 @@ private:
     const std::vector<Vec> &m_p;
     std::vector<SkinFace> &m_f;
     std::vector<std::vector<int>> m_facesOf; ///< per vertex, the faces it lies in
-    std::vector<SkinFace> m_removed;         ///< the faces an unfinished collapse took out
 };
 
 } // namespace
