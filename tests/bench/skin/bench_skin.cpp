@@ -17,8 +17,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
-#include <string>
+#include <QtGlobal>
 
 #include <sys/resource.h>
 
@@ -214,8 +213,7 @@ int main(int argc, char **argv)
     benchmark::Initialize(&argc, argv);
     // As the editor and the command line do; NEREID_BENCH_DEFAULT_HEAP=1 measures with glibc's
     // default heap trimming.
-    const char *defaultHeap = std::getenv("NEREID_BENCH_DEFAULT_HEAP");
-    if (!defaultHeap || std::string(defaultHeap) != "1")
+    if (qEnvironmentVariableIntValue("NEREID_BENCH_DEFAULT_HEAP") != 1)
         nereid::keepFreedHeapForReuse();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
