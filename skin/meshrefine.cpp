@@ -7,6 +7,7 @@
 #include "skin/triangleangle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -54,6 +55,31 @@ std::uint64_t edgeKey(int a, int b)
     return EdgeTable::key(a, b);
 }
 
+// The point of triangle (a, b, c) nearest p: its projection onto the plane if that lies inside,
+// else the nearest point of the nearest side.
+Vec nearestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
+{
+    const Vec n = (b - a).cross(c - a);
+    const double area2 = n.squaredNorm();
+    if (area2 > 0) {
+        const Vec q = p - (p - a).dot(n) / area2 * n;
+        const double u = (b - q).cross(c - q).dot(n) / area2;
+        const double v = (c - q).cross(a - q).dot(n) / area2;
+        if (u >= 0 && v >= 0 && u + v <= 1)
+            return q;
+    }
+    const auto onSegment = [&](const Vec &x, const Vec &y) {
+        const Vec d = y - x;
+        const double t = std::clamp((p - x).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+        return Vec(x + t * d);
+    };
+    Vec best = onSegment(a, b);
+    for (const Vec &q : {onSegment(b, c), onSegment(c, a)})
+        if ((q - p).squaredNorm() < (best - p).squaredNorm())
+            best = q;
+    return best;
+}
+
 // Faces by the cells their bounding boxes touch; entries may be stale (a face index reused for
 // a new triangle), so every hit is tested against the face's current corners. Each cell is a
 // list threaded through one flat array, headed from a flat hash table (a vector per cell made
@@ -89,9 +115,7 @@ public:
     // Does face `face` cross some other face?
     bool crosses(int face)
     {
-        ++m_stamp;
-        if (m_seen.size() < m_f.size())
-            m_seen.resize(m_f.size() * 2, 0);
+        startVisit();
         bool hit = false;
         forCells(face, [&](std::uint64_t key) {
             if (hit)
@@ -100,10 +124,8 @@ public:
             for (int entry = head ? *head : -1; entry >= 0; entry = m_entries[size_t(entry)].next) {
                 const int other = m_entries[size_t(entry)].face;
                 // Entries of faces taken back may point past the end.
-                if (other == face || size_t(other) >= m_f.size()
-                    || m_seen[size_t(other)] == m_stamp)
+                if (other == face || size_t(other) >= m_f.size() || !firstVisit(other))
                     continue;
-                m_seen[size_t(other)] = m_stamp;
                 if (trianglesIntersect(m_p, m_f[size_t(face)], m_f[size_t(other)])) {
                     hit = true;
                     return;
@@ -113,7 +135,61 @@ public:
         return hit;
     }
 
+    // The face nearest x among those listed in the cells around x's cell, facing the same way
+    // as `normal` (so not one across a narrow gap); -1 if there is none. `distance` is set.
+    int nearestFace(const Vec &x, const Vec &normal, double *distance)
+    {
+        startVisit();
+        int nearest = -1;
+        double best = std::numeric_limits<double>::max();
+        const auto cell = [&](double v) { return std::int64_t(std::floor(v / m_cell)); };
+        const std::int64_t cx = cell(x.x()), cy = cell(x.y()), cz = cell(x.z());
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy)
+                for (std::int64_t dz = -1; dz <= 1; ++dz) {
+                    const int *head = m_heads.find(packCell(cx + dx, cy + dy, cz + dz));
+                    for (int entry = head ? *head : -1; entry >= 0;
+                         entry = m_entries[size_t(entry)].next) {
+                        const int face = m_entries[size_t(entry)].face;
+                        if (size_t(face) >= m_f.size() || !firstVisit(face))
+                            continue;
+                        const SkinFace &t = m_f[size_t(face)];
+                        const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])],
+                                  &c = m_p[size_t(t[2])];
+                        if ((b - a).cross(c - a).dot(normal) <= 0)
+                            continue;
+                        const double d = (nearestOnTriangle(x, a, b, c) - x).squaredNorm();
+                        if (d < best) {
+                            best = d;
+                            nearest = face;
+                        }
+                    }
+                }
+        *distance = std::sqrt(best);
+        return nearest;
+    }
+
 private:
+    static std::uint64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z)
+    {
+        constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
+        return std::uint64_t(((x & mask) << 42) | ((y & mask) << 21) | (z & mask));
+    }
+    // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
+    void startVisit()
+    {
+        ++m_stamp;
+        if (m_seen.size() < m_f.size())
+            m_seen.resize(m_f.size() * 2, 0);
+    }
+    bool firstVisit(int face)
+    {
+        if (m_seen[size_t(face)] == m_stamp)
+            return false;
+        m_seen[size_t(face)] = m_stamp;
+        return true;
+    }
+
     template<typename F>
     void forCells(int face, F &&f) const
     {
@@ -121,11 +197,10 @@ private:
         const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
         const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
         const auto cell = [&](double x) { return std::int64_t(std::floor(x / m_cell)); };
-        constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
         for (auto x = cell(lo.x()); x <= cell(hi.x()); ++x)
             for (auto y = cell(lo.y()); y <= cell(hi.y()); ++y)
                 for (auto z = cell(lo.z()); z <= cell(hi.z()); ++z)
-                    f(std::uint64_t(((x & mask) << 42) | ((y & mask) << 21) | (z & mask)));
+                    f(packCell(x, y, z));
     }
 
     const std::vector<Vec> &m_p;
@@ -142,13 +217,13 @@ private:
     int m_stamp = 0;
 };
 
-// The primitive that covers x most deeply, other than `own` and `skip`; -1 if none does.
-int coveringPrimitive(const SkinSolid &solid, const Vec &x, int own, int skip)
+// The primitive that covers x most deeply, other than `own`, `skip` and `skip2`; -1 if none does.
+int coveringPrimitive(const SkinSolid &solid, const Vec &x, int own, int skip, int skip2 = -1)
 {
     int cover = -1;
     double deepest = -1e-12 * solid.primitiveRadius(own);
     solid.forEachNear(x, [&](int q) {
-        if (q == own || q == skip)
+        if (q == own || q == skip || q == skip2)
             return;
         const double d = solid.primitiveDistance(q, x);
         if (d < deepest) {
@@ -176,29 +251,25 @@ SkinSample creaseSample(const SkinSolid &solid, int a, int b, const Vec &q, doub
     return s;
 }
 
-// The point of triangle (a, b, c) nearest p: its projection onto the plane if that lies inside,
-// else the nearest point of the nearest side.
-Vec nearestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
+// A sample at point q where the surfaces of primitives a, b and c meet.
+SkinSample cornerSample(const SkinSolid &solid, int a, int b, int c, const Vec &q, double spacing)
 {
-    const Vec n = (b - a).cross(c - a);
-    const double area2 = n.squaredNorm();
-    if (area2 > 0) {
-        const Vec q = p - (p - a).dot(n) / area2 * n;
-        const double u = (b - q).cross(c - q).dot(n) / area2;
-        const double v = (c - q).cross(a - q).dot(n) / area2;
-        if (u >= 0 && v >= 0 && u + v <= 1)
-            return q;
+    SkinSample s;
+    s.kind = SampleKind::Corner;
+    s.prim = a;
+    s.prim2 = b;
+    s.prim3 = c;
+    s.position = q;
+    Vec normal = Vec::Zero();
+    for (int prim : {a, b, c}) {
+        Vec g;
+        solid.primitiveDistance(prim, q, &g);
+        normal += g;
     }
-    const auto onSegment = [&](const Vec &x, const Vec &y) {
-        const Vec d = y - x;
-        const double t = std::clamp((p - x).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-        return Vec(x + t * d);
-    };
-    Vec best = onSegment(a, b);
-    for (const Vec &q : {onSegment(b, c), onSegment(c, a)})
-        if ((q - p).squaredNorm() < (best - p).squaredNorm())
-            best = q;
-    return best;
+    s.normal = normal.normalized();
+    s.spacing = spacing;
+    s.nearSeam = true;
+    return s;
 }
 
 class Refiner
@@ -289,7 +360,8 @@ private:
     bool onOneSurface(int a, int b) const
     {
         const SkinSample &sa = m_s[size_t(a)], &sb = m_s[size_t(b)];
-        if (sa.kind == SampleKind::Crease || sb.kind == SampleKind::Crease)
+        if (sa.kind == SampleKind::Crease || sb.kind == SampleKind::Crease
+            || sa.kind == SampleKind::Corner || sb.kind == SampleKind::Corner)
             return false;
         return sa.prim == sb.prim || m_solid.isSmoothNeighbour(sa.prim, sb.prim);
     }
@@ -356,9 +428,12 @@ private:
             touched.clear();
             if (!tooLong) {
                 if (faceDeviation(f) <= m_maxDeviation) {
-                    // On the solid, but maybe cutting a corner off a crease that runs by.
+                    // On the solid, but maybe a crease or a corner of creases runs by under
+                    // the mesh.
                     SkinSample crease;
-                    if (creaseOffFace(t, &crease) && insertPoint(f, crease, touched))
+                    int nearest = -1;
+                    if (creaseOffMesh(t, &crease, &nearest)
+                        && insertPoint(nearest, crease, touched))
                         work.insert(work.end(), touched.begin(), touched.end());
                     continue;
                 }
@@ -695,52 +770,90 @@ private:
         return true;
     }
 
-    // Where the crease of two primitives that face t's corners lie on runs across t but stands
-    // off it, the crease point nearest t's centre.
-    bool creaseOffFace(const SkinFace &t, SkinSample *out) const
+    // The primitives t's corners lie on, each once; returns how many.
+    int primitivesOf(const SkinFace &t, std::array<int, 9> &prims) const
     {
-        int prims[6];
         int n = 0;
         for (int v : t) {
             const SkinSample &s = m_s[size_t(v)];
-            for (int q : {s.prim, s.prim2})
-                if (q >= 0 && std::find(prims, prims + n, q) == prims + n)
-                    prims[n++] = q;
+            for (int q : {s.prim, s.prim2, s.prim3})
+                if (q >= 0 && std::find(prims.begin(), prims.begin() + n, q) == prims.begin() + n)
+                    prims[size_t(n++)] = q;
         }
+        return n;
+    }
+
+    double longestEdge(const SkinFace &t) const
+    {
+        const Vec &p0 = m_p[size_t(t[0])], &p1 = m_p[size_t(t[1])], &p2 = m_p[size_t(t[2])];
+        return std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+    }
+    double smallestSpacing(const SkinFace &t) const
+    {
+        return std::min(
+            {m_s[size_t(t[0])].spacing, m_s[size_t(t[1])].spacing, m_s[size_t(t[2])].spacing});
+    }
+
+    // Where the crease of two primitives that t's corners lie on passes by t, the crease point
+    // nearest t's centre; where three of them meet in a corner near t (a pit at the end of
+    // three creases), that corner. Of those that stand off the mesh by more than allowed, the
+    // one that stands off most goes to `out`, with the face nearest it in `face`.
+    bool creaseOffMesh(const SkinFace &t, SkinSample *out, int *face)
+    {
+        std::array<int, 9> prims;
+        const int n = primitivesOf(t, prims);
         if (n < 2)
             return false;
-        const Vec &p0 = m_p[size_t(t[0])], &p1 = m_p[size_t(t[1])], &p2 = m_p[size_t(t[2])];
-        const Vec c = (p0 + p1 + p2) / 3;
-        const Vec normal = (p1 - p0).cross(p2 - p0);
-        const double area2 = normal.squaredNorm();
-        if (area2 <= 0)
-            return false;
-        const double reach = std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+        const Vec c = centre(t);
+        const double reach = longestEdge(t);
         double worst = m_maxDeviation;
         bool found = false;
+        // x (on the solid, uncovered) stands off the mesh more than any so far?
+        const auto consider = [&](const SkinSample &sample) {
+            const Vec &x = sample.position;
+            const double radius = m_solid.localRadius(x);
+            const auto near = [&](const SkinFace &u) {
+                return (nearestOnTriangle(
+                            x, m_p[size_t(u[0])], m_p[size_t(u[1])], m_p[size_t(u[2])])
+                        - x)
+                           .norm()
+                       <= worst * radius;
+            };
+            // Near t or a face across its edges, so near the mesh: most points are.
+            if (near(t))
+                return;
+            for (int k = 0; k < 3; ++k) {
+                const int across = faceOf(t[size_t((k + 1) % 3)], t[size_t(k)]);
+                if (across >= 0 && near(m_f[size_t(across)]))
+                    return;
+            }
+            double distance = 0;
+            const int nearest = m_grid.nearestFace(x, sample.normal, &distance);
+            if (nearest < 0 || distance <= worst * radius)
+                return;
+            worst = distance / radius;
+            found = true;
+            *out = sample;
+            *face = nearest;
+        };
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j) {
-                if (m_solid.isSmoothNeighbour(prims[i], prims[j]))
+                const int a = prims[size_t(i)], b = prims[size_t(j)];
+                if (m_solid.isSmoothNeighbour(a, b))
                     continue;
                 Vec x = c;
-                if (!projectToCrease(m_solid, prims[i], prims[j], x, reach)
-                    || coveringPrimitive(m_solid, x, prims[i], prims[j]) >= 0)
-                    continue;
-                // Over the face (barycentric coordinates of its projection not far outside)?
-                const double b0 = (p1 - x).cross(p2 - x).dot(normal) / area2;
-                const double b1 = (p2 - x).cross(p0 - x).dot(normal) / area2;
-                if (b0 < -0.1 || b1 < -0.1 || 1 - b0 - b1 < -0.1)
-                    continue;
-                const double off
-                    = std::abs((x - p0).dot(normal)) / std::sqrt(area2) / m_solid.localRadius(x);
-                if (off <= worst)
-                    continue;
-                worst = off;
-                found = true;
-                const double spacing = std::min({m_s[size_t(t[0])].spacing,
-                                                 m_s[size_t(t[1])].spacing,
-                                                 m_s[size_t(t[2])].spacing});
-                *out = creaseSample(m_solid, prims[i], prims[j], x, spacing);
+                if (projectToCrease(m_solid, a, b, x, reach)
+                    && coveringPrimitive(m_solid, x, a, b) < 0)
+                    consider(creaseSample(m_solid, a, b, x, smallestSpacing(t)));
+                for (int k = j + 1; k < n; ++k) {
+                    const int d = prims[size_t(k)];
+                    if (m_solid.isSmoothNeighbour(a, d) || m_solid.isSmoothNeighbour(b, d))
+                        continue;
+                    x = c;
+                    if (projectToCorner(m_solid, a, b, d, x, reach)
+                        && coveringPrimitive(m_solid, x, a, b, d) < 0)
+                        consider(cornerSample(m_solid, a, b, d, x, smallestSpacing(t)));
+                }
             }
         return found;
     }

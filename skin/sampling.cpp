@@ -2,13 +2,20 @@
 
 #include "skin/pointindex.h"
 
+#include <Eigen/LU>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
 namespace nereid {
 
 namespace {
+
+// Least volume spanned by the three unit normals at a corner (their determinant) for the corner
+// to count as one: below it two surfaces are nearly tangent there.
+constexpr double kCornerMinSpan = 0.02;
 
 bool isCancelled(const std::atomic<bool> *cancel)
 {
@@ -79,6 +86,42 @@ bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, d
     return true;
 }
 
+bool projectToCorner(
+    const SkinSolid &solid, int a, int b, int c, Eigen::Vector3d &p, double maxMove)
+{
+    const std::array<int, 3> prims{a, b, c};
+    const double scale
+        = std::max({solid.primitiveRadius(a), solid.primitiveRadius(b), solid.primitiveRadius(c)});
+    const auto residual = [&](const Eigen::Vector3d &q, Eigen::Matrix3d *jacobian) {
+        Eigen::Vector3d f;
+        for (int k = 0; k < 3; ++k) {
+            Eigen::Vector3d g;
+            f[k] = solid.primitiveDistance(prims[size_t(k)], q, &g);
+            jacobian->row(k) = g.transpose();
+        }
+        return f;
+    };
+    Eigen::Vector3d q = p;
+    Eigen::Matrix3d jacobian;
+    for (int it = 0; it < 16; ++it) {
+        const Eigen::Vector3d f = residual(q, &jacobian);
+        if (f.cwiseAbs().maxCoeff() < 1e-12 * scale)
+            break;
+        // The rows are unit normals: the determinant is the volume they span, small where two
+        // surfaces are nearly tangent or all three normals nearly share a plane.
+        if (std::abs(jacobian.determinant()) < kCornerMinSpan)
+            return false;
+        q -= jacobian.partialPivLu().solve(f);
+        if ((q - p).norm() > maxMove)
+            return false;
+    }
+    if (residual(q, &jacobian).cwiseAbs().maxCoeff() > 1e-9 * scale
+        || std::abs(jacobian.determinant()) < kCornerMinSpan)
+        return false;
+    p = q;
+    return true;
+}
+
 bool placeSample(const SkinSolid &solid, SkinSample &s)
 {
     switch (s.kind) {
@@ -106,6 +149,21 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
         solid.primitiveDistance(s.prim2, q, &gb);
         s.position = q;
         s.normal = (ga + gb).normalized();
+        return true;
+    }
+    case SampleKind::Corner: {
+        Eigen::Vector3d q = s.position;
+        if (!projectToCorner(solid, s.prim, s.prim2, s.prim3, q, 4 * s.spacing)
+            && !projectToCrease(solid, s.prim, s.prim2, q, 4 * s.spacing))
+            return false;
+        Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+        for (int prim : {s.prim, s.prim2, s.prim3}) {
+            Eigen::Vector3d g;
+            solid.primitiveDistance(prim, q, &g);
+            normal += g;
+        }
+        s.position = q;
+        s.normal = normal.normalized();
         return true;
     }
     }

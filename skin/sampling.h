@@ -12,9 +12,10 @@ namespace nereid {
 
 // Where a sample lies, so it can follow its primitive when alpha changes.
 enum class SampleKind : std::uint8_t {
-    Ball,  // on ball `prim`, at unit direction `dir` from its centre
-    Cone,  // on the side of cone `prim`, at generatrix parameter `t` in [0,1], azimuth `dir`
-    Crease // on the intersection curve of primitives `prim` and `prim2`
+    Ball,   // on ball `prim`, at unit direction `dir` from its centre
+    Cone,   // on the side of cone `prim`, at generatrix parameter `t` in [0,1], azimuth `dir`
+    Crease, // on the intersection curve of primitives `prim` and `prim2`
+    Corner  // where the surfaces of `prim`, `prim2` and `prim3` meet (the end of three creases)
 };
 
 // One surface sample: position and outward unit normal in world units, and the local target
@@ -32,6 +33,7 @@ struct SkinSample
     double lift = 0;
     int prim = -1;
     int prim2 = -1;
+    int prim3 = -1;
     SampleKind kind = SampleKind::Ball;
     bool nearSeam = false; // within a spacing of another primitive (repulsion moves only these)
 };
@@ -74,5 +76,11 @@ double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, dou
 // Projects p onto the intersection curve of primitives a and b (Newton on both distance
 // functions). Returns false if it does not converge within `maxMove` of p.
 bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove);
+
+// Moves p to the point where the surfaces of primitives a, b and c meet (Newton on the three
+// distance functions). Returns false if it does not converge within `maxMove` of p, or if two
+// of the surfaces meet there at nearly the same normal (no well-defined corner).
+bool projectToCorner(
+    const SkinSolid &solid, int a, int b, int c, Eigen::Vector3d &p, double maxMove);
 
 } // namespace nereid

@@ -12,9 +12,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <array>
 #include <numbers>
 
 using namespace nereid;
+using ThreeBalls = std::array<SkinBall, 3>;
 
 class TestSkinChecks : public QObject
 {
@@ -22,6 +24,9 @@ class TestSkinChecks : public QObject
 
 private slots:
     void solidDistance();
+    void cornerOfThreeBalls_data();
+    void cornerOfThreeBalls();
+    void cornerOfBallAndCones();
     void topologyOfTetrahedron();
     void detectsHoleAndIntersection();
     void singleBall();
@@ -58,6 +63,103 @@ void TestSkinChecks::solidDistance()
     solid.setAlpha(0.5);
     QVERIFY(std::abs(solid.primitiveDistance(0, Eigen::Vector3d(2, 0, 0)) - 1.5) < 1e-12);
     QVERIFY(std::abs(solid.targetVolume() - 4.0 / 3.0 * std::numbers::pi * (1 + 0.125)) < 1e-12);
+}
+
+// The points where three spheres meet, by trilateration: the two planes where pairs of spheres
+// meet cut a line, and that line meets the first sphere at the corners. Empty if they do not meet
+// in points.
+std::vector<Eigen::Vector3d> sphereCorners(const ThreeBalls &b)
+{
+    const Eigen::Vector3d &c0 = b[0].center, &c1 = b[1].center, &c2 = b[2].center;
+    const Eigen::Vector3d n = (c1 - c0).cross(c2 - c0);
+    if (n.squaredNorm() < 1e-12)
+        return {};
+    // Planes 2 (ci - c0) . x = |ci|^2 - |c0|^2 - ri^2 + r0^2, and n . x = n . c0.
+    Eigen::Matrix3d m;
+    m.row(0) = 2 * (c1 - c0).transpose();
+    m.row(1) = 2 * (c2 - c0).transpose();
+    m.row(2) = n.transpose();
+    const Eigen::Vector3d rhs(
+        c1.squaredNorm() - c0.squaredNorm() - b[1].radius * b[1].radius + b[0].radius * b[0].radius,
+        c2.squaredNorm() - c0.squaredNorm() - b[2].radius * b[2].radius + b[0].radius * b[0].radius,
+        n.dot(c0));
+    const Eigen::Vector3d foot = m.fullPivLu().solve(rhs);
+    const double h2 = b[0].radius * b[0].radius - (foot - c0).squaredNorm();
+    if (h2 <= 0)
+        return {};
+    const Eigen::Vector3d up = std::sqrt(h2) * n.normalized();
+    return {foot + up, foot - up};
+}
+
+void TestSkinChecks::cornerOfThreeBalls_data()
+{
+    QTest::addColumn<ThreeBalls>("balls");
+    QTest::addColumn<double>("alpha");
+    QTest::addColumn<Eigen::Vector3d>("start");
+    QTest::addColumn<bool>("meets");
+    using V = Eigen::Vector3d;
+    const ThreeBalls equal{
+        SkinBall{V(0, 0, 0), 1}, SkinBall{V(1.5, 0, 0), 1}, SkinBall{V(0.75, 1.2, 0), 1}};
+    QTest::newRow("equal balls, above") << equal << 1.0 << V(0.7, 0.4, 0.8) << true;
+    QTest::newRow("equal balls, below") << equal << 1.0 << V(0.7, 0.4, -0.8) << true;
+    QTest::newRow("equal balls, shrunk") << equal << 0.85 << V(0.7, 0.4, 0.5) << true;
+    const ThreeBalls mixed{
+        SkinBall{V(0, 0, 0), 2}, SkinBall{V(2.2, 0.3, 0), 0.9}, SkinBall{V(1.1, 1.9, 0.4), 1.2}};
+    QTest::newRow("mixed radii") << mixed << 1.0 << V(1.4, 0.9, 1.2) << true;
+    QTest::newRow("mixed radii, far start") << mixed << 1.0 << V(1.0, 0.5, 2.5) << true;
+    // Centres on a line: the three spheres meet in a circle or not at all, never in a corner.
+    const ThreeBalls inLine{
+        SkinBall{V(0, 0, 0), 1}, SkinBall{V(1, 0, 0), 1}, SkinBall{V(2, 0, 0), 1}};
+    QTest::newRow("centres in a line") << inLine << 1.0 << V(1, 0.6, 0.3) << false;
+    // Apart: the third ball does not reach the crease of the first two.
+    const ThreeBalls apart{
+        SkinBall{V(0, 0, 0), 1}, SkinBall{V(1.5, 0, 0), 1}, SkinBall{V(0.75, 4, 0), 1}};
+    QTest::newRow("third ball apart") << apart << 1.0 << V(0.75, 1.5, 0.3) << false;
+}
+
+void TestSkinChecks::cornerOfThreeBalls()
+{
+    QFETCH(const ThreeBalls, balls);
+    QFETCH(double, alpha);
+    QFETCH(Eigen::Vector3d, start);
+    QFETCH(bool, meets);
+    SkinInput in;
+    in.balls.assign(balls.begin(), balls.end());
+    const SkinSolid solid(in, alpha);
+    Eigen::Vector3d p = start;
+    const bool found = projectToCorner(solid, 0, 1, 2, p, 3.0);
+    QCOMPARE(found, meets);
+    if (!meets) {
+        QCOMPARE(p, start); // left alone
+        return;
+    }
+    ThreeBalls shrunk = balls;
+    for (auto &b : shrunk)
+        b.radius *= alpha;
+    const auto corners = sphereCorners(shrunk);
+    QCOMPARE(corners.size(), size_t(2));
+    const Eigen::Vector3d &nearer
+        = (corners[0] - start).norm() < (corners[1] - start).norm() ? corners[0] : corners[1];
+    QVERIFY2((p - nearer).norm() < 1e-9,
+             qPrintable(QStringLiteral("off the corner by %1").arg((p - nearer).norm())));
+}
+
+void TestSkinChecks::cornerOfBallAndCones()
+{
+    // A chain of three balls bent at the middle one, and a fourth ball crossing both cones: its
+    // sphere meets the two cones' sides in a corner, on all three surfaces. Between a cone and
+    // the balls it joins (tangent surfaces) there is no corner.
+    SkinInput in;
+    in.balls = {{{-1.8, 0, 0}, 1}, {{0, 0, 0}, 0.8}, {{1.2, 1.3, 0}, 1}, {{0, 0.9, 0.6}, 0.5}};
+    in.links = {{0, 1}, {1, 2}};
+    const SkinSolid solid(in, 1.0);
+    const int coneA = solid.ballCount(), coneB = solid.ballCount() + 1;
+    Eigen::Vector3d p(0.1, 0.9, 0.9);
+    QVERIFY(projectToCorner(solid, coneA, coneB, 3, p, 2.0));
+    for (int prim : {coneA, coneB, 3})
+        QVERIFY(std::abs(solid.primitiveDistance(prim, p)) < 1e-9);
+    Eigen::Vector3d q(0.2, 0.9, 0.5);
+    QVERIFY(!projectToCorner(solid, 1, coneA, 3, q, 2.0));
 }
 
 void TestSkinChecks::topologyOfTetrahedron()

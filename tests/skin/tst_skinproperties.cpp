@@ -6,8 +6,8 @@
 // Asserted: every mesh is watertight (closed 2-manifold, outward, no self-intersections, by
 // these independent checks), its `watertight` flag says so, it meets the volume bound, and its
 // alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are not met by
-// every mesh yet (about 79% meet every property): they are printed, and held to floors that
-// keep what has been reached — at least 65% of the meshes meet every property, no point is
+// every mesh yet (about 87% meet every property): they are printed, and held to floors that
+// keep what has been reached — at least 80% of the meshes meet every property, no point is
 // further than 0.5 local radii from the other surface, and fewer than one triangle in 10 000
 // has an angle under 5 degrees. NEREID_SKIN_VERBOSE=2 says where the worst points of each
 // failing mesh lie.
@@ -184,23 +184,27 @@ Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histog
 }
 
 // Where a point lies, for the verbose report: its nearest primitive (a ball's radius, or a
-// cone's two radii), its signed distance and the gap to the second nearest primitive, both in
+// cone's two radii), its signed distance and the gaps to the second and third nearest primitives, in
 // local radii (a small gap means a crease or a seam).
 QByteArray describe(const SkinInput &in, double alpha, const Vec &q)
 {
     const SkinSolid solid(in, alpha);
-    double d1 = 1e300, d2 = 1e300;
+    double d1 = 1e300, d2 = 1e300, d3 = 1e300;
     int p1 = -1, p2 = -1;
     solid.forEachNear(q, [&](int prim) {
         const double d = solid.primitiveDistance(prim, q);
         if (std::abs(d) < std::abs(d1)) {
+            d3 = d2;
             d2 = d1;
             p2 = p1;
             d1 = d;
             p1 = prim;
         } else if (std::abs(d) < std::abs(d2)) {
+            d3 = d2;
             d2 = d;
             p2 = prim;
+        } else if (std::abs(d) < std::abs(d3)) {
+            d3 = d;
         }
     });
     if (p1 < 0)
@@ -218,7 +222,8 @@ QByteArray describe(const SkinInput &in, double alpha, const Vec &q)
            + QByteArray::number(q.z(), 'f', 4) + ") " + name(p1) + " d "
            + QByteArray::number(d1 / lr, 'f', 3) + " | 2nd " + name(p2)
            + (p2 >= 0 && solid.isSmoothNeighbour(p1, p2) ? " (smooth)" : "") + " gap "
-           + QByteArray::number(p2 >= 0 ? std::abs(d2) / lr : -1, 'f', 3);
+           + QByteArray::number(p2 >= 0 ? std::abs(d2) / lr : -1, 'f', 3) + ", 3rd gap "
+           + QByteArray::number(d3 < 1e300 ? std::abs(d3) / lr : -1, 'f', 3);
 }
 
 } // namespace
@@ -362,7 +367,7 @@ void TestSkinProperties::randomCreatures()
         watertight == meshes,
         qPrintable(QStringLiteral("only %1 of %2 meshes watertight").arg(watertight).arg(meshes)));
     // Floors below the bounds (see the top of the file): they catch a step back.
-    QVERIFY2(meshes - failures >= 0.65 * meshes,
+    QVERIFY2(meshes - failures >= 0.8 * meshes,
              qPrintable(QStringLiteral("only %1 of %2 meshes meet every property")
                             .arg(meshes - failures)
                             .arg(meshes)));
