@@ -17,6 +17,21 @@ namespace {
 using Vec = Eigen::Vector3d;
 
 constexpr double kMaxRoll = 0.8 * std::numbers::pi;
+
+// A measure of the rotation from v0 to v1 about the edge, given sin * |v0||v1| and
+// cos * |v0||v1|: in [0, 4), increasing with the angle in [0, 2 pi) as atan2 does, without its
+// cost (the pivot loop's hottest call). Rotations a hair below zero (rounding) count as zero.
+double rollOf(double sine, double cosine)
+{
+    const double sum = std::abs(sine) + std::abs(cosine);
+    if (sum <= 0)
+        return 0;
+    if (sine < 0 && cosine > 0 && -sine <= 1e-9 * cosine)
+        return 0;
+    const double r = cosine / sum; // in [-1, 1]
+    return sine >= 0 ? 1 - r : 3 + r;
+}
+const double kMaxRollPseudo = rollOf(std::sin(kMaxRoll), std::cos(kMaxRoll));
 // Ball radii of the successive passes, relative to the first: a smaller ball fits where two
 // sheets of the surface come close or a crease is sharp.
 constexpr double kPassFactors[] = {1.0, 0.7, 0.55, 0.45};
@@ -323,13 +338,10 @@ private:
                 continue;
             Vec v1 = c - m;
             v1 -= v1.dot(axis) * axis;
-            double angle = std::atan2(axis.dot(v0.cross(v1)), v0.dot(v1));
-            if (angle < -1e-9)
-                angle += 2 * std::numbers::pi;
-            angle = std::max(angle, 0.0);
+            const double angle = rollOf(axis.dot(v0.cross(v1)), v0.dot(v1));
             // A ball rolling this far round the edge has left the surface: such a face would
             // fold back over its neighbour.
-            if (angle > kMaxRoll || !(angle < bestAngle))
+            if (angle > kMaxRollPseudo || !(angle < bestAngle))
                 continue;
             bestAngle = angle;
             best = k;
