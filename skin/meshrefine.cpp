@@ -376,13 +376,26 @@ private:
             cached = float(deviation(centre(m_f[size_t(f)])));
         return cached;
     }
+    // Smallest angle of face f, cached until the face changes.
+    double faceAngle(int f)
+    {
+        if (m_faceAngle.size() < m_f.size())
+            m_faceAngle.resize(m_f.size() * 2, -1);
+        double &cached = m_faceAngle[size_t(f)];
+        if (cached < 0)
+            cached = thinnest(m_f[size_t(f)]);
+        return cached;
+    }
     // Called for every face an operation changed or made.
     void forgetDeviation(const std::vector<int> &faces)
     {
         m_changed.insert(m_changed.end(), faces.begin(), faces.end());
-        for (int f : faces)
+        for (int f : faces) {
             if (size_t(f) < m_faceDeviation.size())
                 m_faceDeviation[size_t(f)] = -1;
+            if (size_t(f) < m_faceAngle.size())
+                m_faceAngle[size_t(f)] = -1;
+        }
     }
 
     Vec centre(const SkinFace &t) const
@@ -1002,17 +1015,23 @@ private:
         if (f1 < 0 || f2 < 0)
             return false;
         const int c = third(m_f[size_t(f1)], a, b), d = third(m_f[size_t(f2)], a, b);
-        if (c == d || faceOf(c, d) >= 0 || faceOf(d, c) >= 0)
+        if (c == d)
             return false;
         const Vec &pa = m_p[size_t(a)], &pb = m_p[size_t(b)], &pc = m_p[size_t(c)],
                   &pd = m_p[size_t(d)];
-        const double angleBefore = std::min(smallestAngle(pa, pb, pc), smallestAngle(pb, pa, pd));
-        const double angleAfter = std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc));
         // Cheap tests first: most edges have fat faces on the solid and stay.
+        const double angleBefore = std::min(faceAngle(f1), faceAngle(f2));
+        const auto flippedAngle
+            = [&] { return std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc)); };
+        double angleAfter = angleBefore < kFlipAngle ? flippedAngle() : -1;
         const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
         if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation
             && (onOneSurface(a, b) || deviation(0.5 * (pa + pb)) <= m_maxDeviation))
             return false;
+        if (faceOf(c, d) >= 0 || faceOf(d, c) >= 0)
+            return false;
+        if (angleAfter < 0)
+            angleAfter = flippedAngle();
         const auto standOff = [&](const Vec &p, const Vec &q, const Vec &r, const Vec &x) {
             return std::max(
                 {deviation(0.5 * (p + q)), deviation((p + q + r) / 3), deviation((p + q + x) / 3)});
@@ -1041,6 +1060,7 @@ private:
     std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
     std::vector<int> m_faceCount;       // faces of each vertex (more than its fan's at a pinch)
     std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
+    std::vector<double> m_faceAngle;    // faceAngle()'s cache; negative: not known
     std::vector<int> m_changed;         // faces changed or made in this round
 };
 
