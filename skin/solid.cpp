@@ -44,6 +44,8 @@ SkinSolid::SkinSolid(const SkinInput &input, double alpha)
         m_ballLinks[size_t(b)].push_back(prim);
     }
 
+    updateFrames();
+
     std::vector<double> radii;
     double maxRadius = 0;
     for (const auto &b : m_balls) {
@@ -70,6 +72,30 @@ SkinSolid::SkinSolid(const SkinInput &input, double alpha)
             for (auto y = std::int64_t(cl.y()); y <= std::int64_t(ch.y()); ++y)
                 for (auto z = std::int64_t(cl.z()); z <= std::int64_t(ch.z()); ++z)
                     m_cells[packCell(x, y, z)].push_back(prim);
+    }
+}
+
+void SkinSolid::setAlpha(double alpha)
+{
+    m_alpha = alpha;
+    updateFrames();
+}
+
+void SkinSolid::updateFrames()
+{
+    m_frames.resize(m_links.size());
+    for (size_t k = 0; k < m_links.size(); ++k) {
+        const SkinBall &A = m_balls[size_t(m_links[k].first)];
+        const SkinBall &B = m_balls[size_t(m_links[k].second)];
+        ConeFrame &f = m_frames[k];
+        const Eigen::Vector3d axis = B.center - A.center;
+        f.a = A.center;
+        f.d = axis.norm();
+        f.u = axis / f.d;
+        f.ra = m_alpha * A.radius;
+        f.rb = m_alpha * B.radius;
+        f.sb = (f.ra - f.rb) / f.d;
+        f.cb = std::sqrt(std::max(0.0, 1 - f.sb * f.sb));
     }
 }
 
@@ -121,26 +147,19 @@ double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::V
     if (!isCone(prim))
         return sphere(m_balls[size_t(prim)]);
 
-    const auto [ia, ib] = coneBalls(prim);
-    const SkinBall &A = m_balls[size_t(ia)];
-    const SkinBall &B = m_balls[size_t(ib)];
-    const Eigen::Vector3d axis = B.center - A.center;
-    const double d = axis.norm();
-    const Eigen::Vector3d u = axis / d;
-    const double ra = m_alpha * A.radius;
-    const double rb = m_alpha * B.radius;
-    const double sb = (ra - rb) / d;
-    const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
-    const Eigen::Vector3d v = p - A.center;
+    const ConeFrame &f = m_frames[size_t(prim - ballCount())];
+    const Eigen::Vector3d &u = f.u;
+    const double ra = f.ra, sb = f.sb, cb = f.cb;
+    const Eigen::Vector3d v = p - f.a;
     const double x = v.dot(u);
     const Eigen::Vector3d radial = v - x * u;
     const double y = radial.norm();
     // Coordinate along the side's generatrix, 0 at A's tangent circle, d*cb at B's.
     const double q = x * cb - y * sb;
     if (q < 0)
-        return sphere(A);
-    if (q > d * cb)
-        return sphere(B);
+        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].first)]);
+    if (q > f.d * cb)
+        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].second)]);
     if (grad) {
         const Eigen::Vector3d w = y > 1e-300 ? Eigen::Vector3d(radial / y) : anyPerpendicular(u);
         *grad = sb * u + cb * w;
@@ -197,8 +216,7 @@ double SkinSolid::distance(const Eigen::Vector3d &p, double *localRadius) const
 
 Eigen::Vector3d SkinSolid::coneAxis(int prim) const
 {
-    const auto [ia, ib] = coneBalls(prim);
-    return (m_balls[size_t(ib)].center - m_balls[size_t(ia)].center).normalized();
+    return m_frames[size_t(prim - ballCount())].u;
 }
 
 Eigen::Vector3d SkinSolid::conePoint(int prim,
@@ -206,20 +224,12 @@ Eigen::Vector3d SkinSolid::conePoint(int prim,
                                      const Eigen::Vector3d &w,
                                      Eigen::Vector3d *normal) const
 {
-    const auto [ia, ib] = coneBalls(prim);
-    const SkinBall &A = m_balls[size_t(ia)];
-    const SkinBall &B = m_balls[size_t(ib)];
-    const Eigen::Vector3d axis = B.center - A.center;
-    const double d = axis.norm();
-    const Eigen::Vector3d u = axis / d;
-    const double ra = m_alpha * A.radius;
-    const double rb = m_alpha * B.radius;
-    const double sb = (ra - rb) / d;
-    const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
-    const Eigen::Vector3d m = sb * u + cb * w;
+    const ConeFrame &f = m_frames[size_t(prim - ballCount())];
+    const Eigen::Vector3d m = f.sb * f.u + f.cb * w;
     if (normal)
         *normal = m;
-    return (1 - t) * (A.center + ra * m) + t * (B.center + rb * m);
+    const SkinBall &B = m_balls[size_t(m_links[size_t(prim - ballCount())].second)];
+    return (1 - t) * (f.a + f.ra * m) + t * (B.center + f.rb * m);
 }
 
 double SkinSolid::targetVolume() const

@@ -19,7 +19,7 @@ class SkinSolid
 public:
     SkinSolid(const SkinInput &input, double alpha);
 
-    void setAlpha(double alpha) { m_alpha = alpha; }
+    void setAlpha(double alpha);
     double alpha() const { return m_alpha; }
 
     int primitiveCount() const { return int(m_balls.size() + m_links.size()); }
@@ -78,8 +78,19 @@ public:
 private:
     std::int64_t cellKey(const Eigen::Vector3d &p) const;
 
+    // A cone's frame at the current alpha, worked out once (the distance is asked millions of
+    // times per skin): first ball's centre, unit axis and length, the radii, and the sine and
+    // cosine of the side's slope.
+    struct ConeFrame
+    {
+        Eigen::Vector3d a, u;
+        double d, ra, rb, sb, cb;
+    };
+    void updateFrames();
+
     std::vector<SkinBall> m_balls;
     std::vector<std::pair<int, int>> m_links;
+    std::vector<ConeFrame> m_frames;           // one per link
     std::vector<std::vector<int>> m_ballLinks; // cone primitives touching each ball
     double m_alpha = 1;
     double m_margin = 0;
