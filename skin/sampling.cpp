@@ -1,5 +1,6 @@
 #include "skin/sampling.h"
 
+#include "skin/parallel.h"
 #include "skin/pointindex.h"
 
 #include <Eigen/LU>
@@ -194,15 +195,24 @@ void moveOnPrimitive(const SkinSolid &solid, SkinSample &s, const Eigen::Vector3
     placeSample(solid, s);
 }
 
-std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
-                                      double resolution,
-                                      const std::atomic<bool> *cancel)
+namespace {
+
+// The lattice samples of one primitive, sorted by what they need next.
+struct PrimitiveSamples
 {
-    resolution = std::clamp(resolution, 0.05, 20.0);
-    const double f = kSpacingFactor / resolution;
     std::vector<SkinSample> kept;    // uncovered and far from every other primitive
     std::vector<SkinSample> seam;    // uncovered, near another primitive: thinned below
     std::vector<SkinSample> creases; // on intersection curves: thinned below, first
+};
+
+// Lays the lattice on primitive `prim` (a Fibonacci lattice on a ball, staggered rings on a
+// cone's side) and classifies every point of it. `f` is the spacing relative to the radius.
+void samplePrimitive(
+    const SkinSolid &solid, int prim, double f, double resolution, PrimitiveSamples &out)
+{
+    std::vector<SkinSample> &kept = out.kept;
+    std::vector<SkinSample> &seam = out.seam;
+    std::vector<SkinSample> &creases = out.creases;
 
     struct Pending
     {
@@ -294,13 +304,12 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
         }
     };
 
-    // Balls: a Fibonacci lattice, about one point per sqrt(3)/2 s^2 of area.
-    const int ballPoints
-        = std::max(12, int(std::ceil(4 * std::numbers::pi / (std::sqrt(3.0) / 2 * f * f))));
-    const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
-    for (int b = 0; b < solid.ballCount(); ++b) {
-        if (isCancelled(cancel))
-            return {};
+    if (!solid.isCone(prim)) {
+        // A Fibonacci lattice, about one point per sqrt(3)/2 s^2 of area.
+        const int b = prim;
+        const int ballPoints
+            = std::max(12, int(std::ceil(4 * std::numbers::pi / (std::sqrt(3.0) / 2 * f * f))));
+        const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
         const double spacing = f * solid.alpha() * solid.ball(b).radius;
         // The lattice's actual spacing on the unit sphere, squared: its area per point is
         // sqrt(3)/2 s^2.
@@ -319,62 +328,84 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
             placeSample(solid, s);
             drain(s);
         }
+        return;
     }
-    // Cone sides: staggered rings. Spacing follows the local radius, and near a wide end it is
-    // also kept fine enough for the chord error to stay small against the cone's small radius.
-    for (int prim = solid.ballCount(); prim < solid.primitiveCount(); ++prim) {
-        if (isCancelled(cancel))
-            return {};
-        const auto [ia, ib] = solid.coneBalls(prim);
-        const double ra = solid.alpha() * solid.ball(ia).radius;
-        const double rb = solid.alpha() * solid.ball(ib).radius;
-        const double rmin = std::min(ra, rb);
-        const Eigen::Vector3d u = solid.coneAxis(prim);
-        const double d = (solid.ball(ib).center - solid.ball(ia).center).norm();
-        const double sb = (ra - rb) / d;
-        const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
-        const double length = d * cb;
-        const auto spacingAt = [&](double t) {
-            const double rho = (1 - t) * ra + t * rb;
-            return std::min(f * rho, std::sqrt(kConeChordFactor * rho * rmin) / resolution);
-        };
-        const Eigen::Vector3d e1 = perpendicular(u);
-        const Eigen::Vector3d e2 = u.cross(e1);
-        std::vector<double> rings{0.0};
-        while (true) {
-            const double t = rings.back();
-            const double step = std::max(1e-4, std::sqrt(3.0) / 2 * spacingAt(t) / length);
-            if (t + 1.5 * step >= 1) {
-                rings.push_back(1.0);
-                break;
-            }
-            rings.push_back(t + step);
+    // A cone's side: staggered rings. Spacing follows the local radius, and near a wide end it
+    // is also kept fine enough for the chord error to stay small against the cone's small
+    // radius.
+    const auto [ia, ib] = solid.coneBalls(prim);
+    const double ra = solid.alpha() * solid.ball(ia).radius;
+    const double rb = solid.alpha() * solid.ball(ib).radius;
+    const double rmin = std::min(ra, rb);
+    const Eigen::Vector3d u = solid.coneAxis(prim);
+    const double d = (solid.ball(ib).center - solid.ball(ia).center).norm();
+    const double sb = (ra - rb) / d;
+    const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
+    const double length = d * cb;
+    const auto spacingAt = [&](double t) {
+        const double rho = (1 - t) * ra + t * rb;
+        return std::min(f * rho, std::sqrt(kConeChordFactor * rho * rmin) / resolution);
+    };
+    const Eigen::Vector3d e1 = perpendicular(u);
+    const Eigen::Vector3d e2 = u.cross(e1);
+    std::vector<double> rings{0.0};
+    while (true) {
+        const double t = rings.back();
+        const double step = std::max(1e-4, std::sqrt(3.0) / 2 * spacingAt(t) / length);
+        if (t + 1.5 * step >= 1) {
+            rings.push_back(1.0);
+            break;
         }
-        for (size_t ring = 0; ring < rings.size(); ++ring) {
-            const double t = rings[ring];
-            const double spacing = spacingAt(t);
-            const double circle = 2 * std::numbers::pi * cb * ((1 - t) * ra + t * rb);
-            const int perRing = std::max(6, int(std::ceil(circle / spacing)));
-            const double offset = (ring % 2) * 0.5;
-            for (int k = 0; k < perRing; ++k) {
-                const double phi = 2 * std::numbers::pi * (k + offset) / perRing;
-                SkinSample s;
-                s.kind = SampleKind::Cone;
-                s.prim = prim;
-                s.t = t;
-                s.dir = std::cos(phi) * e1 + std::sin(phi) * e2;
-                s.spacing = spacing;
-                // The ring's chord, against the radius of its circle.
-                const double chord = circle / perRing;
-                const double ringRadius = cb * ((1 - t) * ra + t * rb);
-                s.lift = kConeLift * chord * chord / (ringRadius * ringRadius) * cb;
-                placeSample(solid, s);
-                drain(s);
-            }
+        rings.push_back(t + step);
+    }
+    for (size_t ring = 0; ring < rings.size(); ++ring) {
+        const double t = rings[ring];
+        const double spacing = spacingAt(t);
+        const double circle = 2 * std::numbers::pi * cb * ((1 - t) * ra + t * rb);
+        const int perRing = std::max(6, int(std::ceil(circle / spacing)));
+        const double offset = (ring % 2) * 0.5;
+        for (int k = 0; k < perRing; ++k) {
+            const double phi = 2 * std::numbers::pi * (k + offset) / perRing;
+            SkinSample s;
+            s.kind = SampleKind::Cone;
+            s.prim = prim;
+            s.t = t;
+            s.dir = std::cos(phi) * e1 + std::sin(phi) * e2;
+            s.spacing = spacing;
+            // The ring's chord, against the radius of its circle.
+            const double chord = circle / perRing;
+            const double ringRadius = cb * ((1 - t) * ra + t * rb);
+            s.lift = kConeLift * chord * chord / (ringRadius * ringRadius) * cb;
+            placeSample(solid, s);
+            drain(s);
         }
     }
+}
+
+} // namespace
+
+std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
+                                      double resolution,
+                                      const std::atomic<bool> *cancel)
+{
+    resolution = std::clamp(resolution, 0.05, 20.0);
+    const double f = kSpacingFactor / resolution;
+    // Each primitive's lattice on its own (on all cores), gathered in primitive order so the
+    // result does not depend on the threads.
+    std::vector<PrimitiveSamples> perPrimitive(size_t(solid.primitiveCount()));
+    parallelTasks(perPrimitive.size(), [&](std::size_t prim, int) {
+        if (!isCancelled(cancel))
+            samplePrimitive(solid, int(prim), f, resolution, perPrimitive[prim]);
+    });
     if (isCancelled(cancel))
         return {};
+    std::vector<SkinSample> kept, seam, creases;
+    for (PrimitiveSamples &p : perPrimitive) {
+        kept.insert(kept.end(), p.kept.begin(), p.kept.end());
+        seam.insert(seam.end(), p.seam.begin(), p.seam.end());
+        creases.insert(creases.end(), p.creases.begin(), p.creases.end());
+        p = PrimitiveSamples{};
+    }
 
     // The paper's second remedy: redraw (here: drop) a sample that lands too close to one
     // already accepted. Creases go first so the curves stay sampled, then finer samples first
