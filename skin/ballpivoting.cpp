@@ -4,11 +4,14 @@
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
 
+#include <QtGlobal>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
 namespace nereid {
 
@@ -43,8 +46,19 @@ std::uint64_t edgeKey(int a, int b)
     return EdgeTable::key(a, b);
 }
 
+// Nearest neighbours of a seed's first corner among which its other two are looked for.
+constexpr std::size_t kSeedNeighbours = 12;
 // Samples per thread when the neighbour lists are built in parallel.
 constexpr std::size_t kNeighbourChunk = 4096;
+
+// Samples per region, at least, for the first pivoting pass to run on regions side by side
+// (below it the joining costs more than it saves); NEREID_SKIN_PIVOT_REGION overrides it, so
+// the tests can split small surfaces too.
+std::size_t pivotRegionSamples()
+{
+    const int env = qEnvironmentVariableIntValue("NEREID_SKIN_PIVOT_REGION");
+    return env > 0 ? std::size_t(env) : 6000;
+}
 
 // Centre of the ball of radius rho through p0, p1, p2 on the side of the triangle's normal
 // (counter-clockwise order). False if the triangle is degenerate or too large for the ball.
@@ -73,37 +87,156 @@ struct FrontEdge
     bool alive = true; // still on the front (not glued or pivoted)
 };
 
+// Each sample's neighbours within two first-pass ball radii (in no particular order): the samples of
+// m_start[i] .. m_start[i + 1] in `list`.
+struct Neighbours
+{
+    std::vector<size_t> start;
+    std::vector<int> list;
+};
+
+// The queries are independent, so chunks of samples run on their own threads and are joined in
+// order.
+Neighbours findNeighbours(const std::vector<Vec> &points,
+                          const std::vector<SkinSample> &samples,
+                          double factor)
+{
+    Neighbours out;
+    const PointIndex index(points);
+    const size_t n = samples.size();
+    std::vector<std::vector<int>> lists(static_cast<size_t>(skinThreads()));
+    std::vector<size_t> counts(n, 0);
+    parallelChunks(n, kNeighbourChunk, [&](size_t begin, size_t end, int chunk) {
+        std::vector<std::pair<std::uint32_t, double>> found;
+        std::vector<int> &list = lists[size_t(chunk)];
+        for (size_t i = begin; i < end; ++i) {
+            index.radius(points[i], 2 * factor * samples[i].spacing, found);
+            const size_t before = list.size();
+            for (const auto &[j, d2] : found)
+                if (j != i)
+                    list.push_back(int(j));
+            counts[i] = list.size() - before;
+        }
+    });
+    out.start.assign(n + 1, 0);
+    for (size_t i = 0; i < n; ++i)
+        out.start[i + 1] = out.start[i] + counts[i];
+    out.list.reserve(out.start[n]);
+    for (const auto &list : lists) // chunks cover [0, n) in order
+        out.list.insert(out.list.end(), list.begin(), list.end());
+    return out;
+}
+
+// Cuts the samples into `count` slabs of about equal size across the longest side of their
+// bounding box: the region of each sample.
+std::vector<int> slabRegions(const std::vector<Vec> &points, int count)
+{
+    Vec lo = Vec::Constant(std::numeric_limits<double>::max());
+    Vec hi = -lo;
+    for (const Vec &p : points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    int axis = 0;
+    (hi - lo).maxCoeff(&axis);
+    std::vector<int> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int i, int j) {
+        return points[size_t(i)][axis] < points[size_t(j)][axis];
+    });
+    std::vector<int> region(points.size());
+    for (size_t rank = 0; rank < order.size(); ++rank)
+        region[size_t(order[rank])] = int(rank * size_t(count) / order.size());
+    return region;
+}
+
 class Pivoter
 {
 public:
-    Pivoter(const std::vector<SkinSample> &samples, const SkinSolid &solid, double factor)
+    // With `region` set, the pivoter builds only the faces of samples of region `mine`: its
+    // front stops where the ball would next touch a sample of another region (absorb() and a
+    // further run() join the regions' pieces there).
+    Pivoter(const std::vector<SkinSample> &samples,
+            const std::vector<Vec> &points,
+            const Neighbours &neighbours,
+            const SkinSolid &solid,
+            double factor,
+            const std::vector<int> *region = nullptr,
+            int mine = 0,
+            size_t expectedSamples = 0)
         : m_s(samples)
         , m_solid(solid)
         , m_factor(factor)
         , m_baseFactor(factor)
+        , m_points(points)
+        , m_nbrStart(neighbours.start)
+        , m_nbrs(neighbours.list)
+        , m_region(region)
+        , m_mine(mine)
         , m_used(samples.size(), 0)
         , m_frontCount(samples.size(), 0)
-        , m_faceOfEdge(samples.size() * 7)
-        , m_front(samples.size())
+        , m_faceOfEdge((expectedSamples ? expectedSamples : samples.size()) * 7)
+        , m_front(expectedSamples ? expectedSamples : samples.size())
     {
-        m_points.reserve(samples.size());
-        for (const auto &s : samples)
-            m_points.push_back(s.position);
-        buildNeighbours();
-        m_pool.reserve(samples.size() * 4);
-        m_queue.reserve(samples.size() * 4);
+        const size_t expected = expectedSamples ? expectedSamples : samples.size();
+        m_pool.reserve(expected * 4);
+        m_queue.reserve(expected * 4);
+    }
+
+    // Pivots the region's first pass only (the largest ball), for a later absorb().
+    void runRegion(const std::atomic<bool> *cancel) { runPasses(1, cancel); }
+
+    // Takes over another region's faces and front; the front's edges are pivoted again (this
+    // time across the regions' border) by the next run(), as are this pivoter's own.
+    void absorb(Pivoter &other)
+    {
+        for (const SkinFace &f : other.m_faces)
+            addFace(f[0], f[1], f[2]);
+        for (const FrontEdge &fe : other.m_pool)
+            if (fe.alive)
+                addFrontEdge(fe.a, fe.b, fe.opposite, fe.center);
+        m_stats.seeds += other.m_stats.seeds;
+        m_stats.pivots += other.m_stats.pivots;
+    }
+
+    // Drops the region restriction and queues every edge of the front again.
+    void reopen()
+    {
+        m_region = nullptr;
+        for (const FrontEdge &fe : m_pool)
+            if (fe.alive)
+                m_queue.push_back(edgeKey(fe.a, fe.b));
+        for (FrontEdge &fe : m_pool)
+            fe.boundary = false;
     }
 
     std::vector<SkinFace> run(PivotStats *stats, const std::atomic<bool> *cancel)
     {
-        std::vector<int> order(m_s.size());
-        std::iota(order.begin(), order.end(), 0);
+        if (!runPasses(std::size(kPassFactors), cancel))
+            return {};
+        m_stats.boundaryEdges = int(m_front.size());
+        if (stats)
+            *stats = m_stats;
+        return std::move(m_faces);
+    }
+
+private:
+    bool inRegion(int v) const { return !m_region || (*m_region)[size_t(v)] == m_mine; }
+
+    // The first `passes` passes; false if cancelled.
+    bool runPasses(size_t passes, const std::atomic<bool> *cancel)
+    {
+        std::vector<int> order;
+        order.reserve(m_s.size());
+        for (int v = 0; v < int(m_s.size()); ++v)
+            if (inRegion(v))
+                order.push_back(v);
         std::sort(order.begin(), order.end(), [&](int i, int j) {
             return m_points[size_t(i)].z() > m_points[size_t(j)].z();
         });
         size_t next = 0;
         int counter = 0;
-        for (size_t pass = 0; pass < std::size(kPassFactors); ++pass) {
+        for (size_t pass = 0; pass < passes; ++pass) {
             if (pass > 0) {
                 // Bernardini's further passes: roll a ball of another size from every edge
                 // where the last one stopped.
@@ -119,7 +252,7 @@ public:
                 while (m_head < m_queue.size()) {
                     if ((++counter & 1023) == 0 && cancel
                         && cancel->load(std::memory_order_relaxed))
-                        return {};
+                        return false;
                     const std::uint64_t key = m_queue[m_head++];
                     const int *index = m_front.find(key);
                     if (!index || m_pool[size_t(*index)].boundary)
@@ -138,50 +271,12 @@ public:
                     break;
             }
         }
-        m_stats.boundaryEdges = int(m_front.size());
-        if (stats)
-            *stats = m_stats;
-        return std::move(m_faces);
+        return true;
     }
 
-private:
     double rho(int a, int b) const
     {
         return m_factor * std::max(m_s[size_t(a)].spacing, m_s[size_t(b)].spacing);
-    }
-
-    // Each sample's neighbours within two first-pass ball radii, nearest first. The queries
-    // are independent, so chunks of samples run on their own threads and are joined in order.
-    void buildNeighbours()
-    {
-        const PointIndex index(m_points);
-        const size_t n = m_s.size();
-        std::vector<std::vector<int>> lists(static_cast<size_t>(skinThreads()));
-        std::vector<size_t> counts(n, 0);
-        std::vector<size_t> chunkBegin(lists.size() + 1, n);
-        parallelChunks(n, kNeighbourChunk, [&](size_t begin, size_t end, int chunk) {
-            std::vector<std::pair<std::uint32_t, double>> found;
-            std::vector<int> &out = lists[size_t(chunk)];
-            chunkBegin[size_t(chunk)] = begin;
-            for (size_t i = begin; i < end; ++i) {
-                index.radius(m_points[i], 2 * m_factor * m_s[i].spacing, found);
-                std::sort(found.begin(), found.end(), [](const auto &x, const auto &y) {
-                    return x.second < y.second;
-                });
-                const size_t before = out.size();
-                for (const auto &[j, d2] : found)
-                    if (j != i)
-                        out.push_back(int(j));
-                counts[i] = out.size() - before;
-            }
-        });
-        m_nbrStart.assign(n + 1, 0);
-        for (size_t i = 0; i < n; ++i)
-            m_nbrStart[i + 1] = m_nbrStart[i] + counts[i];
-        m_nbrs.clear();
-        m_nbrs.reserve(m_nbrStart[n]);
-        for (const auto &list : lists) // chunks cover [0, n) in order
-            m_nbrs.insert(m_nbrs.end(), list.begin(), list.end());
     }
 
     bool normalsAgree(const Vec &n, int a, int b, int c) const
@@ -230,16 +325,25 @@ private:
 
     bool trySeed(int a)
     {
-        const size_t begin = m_nbrStart[size_t(a)];
-        const size_t end = std::min(m_nbrStart[size_t(a) + 1], begin + 12);
+        // The seed's other corners among a's nearest neighbours.
         const Vec &pa = m_points[size_t(a)];
-        for (size_t i = begin; i < end; ++i) {
-            const int b = m_nbrs[i];
-            if (m_used[size_t(b)])
+        std::vector<int> &nearest = m_seedNeighbours;
+        nearest.assign(m_nbrs.begin() + long(m_nbrStart[size_t(a)]),
+                       m_nbrs.begin() + long(m_nbrStart[size_t(a) + 1]));
+        const size_t end = std::min<size_t>(nearest.size(), kSeedNeighbours);
+        std::partial_sort(
+            nearest.begin(), nearest.begin() + long(end), nearest.end(), [&](int x, int y) {
+                const double dx = (m_points[size_t(x)] - pa).squaredNorm();
+                const double dy = (m_points[size_t(y)] - pa).squaredNorm();
+                return dx < dy || (dx == dy && x < y);
+            });
+        for (size_t i = 0; i < end; ++i) {
+            const int b = nearest[i];
+            if (m_used[size_t(b)] || !inRegion(b))
                 continue;
             for (size_t j = i + 1; j < end; ++j) {
-                int c = m_nbrs[j];
-                if (m_used[size_t(c)])
+                int c = nearest[j];
+                if (m_used[size_t(c)] || !inRegion(c))
                     continue;
                 int bb = b;
                 Vec n = (m_points[size_t(bb)] - pa).cross(m_points[size_t(c)] - pa);
@@ -351,7 +455,8 @@ private:
         // a sharp crease, where the ball is too big) is left to hole closing and refinement.
         if (best >= 0 && !isOnSolid(pa, pb, m_points[size_t(best)]))
             best = -1;
-        if (best < 0) {
+        // The ball reaches another region first: that region's pivoter builds on from there.
+        if (best < 0 || !inRegion(best)) {
             markBoundary(e);
             return;
         }
@@ -374,9 +479,11 @@ private:
     const SkinSolid &m_solid;
     double m_factor;
     double m_baseFactor;
-    std::vector<Vec> m_points;
-    std::vector<size_t> m_nbrStart;
-    std::vector<int> m_nbrs;
+    const std::vector<Vec> &m_points;
+    const std::vector<size_t> &m_nbrStart;
+    const std::vector<int> &m_nbrs;
+    const std::vector<int> *m_region; // region of each sample, or nullptr: no restriction
+    int m_mine;                       // the region this pivoter builds
     std::vector<char> m_used;
     std::vector<int> m_frontCount;
     std::vector<SkinFace> m_faces;
@@ -386,6 +493,7 @@ private:
     std::vector<std::uint64_t> m_queue; // front edges to pivot, first in first out
     size_t m_head = 0;                  // next entry of m_queue
     PivotStats m_stats;
+    std::vector<int> m_seedNeighbours; // trySeed()'s scratch list
 };
 
 } // namespace
@@ -398,8 +506,43 @@ std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
 {
     if (samples.size() < 3)
         return {};
-    Pivoter pivoter(samples, solid, radiusFactor);
-    return pivoter.run(stats, cancel);
+    std::vector<Vec> points;
+    points.reserve(samples.size());
+    for (const auto &s : samples)
+        points.push_back(s.position);
+    const Neighbours neighbours = findNeighbours(points, samples, radiusFactor);
+    const int regions
+        = int(std::min<size_t>(size_t(skinThreads()), samples.size() / pivotRegionSamples()));
+    if (regions <= 1) {
+        Pivoter pivoter(samples, points, neighbours, solid, radiusFactor);
+        return pivoter.run(stats, cancel);
+    }
+    // Large surfaces: the first pass runs on slabs of the samples side by side, then one
+    // pivoter takes the pieces over and pivots on across the slabs' borders and through the
+    // later passes. The slabs and the order of joining are fixed, so the result does not
+    // depend on the threads.
+    const std::vector<int> region = slabRegions(points, regions);
+    std::vector<std::optional<Pivoter>> parts(static_cast<size_t>(regions));
+    parallelTasks(parts.size(), [&](size_t r, int) {
+        parts[r].emplace(samples,
+                         points,
+                         neighbours,
+                         solid,
+                         radiusFactor,
+                         &region,
+                         int(r),
+                         r == 0 ? samples.size() : samples.size() / size_t(regions));
+        parts[r]->runRegion(cancel);
+    });
+    if (cancel && cancel->load(std::memory_order_relaxed))
+        return {};
+    Pivoter &whole = *parts[0];
+    for (size_t r = 1; r < parts.size(); ++r) {
+        whole.absorb(*parts[r]);
+        parts[r].reset();
+    }
+    whole.reopen();
+    return whole.run(stats, cancel);
 }
 
 } // namespace nereid

@@ -23,8 +23,9 @@ struct PivotStats
 // units). Seeds start at the unused sample of largest z; a seed ball must be empty and its centre
 // outside the solid. Every directed edge is used by at most one face, so edges are never shared
 // by more than two faces and orientation is consistent; the result may still have holes and
-// pinched vertices, which closeHoles() repairs. Returns faces over sample indices, or nothing if
-// cancelled.
+// pinched vertices, which closeHoles() repairs. Large sample sets are cut into slabs whose first
+// pass runs on all cores before one pivoter joins them (the same faces up to the order of ties).
+// Returns faces over sample indices, or nothing if cancelled.
 std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
                                 const SkinSolid &solid,
                                 double radiusFactor,

@@ -34,8 +34,10 @@ namespace {
 // Creatures by default: 200; fewer under AddressSanitizer, which is about 3x slower.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kDefaultCreatures = 60;
+constexpr int kSplitCreatures = 12;
 #else
 constexpr int kDefaultCreatures = 200;
+constexpr int kSplitCreatures = 40;
 #endif
 
 // Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
@@ -226,32 +228,21 @@ QByteArray describe(const SkinInput &in, double alpha, const Vec &q)
            + QByteArray::number(d3 < 1e300 ? std::abs(d3) / lr : -1, 'f', 3);
 }
 
-} // namespace
-
-class TestSkinProperties : public QObject
+// What a run over random creatures found.
+struct Summary
 {
-    Q_OBJECT
-
-private slots:
-    void randomCreatures();
-};
-
-void TestSkinProperties::randomCreatures()
-{
-    const int count = qEnvironmentVariableIsSet("NEREID_SKIN_CREATURES")
-                          ? qEnvironmentVariableIntValue("NEREID_SKIN_CREATURES")
-                          : kDefaultCreatures;
-    const int first = qEnvironmentVariableIntValue("NEREID_SKIN_FIRST");
-    int meshes = 0;
-    int failures = 0;
-    int watertight = 0;
-    int lies = 0;
-    int volumeMisses = 0;
+    int meshes = 0, failures = 0, watertight = 0, lies = 0, volumeMisses = 0, alphaOutOfRange = 0;
+    int unposed = 0; // poses the kinematics could not evaluate
     int fail[7] = {};
     double worstVolume = 0, worstMesh = 0, worstSolid = 0, minAngle = 180, totalMs = 0;
     double minAlpha = 1e300, maxAlpha = 0;
-    int alphaOutOfRange = 0;
     std::array<int, 7> histogram{};
+};
+
+// Skins creatures first .. first + count - 1 at two poses each and checks every mesh.
+Summary runCreatures(int first, int count)
+{
+    Summary sum;
     for (int i = first; i < first + count; ++i) {
         const auto shape = testing::CreatureShape(i % 4);
         const testing::Creature cr
@@ -262,21 +253,24 @@ void TestSkinProperties::randomCreatures()
                 poses.push_back(*other);
         for (size_t pose = 0; pose < poses.size(); ++pose) {
             const auto in = testing::evaluate(poses[pose]);
-            QVERIFY(in.has_value());
+            if (!in) {
+                ++sum.unposed;
+                continue;
+            }
             const SkinMesh m = buildSkin(*in, {});
-            const Verdict v = check(*in, m, &histogram);
-            ++meshes;
-            totalMs += m.ms;
-            minAlpha = std::min(minAlpha, m.alpha);
-            maxAlpha = std::max(maxAlpha, m.alpha);
+            const Verdict v = check(*in, m, &sum.histogram);
+            ++sum.meshes;
+            sum.totalMs += m.ms;
+            sum.minAlpha = std::min(sum.minAlpha, m.alpha);
+            sum.maxAlpha = std::max(sum.maxAlpha, m.alpha);
             if (!(m.alpha > 0 && m.alpha <= 1)) {
-                ++alphaOutOfRange;
+                ++sum.alphaOutOfRange;
                 qWarning("creature %d pose %zu: alpha %.6f", i, pose, m.alpha);
             }
-            worstVolume = std::max(worstVolume, v.volumeError);
-            worstMesh = std::max(worstMesh, v.worstMeshRatio);
-            worstSolid = std::max(worstSolid, v.worstSolidRatio);
-            minAngle = std::min(minAngle, v.minAngle);
+            sum.worstVolume = std::max(sum.worstVolume, v.volumeError);
+            sum.worstMesh = std::max(sum.worstMesh, v.worstMeshRatio);
+            sum.worstSolid = std::max(sum.worstSolid, v.worstSolidRatio);
+            sum.minAngle = std::min(sum.minAngle, v.minAngle);
             const bool flags[7] = {v.topology,
                                    v.outward,
                                    v.intersections,
@@ -285,11 +279,11 @@ void TestSkinProperties::randomCreatures()
                                    v.hausdorffSolid,
                                    v.angles};
             for (int k = 0; k < 7; ++k)
-                fail[k] += flags[k] ? 0 : 1;
+                sum.fail[k] += flags[k] ? 0 : 1;
             const bool closed = v.topology && v.outward && v.intersections;
-            watertight += closed ? 1 : 0;
+            sum.watertight += closed ? 1 : 0;
             if (m.watertight != closed) {
-                ++lies;
+                ++sum.lies;
                 qWarning("creature %d pose %zu: watertight flag %d but checks say %d",
                          i,
                          pose,
@@ -297,11 +291,11 @@ void TestSkinProperties::randomCreatures()
                          int(closed));
             }
             if (closed && !v.volume) {
-                ++volumeMisses;
+                ++sum.volumeMisses;
                 qWarning("creature %d pose %zu: volume error %.2e", i, pose, v.volumeError);
             }
             if (!v.ok()) {
-                ++failures;
+                ++sum.failures;
                 if (!qEnvironmentVariableIsSet("NEREID_SKIN_VERBOSE") && closed)
                     continue;
                 qWarning("creature %d (shape %d, %zu balls) pose %zu: topo %d out %d selfX %d "
@@ -325,61 +319,107 @@ void TestSkinProperties::randomCreatures()
             }
         }
     }
+    return sum;
+}
+
+} // namespace
+
+class TestSkinProperties : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void randomCreatures();
+    void splitPivoting();
+};
+
+void TestSkinProperties::randomCreatures()
+{
+    const int count = qEnvironmentVariableIsSet("NEREID_SKIN_CREATURES")
+                          ? qEnvironmentVariableIntValue("NEREID_SKIN_CREATURES")
+                          : kDefaultCreatures;
+    const int first = qEnvironmentVariableIntValue("NEREID_SKIN_FIRST");
+    const Summary sum = runCreatures(first, count);
     qInfo("%d creatures, %d meshes, %d failing; failures by check: topology %d, outward %d, "
           "self-intersections %d, volume %d, hausdorff mesh->solid %d, solid->mesh %d, angle %d",
           count,
-          meshes,
-          failures,
-          fail[0],
-          fail[1],
-          fail[2],
-          fail[3],
-          fail[4],
-          fail[5],
-          fail[6]);
+          sum.meshes,
+          sum.failures,
+          sum.fail[0],
+          sum.fail[1],
+          sum.fail[2],
+          sum.fail[3],
+          sum.fail[4],
+          sum.fail[5],
+          sum.fail[6]);
     qInfo("worst volume error %.2e, worst Hausdorff (fraction of local radius) mesh->solid %.4f "
           "solid->mesh %.4f, smallest angle %.2f deg, mean build %.1f ms",
-          worstVolume,
-          worstMesh,
-          worstSolid,
-          minAngle,
-          totalMs / std::max(1, meshes));
-    qInfo("alpha from %.4f to %.4f", minAlpha, maxAlpha);
+          sum.worstVolume,
+          sum.worstMesh,
+          sum.worstSolid,
+          sum.minAngle,
+          sum.totalMs / std::max(1, sum.meshes));
+    qInfo("alpha from %.4f to %.4f", sum.minAlpha, sum.maxAlpha);
     qInfo("smallest-angle histogram [0,5) [5,10) [10,15) [15,20) [20,30) [30,45) [45,60]: %d %d "
           "%d %d %d %d %d",
-          histogram[0],
-          histogram[1],
-          histogram[2],
-          histogram[3],
-          histogram[4],
-          histogram[5],
-          histogram[6]);
+          sum.histogram[0],
+          sum.histogram[1],
+          sum.histogram[2],
+          sum.histogram[3],
+          sum.histogram[4],
+          sum.histogram[5],
+          sum.histogram[6]);
     qInfo("watertight %d of %d (%.1f%%); meeting every property %d (%.1f%%)",
-          watertight,
-          meshes,
-          100.0 * watertight / std::max(1, meshes),
-          meshes - failures,
-          100.0 * (meshes - failures) / std::max(1, meshes));
-    QCOMPARE(lies, 0);
-    QCOMPARE(volumeMisses, 0);
-    QCOMPARE(alphaOutOfRange, 0);
+          sum.watertight,
+          sum.meshes,
+          100.0 * sum.watertight / std::max(1, sum.meshes),
+          sum.meshes - sum.failures,
+          100.0 * (sum.meshes - sum.failures) / std::max(1, sum.meshes));
+    QCOMPARE(sum.unposed, 0);
+    QCOMPARE(sum.lies, 0);
+    QCOMPARE(sum.volumeMisses, 0);
+    QCOMPARE(sum.alphaOutOfRange, 0);
     QVERIFY2(
-        watertight == meshes,
-        qPrintable(QStringLiteral("only %1 of %2 meshes watertight").arg(watertight).arg(meshes)));
+        sum.watertight == sum.meshes,
+        qPrintable(
+            QStringLiteral("only %1 of %2 meshes watertight").arg(sum.watertight).arg(sum.meshes)));
     // Floors below the bounds (see the top of the file): they catch a step back.
-    QVERIFY2(meshes - failures >= 0.8 * meshes,
+    QVERIFY2(sum.meshes - sum.failures >= 0.8 * sum.meshes,
              qPrintable(QStringLiteral("only %1 of %2 meshes meet every property")
-                            .arg(meshes - failures)
-                            .arg(meshes)));
-    QVERIFY2(worstMesh <= 0.5 && worstSolid <= 0.5,
+                            .arg(sum.meshes - sum.failures)
+                            .arg(sum.meshes)));
+    QVERIFY2(sum.worstMesh <= 0.5 && sum.worstSolid <= 0.5,
              qPrintable(QStringLiteral("worst Hausdorff distance %1 / %2 local radii")
-                            .arg(worstMesh)
-                            .arg(worstSolid)));
-    const int triangles = std::accumulate(histogram.begin(), histogram.end(), 0);
-    QVERIFY2(histogram[0] * 10000 < triangles,
+                            .arg(sum.worstMesh)
+                            .arg(sum.worstSolid)));
+    const int triangles = std::accumulate(sum.histogram.begin(), sum.histogram.end(), 0);
+    QVERIFY2(sum.histogram[0] * 10000 < triangles,
              qPrintable(QStringLiteral("%1 of %2 triangles have an angle under 5 degrees")
-                            .arg(histogram[0])
+                            .arg(sum.histogram[0])
                             .arg(triangles)));
+}
+
+// Ball pivoting splits large surfaces into slabs pivoted side by side and joined (the octopus,
+// at the default resolution); forced onto these small creatures, the joined meshes must hold
+// what every mesh holds.
+void TestSkinProperties::splitPivoting()
+{
+    qputenv("NEREID_SKIN_PIVOT_REGION", "400");
+    const Summary sum = runCreatures(0, kSplitCreatures);
+    qunsetenv("NEREID_SKIN_PIVOT_REGION");
+    qInfo("split pivoting: %d meshes, watertight %d, meeting every property %d, worst Hausdorff "
+          "%.4f / %.4f",
+          sum.meshes,
+          sum.watertight,
+          sum.meshes - sum.failures,
+          sum.worstMesh,
+          sum.worstSolid);
+    QCOMPARE(sum.unposed, 0);
+    QCOMPARE(sum.lies, 0);
+    QCOMPARE(sum.volumeMisses, 0);
+    QCOMPARE(sum.watertight, sum.meshes);
+    QVERIFY(sum.meshes - sum.failures >= 0.65 * sum.meshes);
+    QVERIFY(sum.worstMesh <= 0.5 && sum.worstSolid <= 0.5);
 }
 
 QTEST_GUILESS_MAIN(TestSkinProperties)
