@@ -85,21 +85,39 @@ struct Neighbourhood
     const std::vector<Vec> &points;
     const std::vector<SkinFace> &faces;
     PointIndex index{points};
-    std::vector<std::vector<int>> vertexFaces;
+    // The faces of each vertex as a list threaded through the faces' corners (corner 3f + k is
+    // corner k of face f): a vector per vertex cost an allocation each.
+    std::vector<int> lastCorner; // per vertex, or -1
+    std::vector<int> nextCorner; // per corner: the same vertex's previous corner, or -1
     std::vector<std::pair<std::uint32_t, double>> found;
 
     Neighbourhood(const std::vector<Vec> &p, const std::vector<SkinFace> &f)
         : points(p)
         , faces(f)
-        , vertexFaces(p.size())
+        , lastCorner(p.size(), -1)
     {
+        nextCorner.reserve(3 * f.size() + 64);
         for (size_t i = 0; i < f.size(); ++i)
             added(int(i));
     }
     void added(int face)
     {
-        for (int v : faces[size_t(face)])
-            vertexFaces[size_t(v)].push_back(face);
+        nextCorner.resize(3 * size_t(face) + 3, -1);
+        for (int k = 0; k < 3; ++k) {
+            const size_t v = size_t(faces[size_t(face)][size_t(k)]);
+            if (v >= lastCorner.size())
+                lastCorner.resize(v + 1, -1);
+            const int corner = 3 * face + k;
+            nextCorner[size_t(corner)] = lastCorner[v];
+            lastCorner[v] = corner;
+        }
+    }
+    // Calls f(face) for every face of vertex v.
+    template<typename F>
+    void forFacesOf(std::uint32_t v, F &&f) const
+    {
+        for (int c = v < lastCorner.size() ? lastCorner[v] : -1; c >= 0; c = nextCorner[size_t(c)])
+            f(c / 3);
     }
     // Would face (a, b, c) cross an existing face?
     bool crosses(int a, int b, int c)
@@ -110,10 +128,13 @@ struct Neighbourhood
             = 1.5 * std::max({(pa - centre).norm(), (pb - centre).norm(), (pc - centre).norm()});
         index.radius(centre, reach, found);
         const SkinFace ear{a, b, c};
-        for (const auto &[v, d2] : found)
-            for (int f : vertexFaces[v])
-                if (trianglesIntersect(points, ear, faces[size_t(f)]))
-                    return true;
+        bool hit = false;
+        for (const auto &[v, d2] : found) {
+            forFacesOf(
+                v, [&](int f) { hit = hit || trianglesIntersect(points, ear, faces[size_t(f)]); });
+            if (hit)
+                return true;
+        }
         return false;
     }
 };
@@ -302,12 +323,13 @@ std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> 
         near.index.radius(centre, reach, near.found);
         seen.clear();
         for (const auto &[v, d2] : near.found)
-            for (int g : near.vertexFaces[v])
+            near.forFacesOf(v, [&](int g) {
                 if (size_t(g) != f && std::find(seen.begin(), seen.end(), g) == seen.end()) {
                     seen.push_back(g);
                     if (trianglesIntersect(points, t, faces[size_t(g)]))
                         out.emplace_back(int(f), g);
                 }
+            });
     }
     return out;
 }
