@@ -416,6 +416,12 @@ private:
         const Vec m = 0.5 * (pa + pb);
         const Vec axis = (pb - pa).normalized();
         const double r = rho(a, b);
+        const double orbit2 = r * r - 0.25 * (pb - pa).squaredNorm();
+        if (orbit2 < 0) { // no ball of this radius holds the edge
+            markBoundary(e);
+            return;
+        }
+        const double orbit = std::sqrt(orbit2);
         // The ball of face (a, b, opposite) for this edge's radius, where it fits.
         Vec start = e.center;
         ballCenter(pa, pb, m_points[size_t(e.opposite)], r, &start);
@@ -431,7 +437,13 @@ private:
             if (k == a || k == b || k == e.opposite)
                 continue;
             const Vec &pk = m_points[size_t(k)];
-            if ((pk - m).squaredNorm() > 4 * r * r)
+            // A ball of radius r through a and b has its centre on a circle of radius
+            // `orbit` round the edge; it can touch k only if k is within r of that circle (the
+            // cheap half of what ballCenter() decides).
+            const Vec v = pk - m;
+            const double along = v.dot(axis);
+            const double across = std::sqrt(std::max(0.0, v.squaredNorm() - along * along));
+            if ((across - orbit) * (across - orbit) + along * along > r * r * (1 + 1e-9))
                 continue;
             // The new face is (b, a, k).
             const Vec n = (pa - pb).cross(pk - pb);
