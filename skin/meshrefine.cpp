@@ -587,6 +587,7 @@ private:
     // thinnest of the two triangles fatter without standing further off the solid.
     void flipPass()
     {
+        cacheMidDeviations();
         for (size_t f = 0; f < m_f.size(); ++f) {
             for (int k = 0; k < 3; ++k) {
                 const SkinFace t = m_f[f];
@@ -595,6 +596,37 @@ private:
                     ++stats.flips;
             }
         }
+        m_midIndex = EdgeTable();
+        m_midDeviation = {};
+    }
+
+    // The deviation of the midpoint of every edge that does not lie on one smooth piece, on
+    // all cores: the flip test asks it of nearly every such edge, and no flip moves a vertex.
+    void cacheMidDeviations()
+    {
+        std::vector<std::pair<int, int>> edges;
+        for (const SkinFace &t : m_f)
+            for (int k = 0; k < 3; ++k) {
+                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                if (a < b && !onOneSurface(a, b)) // each edge once: a < b in one of its faces
+                    edges.emplace_back(a, b);
+            }
+        m_midDeviation.resize(edges.size());
+        parallelChunks(edges.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
+            for (size_t i = begin; i < end; ++i)
+                m_midDeviation[i]
+                    = deviation(0.5 * (m_p[size_t(edges[i].first)] + m_p[size_t(edges[i].second)]));
+        });
+        m_midIndex = EdgeTable(edges.size() * 2);
+        for (size_t i = 0; i < edges.size(); ++i)
+            m_midIndex.insert(EdgeTable::key(edges[i].first, edges[i].second), int(i));
+    }
+    // Deviation of edge (a, b)'s midpoint (from the cache while it is filled).
+    double midDeviation(int a, int b) const
+    {
+        if (const int *i = m_midIndex.find(EdgeTable::key(std::min(a, b), std::max(a, b))))
+            return m_midDeviation[size_t(*i)];
+        return deviation(0.5 * (m_p[size_t(a)] + m_p[size_t(b)]));
     }
 
     void link(int f)
@@ -1026,7 +1058,7 @@ private:
         double angleAfter = angleBefore < kFlipAngle ? flippedAngle() : -1;
         const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
         if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation
-            && (onOneSurface(a, b) || deviation(0.5 * (pa + pb)) <= m_maxDeviation))
+            && (onOneSurface(a, b) || midDeviation(a, b) <= m_maxDeviation))
             return false;
         if (faceOf(c, d) >= 0 || faceOf(d, c) >= 0)
             return false;
@@ -1061,6 +1093,8 @@ private:
     std::vector<int> m_faceCount;       // faces of each vertex (more than its fan's at a pinch)
     std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
     std::vector<double> m_faceAngle;    // faceAngle()'s cache; negative: not known
+    EdgeTable m_midIndex; // edge (a < b) -> its entry in m_midDeviation, in flipPass()
+    std::vector<double> m_midDeviation; // midDeviation()'s cache
     std::vector<int> m_changed;         // faces changed or made in this round
 };
 
