@@ -145,18 +145,24 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
         start[c + 1] += start[c];
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     std::vector<std::uint32_t> members(start.back());
-    // Filled in order of the boxes' low x, so each cell's list can be swept along x.
-    std::vector<std::pair<double, std::uint32_t>> byX(n);
-    for (std::size_t i = 0; i < n; ++i)
-        byX[i] = {box[i].lo[0], std::uint32_t(i)};
-    std::sort(byX.begin(), byX.end());
-    for (const auto &[x, i] : byX) {
+    for (std::size_t i = 0; i < n; ++i) {
         const Box &b = box[i];
         for (auto z = b.cellLo[2]; z <= b.cellHi[2]; ++z)
             for (auto y = b.cellLo[1]; y <= b.cellHi[1]; ++y)
                 for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
                     members[fill[cellIndex(x, y, z)]++] = std::uint32_t(i);
     }
+    // Each cell's list in order of the boxes' low x, so it can be swept along x (the lists are
+    // short: sorted one by one, on all cores).
+    parallelChunks(cellCount, kCellsPerTask, [&](std::size_t begin, std::size_t end, int) {
+        for (std::size_t c = begin; c < end; ++c)
+            std::sort(members.begin() + long(start[c]),
+                      members.begin() + long(start[c + 1]),
+                      [&](std::uint32_t i, std::uint32_t j) {
+                          return box[i].lo[0] < box[j].lo[0]
+                                 || (box[i].lo[0] == box[j].lo[0] && i < j);
+                      });
+    });
 
     std::atomic<std::size_t> found{0};
     std::vector<std::vector<std::pair<int, int>>> perWorker(
