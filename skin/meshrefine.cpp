@@ -588,14 +588,48 @@ private:
     void flipPass()
     {
         cacheMidDeviations();
-        for (size_t f = 0; f < m_f.size(); ++f) {
+        // What flipEdge() sees at a glance, for every edge at once on all cores (the faces'
+        // caches first): in the pass, an edge the glance settled is passed over while neither
+        // of its faces has changed.
+        const size_t faces = m_f.size();
+        m_faceAngle.resize(std::max(m_faceAngle.size(), faces), -1);
+        m_faceDeviation.resize(std::max(m_faceDeviation.size(), faces), -1);
+        parallelChunks(faces, kDeviationChunk, [&](size_t begin, size_t end, int) {
+            for (size_t f = begin; f < end; ++f) {
+                if (m_faceAngle[f] < 0)
+                    m_faceAngle[f] = thinnest(m_f[f]);
+                if (m_faceDeviation[f] < 0)
+                    m_faceDeviation[f] = float(deviation(centre(m_f[f])));
+            }
+        });
+        std::vector<int> settledAcross(3 * faces, -1); // per face corner k: the face across
+                                                       // edge k if the glance settled it
+        parallelChunks(faces, kDeviationChunk, [&](size_t begin, size_t end, int) {
+            for (size_t f = begin; f < end; ++f)
+                for (int k = 0; k < 3; ++k) {
+                    const SkinFace &t = m_f[f];
+                    const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                    const int g = a < b ? faceOf(b, a) : -1;
+                    if (g < 0)
+                        continue;
+                    const int c = third(t, a, b), d = third(m_f[size_t(g)], a, b);
+                    if (c != d && staysAtAGlance(a, b, c, d, int(f), g))
+                        settledAcross[3 * f + size_t(k)] = g;
+                }
+        });
+        m_replaced.assign(faces, 0);
+        for (size_t f = 0; f < faces; ++f) {
             for (int k = 0; k < 3; ++k) {
                 const SkinFace t = m_f[f];
                 const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                const int g = settledAcross[3 * f + size_t(k)];
+                if (g >= 0 && !m_replaced[f] && !m_replaced[size_t(g)])
+                    continue;
                 if (a < b && flipEdge(a, b))
                     ++stats.flips;
             }
         }
+        m_replaced = {};
         m_midIndex = EdgeTable();
         m_midDeviation = {};
     }
@@ -807,8 +841,11 @@ private:
             ++stats.rejected;
             return false;
         }
-        for (int f : used)
+        for (int f : used) {
             link(f);
+            if (size_t(f) < m_replaced.size())
+                m_replaced[size_t(f)] = 1;
+        }
         forgetDeviation(used);
         if (touched)
             touched->insert(touched->end(), used.begin(), used.end());
@@ -1041,6 +1078,26 @@ private:
         return true;
     }
 
+    // The smallest angle of the two faces that flipping edge (a, b) between c and d would make.
+    double flippedAngle(int a, int b, int c, int d) const
+    {
+        const Vec &pa = m_p[size_t(a)], &pb = m_p[size_t(b)], &pc = m_p[size_t(c)],
+                  &pd = m_p[size_t(d)];
+        return std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc));
+    }
+
+    // Does edge (a, b) between faces f1 (a -> b, third corner c) and f2 (third corner d) stay
+    // as it is at first sight: both faces fat and on the solid, the edge not bridging a crease?
+    // Reads the faces' caches (filled), so it may run on several threads at once.
+    bool staysAtAGlance(int a, int b, int c, int d, int f1, int f2) const
+    {
+        const double angleBefore = std::min(m_faceAngle[size_t(f1)], m_faceAngle[size_t(f2)]);
+        const bool thin = angleBefore < kFlipAngle && flippedAngle(a, b, c, d) > angleBefore + 1e-3;
+        return !thin && m_faceDeviation[size_t(f1)] <= m_maxDeviation
+               && m_faceDeviation[size_t(f2)] <= m_maxDeviation
+               && (onOneSurface(a, b) || midDeviation(a, b) <= m_maxDeviation);
+    }
+
     bool flipEdge(int a, int b)
     {
         const int f1 = faceOf(a, b), f2 = faceOf(b, a);
@@ -1052,18 +1109,17 @@ private:
         const Vec &pa = m_p[size_t(a)], &pb = m_p[size_t(b)], &pc = m_p[size_t(c)],
                   &pd = m_p[size_t(d)];
         // Cheap tests first: most edges have fat faces on the solid and stay.
-        const double angleBefore = std::min(faceAngle(f1), faceAngle(f2));
-        const auto flippedAngle
-            = [&] { return std::min(smallestAngle(pc, pa, pd), smallestAngle(pd, pb, pc)); };
-        double angleAfter = angleBefore < kFlipAngle ? flippedAngle() : -1;
-        const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
-        if (!thin && faceDeviation(f1) <= m_maxDeviation && faceDeviation(f2) <= m_maxDeviation
-            && (onOneSurface(a, b) || midDeviation(a, b) <= m_maxDeviation))
+        for (int f : {f1, f2}) { // fill what the glance reads
+            faceAngle(f);
+            faceDeviation(f);
+        }
+        if (staysAtAGlance(a, b, c, d, f1, f2))
             return false;
         if (faceOf(c, d) >= 0 || faceOf(d, c) >= 0)
             return false;
-        if (angleAfter < 0)
-            angleAfter = flippedAngle();
+        const double angleBefore = std::min(faceAngle(f1), faceAngle(f2));
+        const double angleAfter = flippedAngle(a, b, c, d);
+        const bool thin = angleBefore < kFlipAngle && angleAfter > angleBefore + 1e-3;
         const auto standOff = [&](const Vec &p, const Vec &q, const Vec &r, const Vec &x) {
             return std::max(
                 {deviation(0.5 * (p + q)), deviation((p + q + r) / 3), deviation((p + q + x) / 3)});
@@ -1095,6 +1151,7 @@ private:
     std::vector<double> m_faceAngle;    // faceAngle()'s cache; negative: not known
     EdgeTable m_midIndex; // edge (a < b) -> its entry in m_midDeviation, in flipPass()
     std::vector<double> m_midDeviation; // midDeviation()'s cache
+    std::vector<char> m_replaced;       // faces replaced during flipPass()
     std::vector<int> m_changed;         // faces changed or made in this round
 };
 
