@@ -87,8 +87,8 @@ struct FrontEdge
     bool alive = true; // still on the front (not glued or pivoted)
 };
 
-// Each sample's neighbours within two first-pass ball radii (in no particular order): the samples of
-// m_start[i] .. m_start[i + 1] in `list`.
+// Each sample's neighbours within two first-pass ball radii, in no particular order: those of
+// sample i are list[start[i]] .. list[start[i + 1] - 1].
 struct Neighbours
 {
     std::vector<size_t> start;

@@ -186,8 +186,8 @@ Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histog
 }
 
 // Where a point lies, for the verbose report: its nearest primitive (a ball's radius, or a
-// cone's two radii), its signed distance and the gaps to the second and third nearest primitives, in
-// local radii (a small gap means a crease or a seam).
+// cone's two radii), its signed distance and the gaps to the second and third nearest
+// primitives, in local radii (a small gap means a crease or a seam; two, a corner).
 QByteArray describe(const SkinInput &in, double alpha, const Vec &q)
 {
     const SkinSolid solid(in, alpha);
