@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <span>
 #include <unordered_map>
 
 namespace nereid {
@@ -342,10 +343,21 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
     {
         int face, slot;
     };
-    std::vector<std::vector<Corner>> corners(points.size());
-    for (size_t f = 0; f < faces.size(); ++f)
-        for (int k = 0; k < 3; ++k)
-            corners[size_t(faces[f][size_t(k)])].push_back({int(f), k});
+    // Each vertex's corners, in face order, as one array cut by vertex (counting sort).
+    std::vector<size_t> firstCorner(points.size() + 1, 0);
+    for (const SkinFace &f : faces)
+        for (int v : f)
+            ++firstCorner[size_t(v) + 1];
+    for (size_t v = 0; v < points.size(); ++v)
+        firstCorner[v + 1] += firstCorner[v];
+    std::vector<Corner> corners(firstCorner.back());
+    {
+        std::vector<size_t> fill(firstCorner.begin(), firstCorner.end() - 1);
+        for (size_t f = 0; f < faces.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                corners[fill[size_t(faces[f][size_t(k)])]++] = {int(f), k};
+    }
+    UnionFind group;
     int added = 0;
     struct Pull
     {
@@ -355,11 +367,12 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
     std::vector<Pull> pulled;
     const size_t original = points.size();
     for (size_t v = 0; v < original; ++v) {
-        auto &list = corners[v];
+        const std::span<const Corner> list(corners.data() + firstCorner[v],
+                                           firstCorner[v + 1] - firstCorner[v]);
         if (list.size() < 2)
             continue;
         // Union the faces around v that share an edge at v.
-        UnionFind group(list.size());
+        group.reset(list.size());
         const auto next
             = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 1) % 3)]; };
         const auto prev

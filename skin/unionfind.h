@@ -11,9 +11,12 @@ namespace nereid {
 class UnionFind
 {
 public:
-    explicit UnionFind(std::size_t n)
-        : m_parent(n)
+    explicit UnionFind(std::size_t n = 0) { reset(n); }
+
+    // Starts over with n singletons (keeping the storage, for loops that reuse one).
+    void reset(std::size_t n)
     {
+        m_parent.resize(n);
         std::iota(m_parent.begin(), m_parent.end(), 0);
     }
 
