@@ -59,6 +59,17 @@ std::size_t pivotRegionSamples()
     const int env = qEnvironmentVariableIntValue("NEREID_SKIN_PIVOT_REGION");
     return env > 0 ? std::size_t(env) : 6000;
 }
+// How many slabs n samples are cut into: a power of two up to kMaxSlabs, by the number of
+// samples alone, so the mesh is the same whatever the number of threads.
+constexpr int kMaxSlabs = 8;
+int slabCount(std::size_t n)
+{
+    const std::size_t most = std::min<std::size_t>(kMaxSlabs, n / pivotRegionSamples());
+    int slabs = 1;
+    while (std::size_t(2 * slabs) <= most)
+        slabs *= 2;
+    return slabs;
+}
 
 // Centre of the ball of radius rho through p0, p1, p2 on the side of the triangle's normal
 // (counter-clockwise order). False if the triangle is degenerate or too large for the ball.
@@ -523,16 +534,15 @@ std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
     for (const auto &s : samples)
         points.push_back(s.position);
     const Neighbours neighbours = findNeighbours(points, samples, radiusFactor);
-    const int regions
-        = int(std::min<size_t>(size_t(skinThreads()), samples.size() / pivotRegionSamples()));
+    const int regions = slabCount(samples.size());
     if (regions <= 1) {
         Pivoter pivoter(samples, points, neighbours, solid, radiusFactor);
         return pivoter.run(stats, cancel);
     }
     // Large surfaces: the first pass runs on slabs of the samples side by side, then one
     // pivoter takes the pieces over and pivots on across the slabs' borders and through the
-    // later passes. The slabs and the order of joining are fixed, so the result does not
-    // depend on the threads.
+    // later passes. The slabs and the order of joining depend on the samples only, so the
+    // result does not depend on the threads.
     const std::vector<int> region = slabRegions(points, regions);
     std::vector<std::optional<Pivoter>> parts(static_cast<size_t>(regions));
     parallelTasks(parts.size(), [&](size_t r, int) {

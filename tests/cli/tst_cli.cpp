@@ -19,9 +19,14 @@ struct Run
     QByteArray out, err;
 };
 
-Run cli(const QStringList &arguments)
+// Runs nereid-cli, with `environment` added to the test's own.
+Run cli(const QStringList &arguments, const QList<QPair<QString, QString>> &environment = {})
 {
     QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const auto &[name, value] : environment)
+        env.insert(name, value);
+    process.setProcessEnvironment(env);
     process.start(QStringLiteral(NEREID_CLI), arguments);
     process.waitForFinished(120000);
     return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
@@ -71,6 +76,7 @@ private Q_SLOTS:
     void skinFrames();
     void skinUsage();
     void skinFollowsDocumentPreserveVolume();
+    void skinSameOnAnyThreadCount();
 };
 
 void TestCli::usage_data()
@@ -390,6 +396,31 @@ void TestCli::skinFollowsDocumentPreserveVolume()
     QVERIFY(std::abs(kept.value(QStringLiteral("volume")).toDouble()
                      - kept.value(QStringLiteral("target_volume")).toDouble())
             < 1e-3 * kept.value(QStringLiteral("target_volume")).toDouble());
+}
+
+// The skin's parallel stages (slabs of ball pivoting among them, forced onto the fish here) must
+// give the same mesh byte for byte whether they run on one thread or several.
+void TestCli::skinSameOnAnyThreadCount()
+{
+    QTemporaryDir dir;
+    QByteArray meshes[2];
+    for (int threads : {1, 2}) {
+        const QString out = dir.filePath(QStringLiteral("fish-%1.off").arg(threads));
+        const Run run = cli({QStringLiteral("skin"),
+                             QStringLiteral(NEREID_CREATURES "/fish.nereid"),
+                             QStringLiteral("-o"),
+                             out},
+                            {{QStringLiteral("NEREID_SKIN_THREADS"), QString::number(threads)},
+                             {QStringLiteral("NEREID_SKIN_PIVOT_REGION"), QStringLiteral("1000")}});
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY(
+            QJsonDocument::fromJson(run.out).object().value(QStringLiteral("watertight")).toBool());
+        QFile file(out);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        meshes[threads - 1] = file.readAll();
+    }
+    QVERIFY(meshes[0].size() > 1000);
+    QVERIFY(meshes[0] == meshes[1]);
 }
 
 QTEST_GUILESS_MAIN(TestCli)
