@@ -12,7 +12,8 @@
 // has an angle under 5 degrees. NEREID_SKIN_VERBOSE=2 says where the worst points of each
 // failing mesh lie.
 // NEREID_SKIN_CREATURES overrides the creature count (200; 60 under ASan), NEREID_SKIN_FIRST the
-// first seed.
+// first seed. splitPivoting runs the first 40 (12 under ASan) again with ball pivoting's slabs
+// forced on, held to the same guarantees and a floor of 65%.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
