@@ -918,23 +918,34 @@ private:
             *out = sample;
             *face = nearest;
         };
+        // Corners first: near one, the creases running into it are looked for from the
+        // middles between t's centre and corners too (from the centre alone the projection
+        // lands on one end of the crease, and the pit beside the corner goes unseen).
+        bool nearCorner = false;
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j)
+                for (int k = j + 1; k < n; ++k) {
+                    const int a = prims[size_t(i)], b = prims[size_t(j)], d = prims[size_t(k)];
+                    if (m_solid.isSmoothNeighbour(a, b) || m_solid.isSmoothNeighbour(a, d)
+                        || m_solid.isSmoothNeighbour(b, d))
+                        continue;
+                    Vec x = c;
+                    if (!projectToCorner(m_solid, a, b, d, x, reach))
+                        continue;
+                    nearCorner = true;
+                    if (coveringPrimitive(m_solid, x, a, b, d) < 0)
+                        consider(cornerSample(m_solid, a, b, d, x, smallestSpacing(t)));
+                }
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j) {
                 const int a = prims[size_t(i)], b = prims[size_t(j)];
                 if (m_solid.isSmoothNeighbour(a, b))
                     continue;
-                Vec x = c;
-                if (projectToCrease(m_solid, a, b, x, reach)
-                    && coveringPrimitive(m_solid, x, a, b) < 0)
-                    consider(creaseSample(m_solid, a, b, x, smallestSpacing(t)));
-                for (int k = j + 1; k < n; ++k) {
-                    const int d = prims[size_t(k)];
-                    if (m_solid.isSmoothNeighbour(a, d) || m_solid.isSmoothNeighbour(b, d))
-                        continue;
-                    x = c;
-                    if (projectToCorner(m_solid, a, b, d, x, reach)
-                        && coveringPrimitive(m_solid, x, a, b, d) < 0)
-                        consider(cornerSample(m_solid, a, b, d, x, smallestSpacing(t)));
+                for (int from = nearCorner ? 0 : 3; from < 4; ++from) {
+                    Vec x = from == 3 ? c : Vec(0.5 * (c + m_p[size_t(t[size_t(from)])]));
+                    if (projectToCrease(m_solid, a, b, x, reach)
+                        && coveringPrimitive(m_solid, x, a, b) < 0)
+                        consider(creaseSample(m_solid, a, b, x, smallestSpacing(t)));
                 }
             }
         return found;
