@@ -157,9 +157,9 @@ double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::V
     // Coordinate along the side's generatrix, 0 at A's tangent circle, d*cb at B's.
     const double q = x * cb - y * sb;
     if (q < 0)
-        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].first)]);
+        return sphere(m_balls[size_t(coneBalls(prim).first)]);
     if (q > f.d * cb)
-        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].second)]);
+        return sphere(m_balls[size_t(coneBalls(prim).second)]);
     if (grad) {
         const Eigen::Vector3d w = y > 1e-300 ? Eigen::Vector3d(radial / y) : anyPerpendicular(u);
         *grad = sb * u + cb * w;
@@ -228,7 +228,7 @@ Eigen::Vector3d SkinSolid::conePoint(int prim,
     const Eigen::Vector3d m = f.sb * f.u + f.cb * w;
     if (normal)
         *normal = m;
-    const SkinBall &B = m_balls[size_t(m_links[size_t(prim - ballCount())].second)];
+    const SkinBall &B = m_balls[size_t(coneBalls(prim).second)];
     return (1 - t) * (f.a + f.ra * m) + t * (B.center + f.rb * m);
 }
 
