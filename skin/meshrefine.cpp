@@ -234,44 +234,6 @@ int coveringPrimitive(const SkinSolid &solid, const Vec &x, int own, int skip, i
     return cover;
 }
 
-// A sample at point q of the crease of primitives a and b.
-SkinSample creaseSample(const SkinSolid &solid, int a, int b, const Vec &q, double spacing)
-{
-    SkinSample s;
-    s.kind = SampleKind::Crease;
-    s.prim = std::min(a, b);
-    s.prim2 = std::max(a, b);
-    s.position = q;
-    Vec ga, gb;
-    solid.primitiveDistance(s.prim, q, &ga);
-    solid.primitiveDistance(s.prim2, q, &gb);
-    s.normal = (ga + gb).normalized();
-    s.spacing = spacing;
-    s.nearSeam = true;
-    return s;
-}
-
-// A sample at point q where the surfaces of primitives a, b and c meet.
-SkinSample cornerSample(const SkinSolid &solid, int a, int b, int c, const Vec &q, double spacing)
-{
-    SkinSample s;
-    s.kind = SampleKind::Corner;
-    s.prim = a;
-    s.prim2 = b;
-    s.prim3 = c;
-    s.position = q;
-    Vec normal = Vec::Zero();
-    for (int prim : {a, b, c}) {
-        Vec g;
-        solid.primitiveDistance(prim, q, &g);
-        normal += g;
-    }
-    s.normal = normal.normalized();
-    s.spacing = spacing;
-    s.nearSeam = true;
-    return s;
-}
-
 class Refiner
 {
 public:

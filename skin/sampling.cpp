@@ -123,6 +123,44 @@ bool projectToCorner(
     return true;
 }
 
+SkinSample creaseSample(
+    const SkinSolid &solid, int a, int b, const Eigen::Vector3d &q, double spacing)
+{
+    SkinSample s;
+    s.kind = SampleKind::Crease;
+    s.prim = std::min(a, b);
+    s.prim2 = std::max(a, b);
+    s.position = q;
+    Eigen::Vector3d ga, gb;
+    solid.primitiveDistance(s.prim, q, &ga);
+    solid.primitiveDistance(s.prim2, q, &gb);
+    s.normal = (ga + gb).normalized();
+    s.spacing = spacing;
+    s.nearSeam = true;
+    return s;
+}
+
+SkinSample cornerSample(
+    const SkinSolid &solid, int a, int b, int c, const Eigen::Vector3d &q, double spacing)
+{
+    SkinSample s;
+    s.kind = SampleKind::Corner;
+    s.prim = a;
+    s.prim2 = b;
+    s.prim3 = c;
+    s.position = q;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (int prim : {a, b, c}) {
+        Eigen::Vector3d g;
+        solid.primitiveDistance(prim, q, &g);
+        normal += g;
+    }
+    s.normal = normal.normalized();
+    s.spacing = spacing;
+    s.nearSeam = true;
+    return s;
+}
+
 bool placeSample(const SkinSolid &solid, SkinSample &s)
 {
     switch (s.kind) {
@@ -145,11 +183,8 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
         Eigen::Vector3d q = s.position;
         if (!projectToCrease(solid, s.prim, s.prim2, q, 4 * s.spacing))
             return false;
-        Eigen::Vector3d ga, gb;
-        solid.primitiveDistance(s.prim, q, &ga);
-        solid.primitiveDistance(s.prim2, q, &gb);
         s.position = q;
-        s.normal = (ga + gb).normalized();
+        s.normal = creaseSample(solid, s.prim, s.prim2, q, s.spacing).normal;
         return true;
     }
     case SampleKind::Corner: {
@@ -157,14 +192,8 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
         if (!projectToCorner(solid, s.prim, s.prim2, s.prim3, q, 4 * s.spacing)
             && !projectToCrease(solid, s.prim, s.prim2, q, 4 * s.spacing))
             return false;
-        Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-        for (int prim : {s.prim, s.prim2, s.prim3}) {
-            Eigen::Vector3d g;
-            solid.primitiveDistance(prim, q, &g);
-            normal += g;
-        }
         s.position = q;
-        s.normal = normal.normalized();
+        s.normal = cornerSample(solid, s.prim, s.prim2, s.prim3, q, s.spacing).normal;
         return true;
     }
     }
@@ -260,18 +289,7 @@ void samplePrimitive(
             });
             if (!onSurface)
                 continue;
-            SkinSample c;
-            c.kind = SampleKind::Crease;
-            c.prim = std::min(own, other);
-            c.prim2 = std::max(own, other);
-            c.position = q;
-            Eigen::Vector3d ga, gb;
-            solid.primitiveDistance(own, q, &ga);
-            solid.primitiveDistance(other, q, &gb);
-            c.normal = (ga + gb).normalized();
-            c.spacing = s.spacing;
-            c.nearSeam = true;
-            creases.push_back(c);
+            creases.push_back(creaseSample(solid, own, other, q, s.spacing));
         }
         if (refine && level < kMaxRefinement) {
             // Seven children (a centre and a hexagon) at half the spacing, on the primitive.

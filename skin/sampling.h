@@ -66,6 +66,13 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
 // Returns false if a crease point could not be re-projected (it keeps its old position).
 bool placeSample(const SkinSolid &solid, SkinSample &sample);
 
+// A sample at point q of the crease of primitives a and b (its normal halfway between theirs).
+SkinSample creaseSample(
+    const SkinSolid &solid, int a, int b, const Eigen::Vector3d &q, double spacing);
+// A sample at point q where the surfaces of primitives a, b and c meet.
+SkinSample cornerSample(
+    const SkinSolid &solid, int a, int b, int c, const Eigen::Vector3d &q, double spacing);
+
 // Moves a ball or cone sample to the point of its primitive nearest `target` (re-expressing it
 // in the primitive's parameters).
 void moveOnPrimitive(const SkinSolid &solid, SkinSample &sample, const Eigen::Vector3d &target);
