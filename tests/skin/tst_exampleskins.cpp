@@ -3,12 +3,19 @@
 // watertight (checked independently of its own flag) and encloses the target volume within
 // 0.1%. Frames are visited in order with the previous frame's alpha as the hint, as the editor
 // and `nereid-cli skin --frames` do. NEREID_SKIN_FRAME_STEP overrides the frame step.
+// On every other frame the further bounds are measured: every vertex, face centre and
+// dense point of the exact solid within 5% of the local radius of the other surface, and no
+// angle under 5 degrees. They do not hold on every frame yet (about half meet both): the count
+// is printed, and held to the floors of the property test (no point further than 0.5 local
+// radii, fewer than one triangle in 10 000 under 5 degrees). NEREID_SKIN_VERBOSE says where the
+// worst points of each frame that misses lie.
 
 #include "model/documentio.h"
 #include "model/kinematics.h"
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/poseinput.h"
+#include "tests/skin/skindistance.h"
 #include "tests/support/builtincreatures.h"
 
 #include <QElapsedTimer>
@@ -27,6 +34,14 @@ constexpr int kMaxFrames = 4;
 #else
 constexpr int kMaxFrames = 100000;
 #endif
+// The distance to the exact solid is measured on every kDistanceEvery-th frame built (about a
+// second per frame on the jellyfish), and held to kWorstDistance local radii.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kDistanceEvery = 1;
+#else
+constexpr int kDistanceEvery = 2;
+#endif
+constexpr double kWorstDistance = 0.5;
 
 } // namespace
 
@@ -67,6 +82,9 @@ void TestExampleSkins::everyFrame()
     int frames = 0;
     double worstVolume = 0, totalMs = 0;
     size_t faces = 0;
+    int measured = 0, meeting = 0;
+    double worstMesh = 0, worstSolid = 0, smallestAngle = 180;
+    size_t triangles = 0, thinTriangles = 0;
     // Whole frames of the range, and its last frame even when the step skips it.
     std::vector<double> visit;
     for (double frame = std::ceil(data.firstFrame); frame <= data.lastFrame; frame += step)
@@ -106,7 +124,50 @@ void TestExampleSkins::everyFrame()
         QVERIFY2(
             std::abs(enclosedVolume(points, meshFaces) / m.targetVolume - 1) < 1e-3,
             qPrintable(QStringLiteral("frame %1: the mesh itself misses the volume").arg(frame)));
+        if ((frames - 1) % kDistanceEvery != 0)
+            continue;
+        // The bounds, measured (see the top of the file).
+        const SkinSolid solid(in, m.alpha);
+        const testing::SkinDistance d = testing::skinDistance(solid, points, meshFaces);
+        const AngleStats angles = angleStats(points, meshFaces);
+        ++measured;
+        triangles += meshFaces.size();
+        thinTriangles += size_t(angles.histogram[0]);
+        worstMesh = std::max(worstMesh, d.meshToSolid);
+        worstSolid = std::max(worstSolid, d.solidToMesh);
+        smallestAngle = std::min(smallestAngle, angles.minAngle);
+        const bool meets = d.meshToSolid <= 0.05 && d.solidToMesh <= 0.05 && angles.minAngle >= 5;
+        meeting += meets ? 1 : 0;
+        if (!meets && qEnvironmentVariableIsSet("NEREID_SKIN_VERBOSE"))
+            qInfo("frame %g: distance %.3f / %.3f local radii, smallest angle %.1f; worst mesh "
+                  "point %s; worst solid point %s",
+                  frame,
+                  d.meshToSolid,
+                  d.solidToMesh,
+                  angles.minAngle,
+                  testing::describePoint(solid, in, m.alpha, d.worstMeshPoint).c_str(),
+                  testing::describePoint(solid, in, m.alpha, d.worstSolidPoint).c_str());
+        QVERIFY2(d.meshToSolid <= kWorstDistance && d.solidToMesh <= kWorstDistance,
+                 qPrintable(QStringLiteral("frame %1: %2 / %3 local radii from the solid")
+                                .arg(frame)
+                                .arg(d.meshToSolid)
+                                .arg(d.solidToMesh)));
     }
+    qInfo("%s: %d of %d frames measured meet the 5%% distance bound and 5 degrees; worst "
+          "distance %.3f (mesh -> solid) / %.3f (solid -> mesh) local radii, smallest angle %.2f, "
+          "%zu of %zu triangles under 5 degrees",
+          qPrintable(QFileInfo(path).completeBaseName()),
+          meeting,
+          measured,
+          worstMesh,
+          worstSolid,
+          smallestAngle,
+          thinTriangles,
+          triangles);
+    QVERIFY2(thinTriangles * 10000 < triangles,
+             qPrintable(QStringLiteral("%1 of %2 triangles under 5 degrees")
+                            .arg(thinTriangles)
+                            .arg(triangles)));
     qInfo("%s: %d frames (step %d), %zu faces, mean build %.1f ms, worst volume error %.2e, "
           "%.1f s",
           qPrintable(QFileInfo(path).completeBaseName()),

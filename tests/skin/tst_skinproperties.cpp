@@ -17,14 +17,13 @@
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
-#include "skin/pointindex.h"
 #include "skin/solid.h"
 
 #include "tests/skin/creatures.h"
+#include "tests/skin/skindistance.h"
 
 #include <QtTest>
 
-#include <numbers>
 #include <numeric>
 
 using namespace nereid;
@@ -40,70 +39,6 @@ constexpr int kSplitCreatures = 12;
 constexpr int kDefaultCreatures = 200;
 constexpr int kSplitCreatures = 40;
 #endif
-
-// Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
-Vec closestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
-{
-    const Vec ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0)
-        return a;
-    const Vec bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3)
-        return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0)
-        return a + d1 / (d1 - d3) * ab;
-    const Vec cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6)
-        return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0)
-        return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denom = 1 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-// A dense sampling of the exact solid's surface: points on every primitive not covered by
-// another one (spacing about 4% of the local radius).
-std::vector<Vec> denseSolidSamples(const SkinSolid &solid)
-{
-    std::vector<Vec> out;
-    const int ballPoints = 1200;
-    const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
-    const auto keep = [&](const Vec &p, int own) {
-        bool covered = false;
-        solid.forEachNear(p, [&](int other) {
-            if (other != own && solid.primitiveDistance(other, p) < 0)
-                covered = true;
-        });
-        if (!covered)
-            out.push_back(p);
-    };
-    for (int b = 0; b < solid.ballCount(); ++b)
-        for (int k = 0; k < ballPoints; ++k) {
-            const double z = 1 - (2 * k + 1.0) / ballPoints;
-            const double rho = std::sqrt(std::max(0.0, 1 - z * z));
-            keep(solid.ballPoint(b, Vec(rho * std::cos(golden * k), rho * std::sin(golden * k), z)),
-                 b);
-        }
-    for (int c = solid.ballCount(); c < solid.primitiveCount(); ++c) {
-        const Vec u = solid.coneAxis(c);
-        const Vec e1 = testing::perpendicularTo(u);
-        const Vec e2 = u.cross(e1);
-        for (int i = 0; i <= 30; ++i)
-            for (int k = 0; k < 90; ++k) {
-                const double phi = 2 * std::numbers::pi * (k + 0.5 * (i % 2)) / 90;
-                keep(solid.conePoint(c, i / 30.0, std::cos(phi) * e1 + std::sin(phi) * e2), c);
-            }
-    }
-    return out;
-}
 
 struct Verdict
 {
@@ -139,94 +74,14 @@ Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histog
         return v;
     }
 
-    // Mesh -> solid: every vertex and face centre near the exact surface.
-    const SkinSolid solid(in, m.alpha);
-    const auto meshRatio
-        = [&](const Vec &q) { return std::abs(solid.distance(q)) / solid.localRadius(q); };
-    const auto noteMesh = [&](const Vec &q) {
-        const double r = meshRatio(q);
-        if (r > v.worstMeshRatio) {
-            v.worstMeshRatio = r;
-            v.worstMeshPoint = q;
-        }
-    };
-    for (const Vec &q : p)
-        noteMesh(q);
-    for (const auto &face : f)
-        noteMesh((p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3);
+    const testing::SkinDistance d = testing::skinDistance(SkinSolid(in, m.alpha), p, f);
+    v.worstMeshRatio = d.meshToSolid;
+    v.worstMeshPoint = d.worstMeshPoint;
+    v.worstSolidRatio = d.solidToMesh;
+    v.worstSolidPoint = d.worstSolidPoint;
     v.hausdorffMesh = v.worstMeshRatio <= 0.05;
-
-    // Solid -> mesh: every dense sample of the exact surface near some face (searched among
-    // the faces around its nearest vertices).
-    std::vector<std::vector<int>> vertexFaces(p.size());
-    for (size_t i = 0; i < f.size(); ++i)
-        for (int k : f[i])
-            vertexFaces[size_t(k)].push_back(int(i));
-    const PointIndex index(p);
-    for (const Vec &q : denseSolidSamples(solid)) {
-        std::uint32_t idx[8];
-        double d2[8];
-        const size_t n = index.nearest(q, 8, idx, d2);
-        double best = 1e300;
-        for (size_t k = 0; k < n; ++k)
-            for (int face : vertexFaces[idx[k]]) {
-                const auto &t = f[size_t(face)];
-                best = std::min(
-                    best,
-                    (closestOnTriangle(q, p[size_t(t[0])], p[size_t(t[1])], p[size_t(t[2])]) - q)
-                        .norm());
-            }
-        const double r = best / solid.localRadius(q);
-        if (r > v.worstSolidRatio) {
-            v.worstSolidRatio = r;
-            v.worstSolidPoint = q;
-        }
-    }
     v.hausdorffSolid = v.worstSolidRatio <= 0.05;
     return v;
-}
-
-// Where a point lies, for the verbose report: its nearest primitive (a ball's radius, or a
-// cone's two radii), its signed distance and the gaps to the second and third nearest
-// primitives, in local radii (a small gap means a crease or a seam; two, a corner).
-QByteArray describe(const SkinInput &in, double alpha, const Vec &q)
-{
-    const SkinSolid solid(in, alpha);
-    double d1 = 1e300, d2 = 1e300, d3 = 1e300;
-    int p1 = -1, p2 = -1;
-    solid.forEachNear(q, [&](int prim) {
-        const double d = solid.primitiveDistance(prim, q);
-        if (std::abs(d) < std::abs(d1)) {
-            d3 = d2;
-            d2 = d1;
-            p2 = p1;
-            d1 = d;
-            p1 = prim;
-        } else if (std::abs(d) < std::abs(d2)) {
-            d3 = d2;
-            d2 = d;
-            p2 = prim;
-        } else if (std::abs(d) < std::abs(d3)) {
-            d3 = d;
-        }
-    });
-    if (p1 < 0)
-        return "far";
-    const double lr = solid.primitiveRadius(p1);
-    const auto name = [&](int prim) {
-        const auto [a, b] = solid.coneBalls(prim);
-        return prim < 0 ? QByteArray("none")
-               : solid.isCone(prim)
-                   ? QByteArray::number(alpha * in.balls[size_t(a)].radius, 'f', 3) + "~"
-                         + QByteArray::number(alpha * in.balls[size_t(b)].radius, 'f', 3)
-                   : "ball " + QByteArray::number(alpha * in.balls[size_t(a)].radius, 'f', 3);
-    };
-    return "(" + QByteArray::number(q.x(), 'f', 4) + " " + QByteArray::number(q.y(), 'f', 4) + " "
-           + QByteArray::number(q.z(), 'f', 4) + ") " + name(p1) + " d "
-           + QByteArray::number(d1 / lr, 'f', 3) + " | 2nd " + name(p2)
-           + (p2 >= 0 && solid.isSmoothNeighbour(p1, p2) ? " (smooth)" : "") + " gap "
-           + QByteArray::number(p2 >= 0 ? std::abs(d2) / lr : -1, 'f', 3) + ", 3rd gap "
-           + QByteArray::number(d3 < 1e300 ? std::abs(d3) / lr : -1, 'f', 3);
 }
 
 // What a run over random creatures found.
@@ -315,8 +170,12 @@ Summary runCreatures(int first, int count)
                          int(m.watertight));
                 if (qEnvironmentVariableIntValue("NEREID_SKIN_VERBOSE") > 1)
                     qWarning("    worst mesh point: %s; worst solid point: %s",
-                             describe(*in, m.alpha, v.worstMeshPoint).constData(),
-                             describe(*in, m.alpha, v.worstSolidPoint).constData());
+                             testing::describePoint(
+                                 SkinSolid(*in, m.alpha), *in, m.alpha, v.worstMeshPoint)
+                                 .c_str(),
+                             testing::describePoint(
+                                 SkinSolid(*in, m.alpha), *in, m.alpha, v.worstSolidPoint)
+                                 .c_str());
             }
         }
     }

@@ -1,5 +1,5 @@
 // Prints the stages, timings and checks of one skin build: `skinprobe [octopus|FILE.nereid|SEED
-// SHAPE N] [resolution] [out.obj]` (a document is posed at frame 0). A diagnostic aid next to the
+// SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0). A diagnostic aid next to the
 // benchmarks; PROBE_XYZN=path writes the skin's vertices and normals for compare_open3d.py.
 
 #include "skin/buildskin.h"
@@ -12,6 +12,7 @@
 #include "model/kinematics.h"
 
 #include "tests/skin/creatures.h"
+#include "tests/skin/skindistance.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -44,7 +45,10 @@ int main(int argc, char **argv)
                 return 1;
             }
             const BallGraph &graph = loaded.document->graph;
-            in = skinInputFromPose(graph, evaluatePose(graph, 0));
+            in = skinInputFromPose(
+                graph,
+                evaluatePose(
+                    graph, std::getenv("PROBE_FRAME") ? std::atof(std::getenv("PROBE_FRAME")) : 0));
         }
     }
     SkinOptions options;
@@ -96,33 +100,14 @@ int main(int argc, char **argv)
         std::printf(" %d", h);
     std::printf("\n");
     {
-        SkinSolid solid(in, m.alpha);
-        double worst = 0;
-        Eigen::Vector3d at = Eigen::Vector3d::Zero();
-        for (const auto &face : f) {
-            const Eigen::Vector3d c
-                = (p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3;
-            const double ratio = std::abs(solid.distance(c)) / solid.localRadius(c);
-            if (ratio > worst) {
-                worst = ratio;
-                at = c;
-            }
-        }
-        int prim = -1;
-        const double d = solid.distance(at, &prim);
-        const auto [a, b] = solid.coneBalls(prim);
-        std::printf("worst face centre ratio %.3f at (%.3f %.3f %.3f) dist %.4f prim %d (%d,%d) "
-                    "r %.3f / %.3f\n",
-                    worst,
-                    at.x(),
-                    at.y(),
-                    at.z(),
-                    d,
-                    prim,
-                    a,
-                    b,
-                    solid.ball(a).radius,
-                    solid.ball(b).radius);
+        const SkinSolid solid(in, m.alpha);
+        const auto d = testing::skinDistance(solid, p, f);
+        std::printf("distance mesh->solid %.4f at %s\n",
+                    d.meshToSolid,
+                    testing::describePoint(solid, in, m.alpha, d.worstMeshPoint).c_str());
+        std::printf("distance solid->mesh %.4f at %s\n",
+                    d.solidToMesh,
+                    testing::describePoint(solid, in, m.alpha, d.worstSolidPoint).c_str());
     }
     if (const char *xyzn = std::getenv("PROBE_XYZN")) {
         // The mesh's vertices with their normals, for other tools' reconstructions.
