@@ -149,9 +149,9 @@ inline SkinDistance skinDistance(const SkinSolid &solid,
 // small gap means a crease or a seam; two, a corner).
 inline std::string describePoint(const SkinSolid &solid,
                                  const SkinInput &in,
-                                 double alpha,
                                  const Eigen::Vector3d &q)
 {
+    const double alpha = solid.alpha();
     double d1 = 1e300, d2 = 1e300, d3 = 1e300;
     int p1 = -1, p2 = -1;
     solid.forEachNear(q, [&](int prim) {

@@ -145,8 +145,8 @@ void TestExampleSkins::everyFrame()
                   d.meshToSolid,
                   d.solidToMesh,
                   angles.minAngle,
-                  testing::describePoint(solid, in, m.alpha, d.worstMeshPoint).c_str(),
-                  testing::describePoint(solid, in, m.alpha, d.worstSolidPoint).c_str());
+                  testing::describePoint(solid, in, d.worstMeshPoint).c_str(),
+                  testing::describePoint(solid, in, d.worstSolidPoint).c_str());
         QVERIFY2(d.meshToSolid <= kWorstDistance && d.solidToMesh <= kWorstDistance,
                  qPrintable(QStringLiteral("frame %1: %2 / %3 local radii from the solid")
                                 .arg(frame)

@@ -168,14 +168,12 @@ Summary runCreatures(int first, int count)
                          v.worstSolidRatio,
                          v.minAngle,
                          int(m.watertight));
-                if (qEnvironmentVariableIntValue("NEREID_SKIN_VERBOSE") > 1)
+                if (qEnvironmentVariableIntValue("NEREID_SKIN_VERBOSE") > 1) {
+                    const SkinSolid solid(*in, m.alpha);
                     qWarning("    worst mesh point: %s; worst solid point: %s",
-                             testing::describePoint(
-                                 SkinSolid(*in, m.alpha), *in, m.alpha, v.worstMeshPoint)
-                                 .c_str(),
-                             testing::describePoint(
-                                 SkinSolid(*in, m.alpha), *in, m.alpha, v.worstSolidPoint)
-                                 .c_str());
+                             testing::describePoint(solid, *in, v.worstMeshPoint).c_str(),
+                             testing::describePoint(solid, *in, v.worstSolidPoint).c_str());
+                }
             }
         }
     }

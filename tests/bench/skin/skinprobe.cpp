@@ -1,6 +1,7 @@
 // Prints the stages, timings and checks of one skin build: `skinprobe [octopus|FILE.nereid|SEED
-// SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0). A diagnostic aid next to the
-// benchmarks; PROBE_XYZN=path writes the skin's vertices and normals for compare_open3d.py.
+// SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0). A
+// diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
+// for compare_open3d.py.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -45,10 +46,8 @@ int main(int argc, char **argv)
                 return 1;
             }
             const BallGraph &graph = loaded.document->graph;
-            in = skinInputFromPose(
-                graph,
-                evaluatePose(
-                    graph, std::getenv("PROBE_FRAME") ? std::atof(std::getenv("PROBE_FRAME")) : 0));
+            const char *frame = std::getenv("PROBE_FRAME");
+            in = skinInputFromPose(graph, evaluatePose(graph, frame ? std::atof(frame) : 0));
         }
     }
     SkinOptions options;
@@ -104,10 +103,10 @@ int main(int argc, char **argv)
         const auto d = testing::skinDistance(solid, p, f);
         std::printf("distance mesh->solid %.4f at %s\n",
                     d.meshToSolid,
-                    testing::describePoint(solid, in, m.alpha, d.worstMeshPoint).c_str());
+                    testing::describePoint(solid, in, d.worstMeshPoint).c_str());
         std::printf("distance solid->mesh %.4f at %s\n",
                     d.solidToMesh,
-                    testing::describePoint(solid, in, m.alpha, d.worstSolidPoint).c_str());
+                    testing::describePoint(solid, in, d.worstSolidPoint).c_str());
     }
     if (const char *xyzn = std::getenv("PROBE_XYZN")) {
         // The mesh's vertices with their normals, for other tools' reconstructions.
