@@ -6,8 +6,8 @@
 // distance for mesh points, and for the other side a dense sampling of the solid's surface
 // searched against the mesh's faces.
 
+#include "skin/ballpivoting.h"
 #include "skin/pointindex.h"
-#include "skin/skinmesh.h"
 #include "skin/solid.h"
 #include "tests/skin/creatures.h"
 
