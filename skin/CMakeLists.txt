@@ -9,6 +9,7 @@ add_library(nereid_skin STATIC
     ballpivoting.cpp ballpivoting.h
     buildskin.cpp buildskin.h
     edgetable.h
+    vertexedgemap.h
     holeclosing.cpp holeclosing.h
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h

@@ -1,8 +1,8 @@
 #include "skin/ballpivoting.h"
 
-#include "skin/edgetable.h"
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
+#include "skin/vertexedgemap.h"
 
 #include <QtGlobal>
 
@@ -40,11 +40,6 @@ const double kMaxRollPseudo = rollOf(std::sin(kMaxRoll), std::cos(kMaxRoll));
 constexpr double kPassFactors[] = {1.0, 0.7, 0.55, 0.45};
 // Largest distance of a face centre from the solid, in local radii (the tests allow 0.05).
 constexpr double kFaceTolerance = 0.025;
-
-std::uint64_t edgeKey(int a, int b)
-{
-    return EdgeTable::key(a, b);
-}
 
 // Nearest neighbours of a seed's first corner among which its other two are looked for.
 constexpr std::size_t kSeedNeighbours = 12;
@@ -109,11 +104,11 @@ struct Neighbours
 // The queries are independent, so chunks of samples run on their own threads and are joined in
 // order.
 Neighbours findNeighbours(const std::vector<Vec> &points,
+                          const PointIndex &index,
                           const std::vector<SkinSample> &samples,
                           double factor)
 {
     Neighbours out;
-    const PointIndex index(points);
     const size_t n = samples.size();
     std::vector<std::vector<int>> lists(static_cast<size_t>(skinThreads()));
     std::vector<size_t> counts(n, 0);
@@ -186,8 +181,8 @@ public:
         , m_mine(mine)
         , m_used(samples.size(), 0)
         , m_frontCount(samples.size(), 0)
-        , m_faceOfEdge((expectedSamples ? expectedSamples : samples.size()) * 7)
-        , m_front(expectedSamples ? expectedSamples : samples.size())
+        , m_meshEdges(samples.size())
+        , m_front(samples.size())
     {
         const size_t expected = expectedSamples ? expectedSamples : samples.size();
         m_pool.reserve(expected * 4);
@@ -216,7 +211,7 @@ public:
         m_region = nullptr;
         for (const FrontEdge &fe : m_pool)
             if (fe.alive)
-                m_queue.push_back(edgeKey(fe.a, fe.b));
+                m_queue.emplace_back(fe.a, fe.b);
         for (FrontEdge &fe : m_pool)
             fe.boundary = false;
     }
@@ -255,7 +250,7 @@ private:
                 for (FrontEdge &fe : m_pool)
                     if (fe.alive && fe.boundary) {
                         fe.boundary = false;
-                        m_queue.push_back(edgeKey(fe.a, fe.b));
+                        m_queue.emplace_back(fe.a, fe.b);
                     }
                 next = 0;
             }
@@ -264,8 +259,8 @@ private:
                     if ((++counter & 1023) == 0 && cancel
                         && cancel->load(std::memory_order_relaxed))
                         return false;
-                    const std::uint64_t key = m_queue[m_head++];
-                    const int *index = m_front.find(key);
+                    const auto [a, b] = m_queue[m_head++];
+                    const int *index = m_front.find(a, b);
                     if (!index || m_pool[size_t(*index)].boundary)
                         continue;
                     ++m_stats.pivots;
@@ -296,41 +291,40 @@ private:
                && n.dot(m_s[size_t(c)].normal) > 0;
     }
 
-    bool hasEdge(int a, int b) const { return m_faceOfEdge.contains(edgeKey(a, b)); }
+    bool hasEdge(int a, int b) const { return m_meshEdges.contains(a, b); }
 
     // Takes edge a->b off the front.
-    void removeFrontEdge(std::uint64_t key)
+    void removeFrontEdge(int a, int b)
     {
-        int *index = m_front.find(key);
+        const int *index = m_front.find(a, b);
         if (!index)
             return;
         FrontEdge &fe = m_pool[size_t(*index)];
         fe.alive = false;
         --m_frontCount[size_t(fe.a)];
         --m_frontCount[size_t(fe.b)];
-        m_front.erase(key);
+        m_front.erase(a, b);
     }
 
     void addFrontEdge(int a, int b, int opposite, const Vec &center)
     {
-        if (m_front.contains(edgeKey(b, a))) { // glue: the two faces share this edge now
-            removeFrontEdge(edgeKey(b, a));
+        if (m_front.contains(b, a)) { // glue: the two faces share this edge now
+            removeFrontEdge(b, a);
             return;
         }
-        m_front.insert(edgeKey(a, b), int(m_pool.size()));
+        m_front.insert(a, b, int(m_pool.size()));
         m_pool.push_back(FrontEdge{a, b, opposite, center, false, true});
         ++m_frontCount[size_t(a)];
         ++m_frontCount[size_t(b)];
-        m_queue.push_back(edgeKey(a, b));
+        m_queue.emplace_back(a, b);
     }
 
     void addFace(int a, int b, int c)
     {
-        const int f = int(m_faces.size());
         m_faces.push_back({a, b, c});
-        m_faceOfEdge.insert(edgeKey(a, b), f);
-        m_faceOfEdge.insert(edgeKey(b, c), f);
-        m_faceOfEdge.insert(edgeKey(c, a), f);
+        m_meshEdges.insert(a, b);
+        m_meshEdges.insert(b, c);
+        m_meshEdges.insert(c, a);
         m_used[size_t(a)] = m_used[size_t(b)] = m_used[size_t(c)] = 1;
     }
 
@@ -492,7 +486,7 @@ private:
             markBoundary(e);
             return;
         }
-        removeFrontEdge(edgeKey(a, b)); // e is not used below: the pool may grow
+        removeFrontEdge(a, b); // e is not used below: the pool may grow
         addFace(b, a, k);
         addFrontEdge(a, k, b, bestCenter);
         addFrontEdge(k, b, a, bestCenter);
@@ -510,11 +504,11 @@ private:
     std::vector<char> m_used;
     std::vector<int> m_frontCount;
     std::vector<SkinFace> m_faces;
-    EdgeTable m_faceOfEdge;             // directed edge -> face
-    EdgeTable m_front;                  // directed front edge -> its index in m_pool
-    std::vector<FrontEdge> m_pool;      // every front edge ever made, in order of creation
-    std::vector<std::uint64_t> m_queue; // front edges to pivot, first in first out
-    size_t m_head = 0;                  // next entry of m_queue
+    VertexEdgeMap<7> m_meshEdges;             // directed edges of the faces made
+    VertexEdgeMap<3> m_front;                 // directed front edge -> its index in m_pool
+    std::vector<FrontEdge> m_pool;            // every front edge ever made, in order of creation
+    std::vector<std::pair<int, int>> m_queue; // front edges to pivot, first in first out
+    size_t m_head = 0;                        // next entry of m_queue
     PivotStats m_stats;
     std::vector<int> m_seedNeighbours; // trySeed()'s scratch list
 };
@@ -533,7 +527,21 @@ std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
     points.reserve(samples.size());
     for (const auto &s : samples)
         points.push_back(s.position);
-    const Neighbours neighbours = findNeighbours(points, samples, radiusFactor);
+    const PointIndex index(points);
+    return pivotBall(samples, points, index, solid, radiusFactor, stats, cancel);
+}
+
+std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
+                                const std::vector<Vec> &points,
+                                const PointIndex &index,
+                                const SkinSolid &solid,
+                                double radiusFactor,
+                                PivotStats *stats,
+                                const std::atomic<bool> *cancel)
+{
+    if (samples.size() < 3)
+        return {};
+    const Neighbours neighbours = findNeighbours(points, index, samples, radiusFactor);
     const int regions = slabCount(samples.size());
     if (regions <= 1) {
         Pivoter pivoter(samples, points, neighbours, solid, radiusFactor);

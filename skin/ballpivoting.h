@@ -8,6 +8,8 @@
 
 namespace nereid {
 
+class PointIndex;
+
 using SkinFace = std::array<int, 3>; // vertex indices, counter-clockwise seen from outside
 
 // Statistics of one ball-pivoting run.
@@ -27,6 +29,15 @@ struct PivotStats
 // pass runs on all cores before one pivoter joins them (the same faces up to the order of ties).
 // Returns faces over sample indices, or nothing if cancelled.
 std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
+                                const SkinSolid &solid,
+                                double radiusFactor,
+                                PivotStats *stats = nullptr,
+                                const std::atomic<bool> *cancel = nullptr);
+// The same, given the samples' positions and an index of them (for a caller that searches the
+// samples again afterwards, as hole closing does: one index instead of two).
+std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
+                                const std::vector<Eigen::Vector3d> &points,
+                                const PointIndex &index,
                                 const SkinSolid &solid,
                                 double radiusFactor,
                                 PivotStats *stats = nullptr,

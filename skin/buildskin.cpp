@@ -5,6 +5,7 @@
 #include "skin/meshchecks.h"
 #include "skin/meshrefine.h"
 #include "skin/meshverify.h"
+#include "skin/pointindex.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/slivercollapse.h"
@@ -69,15 +70,18 @@ Surface meshSurface(SkinSolid &solid,
     relaxSamples(solid, s.samples, 2);
     t.repulsion += msSince(t0);
     t0 = Clock::now();
+    std::vector<Eigen::Vector3d> points(s.samples.size());
+    for (size_t i = 0; i < s.samples.size(); ++i)
+        points[i] = s.samples[i].position;
+    // One index of the samples for pivoting and hole closing (which only appends points; it
+    // goes before refinement moves them).
+    std::optional<PointIndex> sampleIndex(std::in_place, points);
     PivotStats pivotStats;
-    s.faces = pivotBall(s.samples, solid, kPivotFactor, &pivotStats, cancel);
+    s.faces = pivotBall(s.samples, points, *sampleIndex, solid, kPivotFactor, &pivotStats, cancel);
     t.pivoting += msSince(t0);
     if (isCancelled(cancel))
         return s;
     t0 = Clock::now();
-    std::vector<Eigen::Vector3d> points(s.samples.size());
-    for (size_t i = 0; i < s.samples.size(); ++i)
-        points[i] = s.samples[i].position;
     const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
     if (debug) {
         const auto r = checkTopology(points.size(), s.faces);
@@ -120,7 +124,7 @@ Surface meshSurface(SkinSolid &solid,
         return c.position;
     };
     const size_t pivoted = s.faces.size();
-    HoleStats holes = closeHoles(points, s.faces, 8, &normals, fits, placeCentre);
+    HoleStats holes = closeHoles(points, s.faces, 8, &normals, fits, placeCentre, &*sampleIndex);
     s.samples.insert(s.samples.end(), centres.begin(), centres.end());
     // Repair: where a filled hole cuts through the mesh, open it wider (the crossing faces and
     // every face touching them) and close it again; a few rounds.
@@ -130,7 +134,7 @@ Surface meshSurface(SkinSolid &solid,
         if (round == 0)
             crossings = findSelfIntersections(points, s.faces, 100000);
         else
-            crossings = crossingsOf(points, s.faces, firstNew);
+            crossings = crossingsOf(points, s.faces, firstNew, &*sampleIndex);
         if (crossings.empty())
             break;
         std::vector<char> badVertex(points.size(), 0);
@@ -146,7 +150,8 @@ Surface meshSurface(SkinSolid &solid,
         for (size_t i = 0; i < s.samples.size(); ++i)
             normals[i] = s.samples[i].normal;
         centres.clear();
-        const HoleStats again = closeHoles(points, s.faces, 8, &normals, fits, placeCentre);
+        const HoleStats again
+            = closeHoles(points, s.faces, 8, &normals, fits, placeCentre, &*sampleIndex);
         s.samples.insert(s.samples.end(), centres.begin(), centres.end());
         holes.loops += again.loops;
         holes.unclosed = again.unclosed;
@@ -164,6 +169,7 @@ Surface meshSurface(SkinSolid &solid,
               r.nonManifoldVertices,
               countSelfIntersections(points, s.faces));
     }
+    sampleIndex.reset();
     // Where pivoting or hole closing left the mesh coarse or off the solid, refine it there.
     t.closing += msSince(t0);
     t0 = Clock::now();

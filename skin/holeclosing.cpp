@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <span>
 #include <unordered_map>
@@ -85,16 +86,21 @@ struct Neighbourhood
 {
     const std::vector<Vec> &points;
     const std::vector<SkinFace> &faces;
-    PointIndex index{points};
+    std::unique_ptr<PointIndex> ownIndex; // when the caller has none
+    const PointIndex &index;
     // The faces of each vertex as a list threaded through the faces' corners (corner 3f + k is
     // corner k of face f): a vector per vertex cost an allocation each.
     std::vector<int> lastCorner; // per vertex, or -1
     std::vector<int> nextCorner; // per corner: the same vertex's previous corner, or -1
     std::vector<std::pair<std::uint32_t, double>> found;
 
-    Neighbourhood(const std::vector<Vec> &p, const std::vector<SkinFace> &f)
+    Neighbourhood(const std::vector<Vec> &p,
+                  const std::vector<SkinFace> &f,
+                  const PointIndex *sharedIndex)
         : points(p)
         , faces(f)
+        , ownIndex(sharedIndex ? nullptr : std::make_unique<PointIndex>(p))
+        , index(sharedIndex ? *sharedIndex : *ownIndex)
         , lastCorner(p.size(), -1)
     {
         nextCorner.reserve(3 * f.size() + 64);
@@ -238,16 +244,17 @@ int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFa
         pieces.unite(f[0], f[1]);
         pieces.unite(f[0], f[2]);
     }
-    std::unordered_map<int, int> size;
+    std::vector<int> size(vertexCount, 0); // faces per piece, at the piece's root
     for (const auto &f : faces)
-        ++size[pieces.find(f[0])];
+        ++size[size_t(pieces.find(f[0]))];
     int removedPieces = 0;
-    for (const auto &[root, n] : size)
-        if (n < minFaces)
+    for (const int n : size)
+        if (n > 0 && n < minFaces)
             ++removedPieces;
     if (removedPieces == 0)
         return 0;
-    std::erase_if(faces, [&](const SkinFace &f) { return size[pieces.find(f[0])] < minFaces; });
+    std::erase_if(faces,
+                  [&](const SkinFace &f) { return size[size_t(pieces.find(f[0]))] < minFaces; });
     return removedPieces;
 }
 
@@ -256,7 +263,8 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
                      int minPieceFaces,
                      const std::vector<Eigen::Vector3d> *normals,
                      const FaceFits &faceFits,
-                     const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre)
+                     const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre,
+                     const PointIndex *index)
 {
     HoleStats stats;
     stats.removedPieces = removeTinyPieces(faces, points.size(), minPieceFaces);
@@ -271,7 +279,7 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
         stats.unclosed = 0;
         std::vector<std::vector<int>> stuck;
         {
-            Neighbourhood near(points, faces);
+            Neighbourhood near(points, faces, index);
             for (auto loop : loops) {
                 ++stats.loops;
                 if (!fillLoop(
@@ -301,18 +309,23 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
             }
             ++stats.fans;
         }
+        // Every loop found is closed now (each ear's new edge gets its twin from the rest of
+        // the loop, a fan's edges are new): another walk over the whole mesh would find none.
+        if (placeCentre || stuck.empty())
+            break;
     }
     return stats;
 }
 
 std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
                                              const std::vector<SkinFace> &faces,
-                                             size_t firstFace)
+                                             size_t firstFace,
+                                             const PointIndex *index)
 {
     std::vector<std::pair<int, int>> out;
     if (firstFace >= faces.size())
         return out;
-    Neighbourhood near(points, faces);
+    Neighbourhood near(points, faces, index);
     std::vector<int> seen;
     for (size_t f = firstFace; f < faces.size(); ++f) {
         const SkinFace &t = faces[f];

@@ -9,6 +9,8 @@
 
 namespace nereid {
 
+class PointIndex;
+
 // What closeHoles() did.
 struct HoleStats
 {
@@ -33,7 +35,8 @@ int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFa
 // mesh is then reported not watertight, never patched over).
 // Pieces with fewer than `minPieceFaces` faces are removed first. `points` are world positions.
 // With `normals` (outward unit normals per point) and `faceFits` (true when a candidate face
-// lies on the surface), ears that agree with both are taken first.
+// lies on the surface), ears that agree with both are taken first. `index`, if given, is an
+// index of `points` (built before any were appended); without it closeHoles builds its own.
 HoleStats closeHoles(
     std::vector<Eigen::Vector3d> &points,
     std::vector<SkinFace> &faces,
@@ -42,12 +45,15 @@ HoleStats closeHoles(
     const std::function<
         bool(const Eigen::Vector3d &, const Eigen::Vector3d &, const Eigen::Vector3d &)> &faceFits
     = {},
-    const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre = {});
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre = {},
+    const PointIndex *index = nullptr);
 
 // Faces at index >= firstFace that cross some other face (each such pair once, as indices).
+// `index` as for closeHoles().
 std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
                                              const std::vector<SkinFace> &faces,
-                                             size_t firstFace);
+                                             size_t firstFace,
+                                             const PointIndex *index = nullptr);
 
 // Splits every vertex whose faces form several fans (a pinch, where two sheets of the surface
 // touch in one sample) into one vertex per fan, each pulled 5% of the way towards the centre of

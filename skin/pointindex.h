@@ -11,12 +11,16 @@
 namespace nereid {
 
 // A static kd-tree (nanoflann) over a set of 3D points, for radius and k-nearest queries.
-// The points are referenced, not copied: keep them alive and unchanged while the index lives.
+// The points are referenced, not copied: keep them alive and the ones present at construction
+// unchanged while the index lives. Points appended to the vector later are searched one by one
+// (so a pass that adds a few points can keep one index instead of building another).
 class PointIndex
 {
 public:
     explicit PointIndex(const std::vector<Eigen::Vector3d> &points)
-        : m_adaptor{&points}
+        : m_points(points)
+        , m_indexed(points.size())
+        , m_adaptor{&points}
         , m_tree(3, m_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(12))
     {}
 
@@ -26,15 +30,34 @@ public:
                 std::vector<std::pair<std::uint32_t, double>> &out) const
     {
         out.clear();
-        m_tree.radiusSearch(p.data(), radius * radius, out, nanoflann::SearchParams(32, 0, false));
+        const double r2 = radius * radius;
+        m_tree.radiusSearch(p.data(), r2, out, nanoflann::SearchParams(32, 0, false));
+        for (std::size_t i = m_indexed; i < m_points.size(); ++i) {
+            const double d2 = (m_points[i] - p).squaredNorm();
+            if (d2 < r2) // as the tree counts them
+                out.emplace_back(std::uint32_t(i), d2);
+        }
     }
-    // The k nearest points of p; returns how many were found.
+    // The k nearest points of p, nearest first; returns how many were found.
     std::size_t nearest(const Eigen::Vector3d &p,
                         std::size_t k,
                         std::uint32_t *indices,
                         double *sqDists) const
     {
-        return m_tree.knnSearch(p.data(), k, indices, sqDists);
+        std::size_t found = m_tree.knnSearch(p.data(), k, indices, sqDists);
+        for (std::size_t i = m_indexed; i < m_points.size() && k > 0; ++i) {
+            const double d2 = (m_points[i] - p).squaredNorm();
+            if (found == k && d2 >= sqDists[k - 1])
+                continue;
+            std::size_t slot = found < k ? found++ : k - 1;
+            for (; slot > 0 && sqDists[slot - 1] > d2; --slot) {
+                sqDists[slot] = sqDists[slot - 1];
+                indices[slot] = indices[slot - 1];
+            }
+            sqDists[slot] = d2;
+            indices[slot] = std::uint32_t(i);
+        }
+        return found;
     }
 
 private:
@@ -56,6 +79,8 @@ private:
                                                      Adaptor,
                                                      3,
                                                      std::uint32_t>;
+    const std::vector<Eigen::Vector3d> &m_points;
+    std::size_t m_indexed; // points in the tree: the first ones
     Adaptor m_adaptor;
     Tree m_tree;
 };

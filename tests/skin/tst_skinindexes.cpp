@@ -1,0 +1,158 @@
+// The skin pipeline's lookup structures against plain references on seeded random workloads:
+// EdgeTable and VertexEdgeMap (directed edge -> int, with erasure, vertices with more edges than
+// a block holds, and vertices added after construction) against std::map, and PointIndex's
+// radius and k-nearest queries, also over points appended after the index was built, against a
+// search over every point.
+
+#include "skin/edgetable.h"
+#include "skin/pointindex.h"
+#include "skin/vertexedgemap.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <map>
+#include <random>
+
+using namespace nereid;
+using Vec = Eigen::Vector3d;
+
+class TestSkinIndexes : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void edgeMaps_data();
+    void edgeMaps();
+    void pointQueries_data();
+    void pointQueries();
+};
+
+void TestSkinIndexes::edgeMaps_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<int>("vertices"); // at construction; edges also use up to twice as many
+    QTest::addColumn<int>("operations");
+    // Few vertices: many edges per vertex, far beyond a block; many: mostly inline.
+    QTest::newRow("crowded") << 1 << 4 << 4000;
+    QTest::newRow("dense") << 2 << 30 << 20000;
+    QTest::newRow("sparse") << 3 << 2000 << 20000;
+    QTest::newRow("mixed") << 4 << 200 << 50000;
+}
+
+void TestSkinIndexes::edgeMaps()
+{
+    QFETCH(int, seed);
+    QFETCH(int, vertices);
+    QFETCH(int, operations);
+    std::mt19937 rng{std::uint32_t(seed)};
+    std::uniform_int_distribution<int> vertex(0, 2 * vertices - 1);
+    std::uniform_int_distribution<int> op(0, 9);
+    std::map<std::pair<int, int>, int> reference;
+    VertexEdgeMap<3> small{std::size_t(vertices)};
+    VertexEdgeMap<7> wide{std::size_t(vertices)};
+    EdgeTable table(4);
+    for (int i = 0; i < operations; ++i) {
+        const int a = vertex(rng), b = vertex(rng);
+        const int kind = op(rng);
+        if (kind < 5) { // insert
+            const bool fresh = reference.emplace(std::pair(a, b), i).second;
+            QCOMPARE(small.insert(a, b, i), fresh);
+            QCOMPARE(wide.insert(a, b, i), fresh);
+            QCOMPARE(table.insert(EdgeTable::key(a, b), i), fresh);
+        } else if (kind < 8) { // erase
+            const bool present = reference.erase(std::pair(a, b)) > 0;
+            QCOMPARE(small.erase(a, b), present);
+            QCOMPARE(wide.erase(a, b), present);
+            QCOMPARE(table.erase(EdgeTable::key(a, b)), present);
+        } else { // look up, also in the other direction
+            for (const auto &[x, y] : {std::pair(a, b), std::pair(b, a)}) {
+                const auto it = reference.find(std::pair(x, y));
+                const int expected = it == reference.end() ? -1 : it->second;
+                const int *s = small.find(x, y);
+                const int *w = wide.find(x, y);
+                const int *t = table.find(EdgeTable::key(x, y));
+                QCOMPARE(s ? *s : -1, expected);
+                QCOMPARE(w ? *w : -1, expected);
+                QCOMPARE(t ? *t : -1, expected);
+                QCOMPARE(small.contains(x, y), expected >= 0);
+            }
+        }
+        QCOMPARE(small.size(), reference.size());
+        QCOMPARE(wide.size(), reference.size());
+        QCOMPARE(table.size(), reference.size());
+    }
+    // Everything left is still found with its value.
+    for (const auto &[edge, value] : reference) {
+        QVERIFY(small.find(edge.first, edge.second));
+        QCOMPARE(*small.find(edge.first, edge.second), value);
+        QCOMPARE(*wide.find(edge.first, edge.second), value);
+    }
+}
+
+void TestSkinIndexes::pointQueries_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<int>("indexed");
+    QTest::addColumn<int>("appended");
+    QTest::addColumn<bool>("repeated"); // the appended points repeat indexed ones
+    QTest::newRow("tree only") << 11 << 3000 << 0 << false;
+    QTest::newRow("a few appended") << 12 << 3000 << 7 << false;
+    QTest::newRow("many appended") << 13 << 500 << 400 << false;
+    QTest::newRow("tiny tree") << 14 << 3 << 50 << false;
+    QTest::newRow("duplicates") << 15 << 200 << 200 << true;
+}
+
+void TestSkinIndexes::pointQueries()
+{
+    QFETCH(int, seed);
+    QFETCH(int, indexed);
+    QFETCH(int, appended);
+    QFETCH(bool, repeated);
+    std::mt19937 rng{std::uint32_t(seed)};
+    std::uniform_real_distribution<double> coordinate(-1, 1);
+    const auto randomPoint
+        = [&] { return Vec(coordinate(rng), coordinate(rng), 0.2 * coordinate(rng)); };
+    std::vector<Vec> points;
+    for (int i = 0; i < indexed; ++i)
+        points.push_back(randomPoint());
+    const PointIndex index(points);
+    for (int i = 0; i < appended; ++i)
+        points.push_back(repeated ? points[size_t(i) % size_t(indexed)] : randomPoint());
+
+    std::vector<std::pair<std::uint32_t, double>> found;
+    for (int query = 0; query < 200; ++query) {
+        const Vec q = randomPoint();
+        const double radius = 0.02 + 0.3 * std::abs(coordinate(rng));
+        index.radius(q, radius, found);
+        std::vector<std::uint32_t> got;
+        for (const auto &[i, d2] : found) {
+            QCOMPARE(d2, (points[i] - q).squaredNorm());
+            got.push_back(i);
+        }
+        std::sort(got.begin(), got.end());
+        std::vector<std::uint32_t> expected;
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if ((points[i] - q).squaredNorm() < radius * radius)
+                expected.push_back(std::uint32_t(i));
+        QCOMPARE(got, expected);
+
+        for (const std::size_t k : {std::size_t(1), std::size_t(6), std::size_t(40)}) {
+            std::vector<std::uint32_t> ids(k);
+            std::vector<double> d2(k);
+            const std::size_t n = index.nearest(q, k, ids.data(), d2.data());
+            std::vector<double> all;
+            for (const Vec &p : points)
+                all.push_back((p - q).squaredNorm());
+            std::sort(all.begin(), all.end());
+            QCOMPARE(n, std::min(k, points.size()));
+            for (std::size_t j = 0; j < n; ++j) {
+                QCOMPARE(d2[j], (points[ids[j]] - q).squaredNorm());
+                QCOMPARE(d2[j], all[j]); // the j-th nearest distance, nearest first
+            }
+        }
+    }
+}
+
+QTEST_GUILESS_MAIN(TestSkinIndexes)
+#include "tst_skinindexes.moc"
