@@ -5,6 +5,7 @@
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
 #include "skin/triangleangle.h"
+#include "skin/vertexedgemap.h"
 
 #include <algorithm>
 #include <array>
@@ -12,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 namespace nereid {
@@ -42,6 +44,10 @@ constexpr double kMostFolded = -0.8;
 constexpr double kInsideFraction = 0.15;
 // Faces per thread when every face's deviation is measured up front.
 constexpr std::size_t kDeviationChunk = 4096;
+// A sample pivoting passed over goes into a face around one of its nearest used vertices...
+constexpr std::size_t kMissedNeighbours = 6;
+// ...found through a kd-tree of the used vertices when more than this many were passed over.
+constexpr std::size_t kMissedForIndex = 64;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
 // Triangles still thinner than this afterwards get their corners relaxed (the property tests
@@ -49,11 +55,6 @@ constexpr int kRounds = 4;
 constexpr double kSliverAngle = 6 * std::numbers::pi / 180;
 // ...for at most this many passes.
 constexpr int kSliverPasses = 3;
-
-std::uint64_t edgeKey(int a, int b)
-{
-    return EdgeTable::key(a, b);
-}
 
 // The point of triangle (a, b, c) nearest p: its projection onto the plane if that lies inside,
 // else the nearest point of the nearest side.
@@ -249,8 +250,8 @@ public:
         , m_resolution(resolution)
         , m_maxDeviation(kMaxDeviation / std::min(1.0, resolution * resolution))
         , m_grid(points, faces, cellSize(points, faces))
+        , m_edges(points.size())
     {
-        m_edges = EdgeTable(faces.size() * 4);
         m_vertexFace.assign(points.size(), -1);
         m_faceCount.assign(points.size(), 0);
         for (size_t i = 0; i < faces.size(); ++i)
@@ -491,7 +492,25 @@ private:
             }
         if (usedPoints.empty())
             return;
-        const PointIndex index(usedPoints);
+        // The used points nearest a missed sample, nearest first: a kd-tree of them pays for
+        // itself only when many samples were missed (usually a handful are).
+        const size_t missed = used.size() - usedPoints.size();
+        std::optional<PointIndex> index;
+        if (missed > kMissedForIndex)
+            index.emplace(usedPoints);
+        const auto nearestUsed = [&](const Vec &x, std::uint32_t *ids, double *d2) {
+            if (index)
+                return index->nearest(x, kMissedNeighbours, ids, d2);
+            size_t found = 0;
+            for (size_t j = 0; j < usedPoints.size(); ++j)
+                found = keepNearest(std::uint32_t(j),
+                                    (usedPoints[j] - x).squaredNorm(),
+                                    kMissedNeighbours,
+                                    found,
+                                    ids,
+                                    d2);
+            return found;
+        };
         const size_t original = used.size();
         std::vector<int> fan, touched;
         for (size_t i = 0; i < original; ++i) {
@@ -499,9 +518,9 @@ private:
                 continue;
             const SkinSample sample = m_s[i];
             const Vec x = sample.position;
-            std::uint32_t nearest[6];
-            double d2[6];
-            const size_t found = index.nearest(x, 6, nearest, d2);
+            std::uint32_t nearest[kMissedNeighbours];
+            double d2[kMissedNeighbours];
+            const size_t found = nearestUsed(x, nearest, d2);
             int bestFace = -1;
             double best = std::numeric_limits<double>::max();
             for (size_t k = 0; k < found; ++k) {
@@ -592,7 +611,7 @@ private:
             }
         }
         m_replaced = {};
-        m_midIndex = EdgeTable();
+        m_midIndex = VertexEdgeMap<7>(0);
         m_midDeviation = {};
     }
 
@@ -613,14 +632,14 @@ private:
                 m_midDeviation[i]
                     = deviation(0.5 * (m_p[size_t(edges[i].first)] + m_p[size_t(edges[i].second)]));
         });
-        m_midIndex = EdgeTable(edges.size() * 2);
+        m_midIndex = VertexEdgeMap<7>(m_p.size());
         for (size_t i = 0; i < edges.size(); ++i)
-            m_midIndex.insert(EdgeTable::key(edges[i].first, edges[i].second), int(i));
+            m_midIndex.insert(edges[i].first, edges[i].second, int(i));
     }
     // Deviation of edge (a, b)'s midpoint (from the cache while it is filled).
     double midDeviation(int a, int b) const
     {
-        if (const int *i = m_midIndex.find(EdgeTable::key(std::min(a, b), std::max(a, b))))
+        if (const int *i = m_midIndex.find(std::min(a, b), std::max(a, b)))
             return m_midDeviation[size_t(*i)];
         return deviation(0.5 * (m_p[size_t(a)] + m_p[size_t(b)]));
     }
@@ -629,11 +648,11 @@ private:
     {
         const SkinFace &t = m_f[size_t(f)];
         for (int k = 0; k < 3; ++k) {
-            const std::uint64_t key = edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)]);
-            if (int *value = m_edges.find(key))
+            const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+            if (int *value = m_edges.find(a, b))
                 *value = f;
             else
-                m_edges.insert(key, f);
+                m_edges.insert(a, b, f);
             const auto v = size_t(t[size_t(k)]);
             if (v >= m_vertexFace.size()) {
                 m_vertexFace.resize(v + 1, -1);
@@ -647,13 +666,13 @@ private:
     {
         const SkinFace &t = m_f[size_t(f)];
         for (int k = 0; k < 3; ++k) {
-            m_edges.erase(edgeKey(t[size_t(k)], t[size_t((k + 1) % 3)]));
+            m_edges.erase(t[size_t(k)], t[size_t((k + 1) % 3)]);
             --m_faceCount[size_t(t[size_t(k)])];
         }
     }
     int faceOf(int a, int b) const
     {
-        const int *value = m_edges.find(edgeKey(a, b));
+        const int *value = m_edges.find(a, b);
         return value ? *value : -1;
     }
     static int third(const SkinFace &t, int a, int b)
@@ -1117,12 +1136,12 @@ private:
     double m_resolution;
     double m_maxDeviation;
     FaceGrid m_grid;
-    EdgeTable m_edges;                  // directed edge -> its face
+    VertexEdgeMap<7> m_edges;           // directed edge -> its face
     std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
     std::vector<int> m_faceCount;       // faces of each vertex (more than its fan's at a pinch)
     std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
     std::vector<double> m_faceAngle;    // faceAngle()'s cache; negative: not known
-    EdgeTable m_midIndex; // edge (a < b) -> its entry in m_midDeviation, in flipPass()
+    VertexEdgeMap<7> m_midIndex{0}; // edge (a < b) -> its entry in m_midDeviation, in flipPass()
     std::vector<double> m_midDeviation; // midDeviation()'s cache
     std::vector<char> m_replaced;       // faces replaced during flipPass()
     std::vector<int> m_changed;         // faces changed or made in this round

@@ -10,6 +10,27 @@
 
 namespace nereid {
 
+// Offers candidate `index` at squared distance d2 to a list of at most k nearest points
+// (indices and sqDists, nearest first, `found` long); returns the list's new length.
+inline std::size_t keepNearest(std::uint32_t index,
+                               double d2,
+                               std::size_t k,
+                               std::size_t found,
+                               std::uint32_t *indices,
+                               double *sqDists)
+{
+    if (k == 0 || (found == k && d2 >= sqDists[k - 1]))
+        return found;
+    std::size_t slot = found < k ? found++ : k - 1;
+    for (; slot > 0 && sqDists[slot - 1] > d2; --slot) {
+        sqDists[slot] = sqDists[slot - 1];
+        indices[slot] = indices[slot - 1];
+    }
+    sqDists[slot] = d2;
+    indices[slot] = index;
+    return found;
+}
+
 // A static kd-tree (nanoflann) over a set of 3D points, for radius and k-nearest queries.
 // The points are referenced, not copied: keep them alive and the ones present at construction
 // unchanged while the index lives. Points appended to the vector later are searched one by one
@@ -45,18 +66,9 @@ public:
                         double *sqDists) const
     {
         std::size_t found = m_tree.knnSearch(p.data(), k, indices, sqDists);
-        for (std::size_t i = m_indexed; i < m_points.size() && k > 0; ++i) {
-            const double d2 = (m_points[i] - p).squaredNorm();
-            if (found == k && d2 >= sqDists[k - 1])
-                continue;
-            std::size_t slot = found < k ? found++ : k - 1;
-            for (; slot > 0 && sqDists[slot - 1] > d2; --slot) {
-                sqDists[slot] = sqDists[slot - 1];
-                indices[slot] = indices[slot - 1];
-            }
-            sqDists[slot] = d2;
-            indices[slot] = std::uint32_t(i);
-        }
+        for (std::size_t i = m_indexed; i < m_points.size(); ++i)
+            found = keepNearest(
+                std::uint32_t(i), (m_points[i] - p).squaredNorm(), k, found, indices, sqDists);
         return found;
     }
 
