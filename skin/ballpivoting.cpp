@@ -66,13 +66,11 @@ int slabCount(std::size_t n)
     return slabs;
 }
 
-// Centre of the ball of radius rho through p0, p1, p2 on the side of the triangle's normal
-// (counter-clockwise order). False if the triangle is degenerate or too large for the ball.
-bool ballCenter(const Vec &p0, const Vec &p1, const Vec &p2, double rho, Vec *center)
+// Centre of the ball of radius rho through p0, p0 + a, p0 + b on the side of n = a x b, the
+// triangle's normal (counter-clockwise order). False if the triangle is degenerate or too large
+// for the ball.
+bool ballCenter(const Vec &p0, const Vec &a, const Vec &b, const Vec &n, double rho, Vec *center)
 {
-    const Vec a = p1 - p0;
-    const Vec b = p2 - p0;
-    const Vec n = a.cross(b);
     const double n2 = n.squaredNorm();
     if (n2 <= 1e-30 * a.squaredNorm() * b.squaredNorm())
         return false;
@@ -82,6 +80,13 @@ bool ballCenter(const Vec &p0, const Vec &p1, const Vec &p2, double rho, Vec *ce
         return false;
     *center = cc + std::sqrt(h2) * n / std::sqrt(n2);
     return true;
+}
+// The same through p0, p1, p2.
+bool ballCenter(const Vec &p0, const Vec &p1, const Vec &p2, double rho, Vec *center)
+{
+    const Vec a = p1 - p0;
+    const Vec b = p2 - p0;
+    return ballCenter(p0, a, b, a.cross(b), rho, center);
 }
 
 // A front edge a->b of face (a, b, opposite), with the centre of that face's ball.
@@ -433,6 +438,7 @@ private:
         Vec v0 = start - m;
         v0 -= v0.dot(axis) * axis;
         const int src = m_s[size_t(a)].spacing >= m_s[size_t(b)].spacing ? a : b;
+        const Vec ba = pa - pb;
         // The first sample the rolling ball meets (least rotation; the first found of a tie).
         int best = -1;
         double bestAngle = std::numeric_limits<double>::infinity();
@@ -451,18 +457,18 @@ private:
             if ((across - orbit) * (across - orbit) + along * along > r * r * (1 + 1e-9))
                 continue;
             // The new face is (b, a, k).
-            const Vec n = (pa - pb).cross(pk - pb);
-            if (!normalsAgree(n, a, b, k))
-                continue;
+            const Vec bk = pk - pb;
+            const Vec n = ba.cross(bk);
             Vec c;
-            if (!ballCenter(pb, pa, pk, r, &c))
+            if (!ballCenter(pb, ba, bk, n, r, &c))
                 continue;
             Vec v1 = c - m;
             v1 -= v1.dot(axis) * axis;
             const double angle = rollOf(axis.dot(v0.cross(v1)), v0.dot(v1));
             // A ball rolling this far round the edge has left the surface: such a face would
-            // fold back over its neighbour.
-            if (angle > kMaxRollPseudo || !(angle < bestAngle))
+            // fold back over its neighbour. (The normals last: they are the one more sample
+            // to fetch, and few candidates get this far.)
+            if (angle > kMaxRollPseudo || !(angle < bestAngle) || !normalsAgree(n, a, b, k))
                 continue;
             bestAngle = angle;
             best = k;

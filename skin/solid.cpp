@@ -58,8 +58,9 @@ SkinSolid::SkinSolid(const SkinInput &input, double alpha)
     m_cell = std::max(2.0 * radii[radii.size() / 2], 1e-9);
     m_margin = 0.5 * maxRadius;
 
-    // Hash every primitive's box at alpha = 1, grown by half its largest radius.
-    for (int prim = 0; prim < primitiveCount(); ++prim) {
+    // Hash every primitive's box at alpha = 1, grown by half its largest radius: count the
+    // primitives of each cell, then fill the cells in primitive order.
+    const auto forCellsOf = [&](int prim, auto &&visit) {
         const auto [a, b] = coneBalls(prim);
         const SkinBall &ba = m_balls[size_t(a)];
         const SkinBall &bb = m_balls[size_t(b)];
@@ -71,8 +72,27 @@ SkinSolid::SkinSolid(const SkinInput &input, double alpha)
         for (auto x = std::int64_t(cl.x()); x <= std::int64_t(ch.x()); ++x)
             for (auto y = std::int64_t(cl.y()); y <= std::int64_t(ch.y()); ++y)
                 for (auto z = std::int64_t(cl.z()); z <= std::int64_t(ch.z()); ++z)
-                    m_cells[packCell(x, y, z)].push_back(prim);
-    }
+                    visit(std::uint64_t(packCell(x, y, z)));
+    };
+    std::vector<std::uint32_t> counts;
+    for (int prim = 0; prim < primitiveCount(); ++prim)
+        forCellsOf(prim, [&](std::uint64_t key) {
+            if (const int *id = m_cellIds.find(key)) {
+                ++counts[size_t(*id)];
+            } else {
+                m_cellIds.insert(key, int(counts.size()));
+                counts.push_back(1);
+            }
+        });
+    m_cellStart.assign(counts.size() + 1, 0);
+    for (size_t c = 0; c < counts.size(); ++c)
+        m_cellStart[c + 1] = m_cellStart[c] + counts[c];
+    m_cellPrims.resize(m_cellStart.back());
+    std::vector<std::uint32_t> fill(m_cellStart.begin(), m_cellStart.end() - 1);
+    for (int prim = 0; prim < primitiveCount(); ++prim)
+        forCellsOf(prim, [&](std::uint64_t key) {
+            m_cellPrims[fill[size_t(*m_cellIds.find(key))]++] = prim;
+        });
 }
 
 void SkinSolid::setAlpha(double alpha)

@@ -1,11 +1,11 @@
 #pragma once
 
+#include "skin/edgetable.h"
 #include "skin/skininput.h"
 
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace nereid {
@@ -44,11 +44,11 @@ public:
     template<typename F>
     void forEachNear(const Eigen::Vector3d &p, F &&f) const
     {
-        auto it = m_cells.find(cellKey(p));
-        if (it == m_cells.end())
+        const int *cell = m_cellIds.find(std::uint64_t(cellKey(p)));
+        if (!cell)
             return;
-        for (int prim : it->second)
-            f(prim);
+        for (std::uint32_t i = m_cellStart[size_t(*cell)]; i < m_cellStart[size_t(*cell) + 1]; ++i)
+            f(m_cellPrims[i]);
     }
     // Signed distance of the union; also returns the nearest primitive. Far from the solid
     // (no primitive near) the result is +margin and prim = -1.
@@ -95,7 +95,12 @@ private:
     double m_alpha = 1;
     double m_margin = 0;
     double m_cell = 1;
-    std::unordered_map<std::int64_t, std::vector<int>> m_cells;
+    // The primitives near each cell of a grid, in primitive order: cell key -> cell id, and
+    // cell id c's primitives m_cellPrims[m_cellStart[c] .. m_cellStart[c + 1] - 1] (flat, as a
+    // map of vectors cost a node and a vector to chase on every query).
+    EdgeTable m_cellIds;
+    std::vector<std::uint32_t> m_cellStart;
+    std::vector<int> m_cellPrims;
 };
 
 } // namespace nereid
