@@ -1,9 +1,9 @@
 #include "skin/holeclosing.h"
 
-#include "skin/edgetable.h"
 #include "skin/meshchecks.h"
 #include "skin/pointindex.h"
 #include "skin/unionfind.h"
+#include "skin/vertexedgemap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,21 +18,19 @@ namespace {
 
 using Vec = Eigen::Vector3d;
 
-std::uint64_t edgeKey(int a, int b)
-{
-    return EdgeTable::key(a, b);
-}
+// The directed edges of the faces (the values are not used).
+using FaceEdges = VertexEdgeMap<7>;
 
 // Simple closed loops of missing directed edges (each hole edge v->u where u->v is a face edge
 // without a twin), split at repeated vertices.
-std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, const EdgeTable &edges)
+std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, const FaceEdges &edges)
 {
     std::unordered_multimap<int, int> out; // hole edges by start vertex
     for (const auto &f : faces)
         for (int i = 0; i < 3; ++i) {
             const int u = f[size_t(i)];
             const int v = f[size_t((i + 1) % 3)];
-            if (!edges.contains(edgeKey(v, u)))
+            if (!edges.contains(v, u))
                 out.emplace(v, u);
         }
     std::vector<std::vector<int>> loops;
@@ -149,7 +147,7 @@ struct Neighbourhood
 bool fillLoop(const std::vector<Vec> &p,
               std::vector<int> &loop,
               std::vector<SkinFace> &faces,
-              EdgeTable &edges,
+              FaceEdges &edges,
               int *added,
               const std::vector<Vec> *normals,
               const FaceFits &fits,
@@ -167,7 +165,7 @@ bool fillLoop(const std::vector<Vec> &p,
             const int a = loop[i];
             const int b = loop[(i + 1) % n];
             const int c = loop[(i + 2) % n];
-            if (edges.contains(edgeKey(c, a)) || edges.contains(edgeKey(a, c)))
+            if (edges.contains(c, a) || edges.contains(a, c))
                 continue;
             const Vec &pa = p[size_t(a)];
             const Vec &pb = p[size_t(b)];
@@ -200,7 +198,7 @@ bool fillLoop(const std::vector<Vec> &p,
             std::vector<std::pair<double, size_t>> ranked;
             for (size_t i = 0; i < n; ++i) {
                 const int a = loop[i], b = loop[(i + 1) % n], c = loop[(i + 2) % n];
-                if (edges.contains(edgeKey(c, a)) || edges.contains(edgeKey(a, c)))
+                if (edges.contains(c, a) || edges.contains(a, c))
                     continue;
                 const Vec e1 = p[size_t(a)] - p[size_t(b)], e2 = p[size_t(c)] - p[size_t(b)];
                 ranked.emplace_back(std::atan2(e1.cross(e2).norm(), e1.dot(e2)), i);
@@ -217,20 +215,19 @@ bool fillLoop(const std::vector<Vec> &p,
         const int c = loop[(best + 2) % n];
         faces.push_back({a, b, c});
         near.added(int(faces.size()) - 1);
-        edges.insert(edgeKey(a, b), 0);
-        edges.insert(edgeKey(b, c), 0);
-        edges.insert(edgeKey(c, a), 0);
+        edges.insert(a, b);
+        edges.insert(b, c);
+        edges.insert(c, a);
         ++*added;
         loop.erase(loop.begin() + long((best + 1) % n));
     }
     const int a = loop[0], b = loop[1], c = loop[2];
-    if (edges.contains(edgeKey(a, b)) || edges.contains(edgeKey(b, c))
-        || edges.contains(edgeKey(c, a)))
+    if (edges.contains(a, b) || edges.contains(b, c) || edges.contains(c, a))
         return false;
     faces.push_back({a, b, c});
-    edges.insert(edgeKey(a, b), 0);
-    edges.insert(edgeKey(b, c), 0);
-    edges.insert(edgeKey(c, a), 0);
+    edges.insert(a, b);
+    edges.insert(b, c);
+    edges.insert(c, a);
     ++*added;
     return true;
 }
@@ -268,10 +265,10 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
 {
     HoleStats stats;
     stats.removedPieces = removeTinyPieces(faces, points.size(), minPieceFaces);
-    EdgeTable edges(faces.size() * 3);
+    FaceEdges edges(points.size());
     for (const auto &f : faces)
         for (int i = 0; i < 3; ++i)
-            edges.insert(edgeKey(f[size_t(i)], f[size_t((i + 1) % 3)]), 0);
+            edges.insert(f[size_t(i)], f[size_t((i + 1) % 3)]);
     for (int round = 0; round < 3; ++round) {
         const auto loops = holeLoops(faces, edges);
         if (loops.empty())
@@ -302,9 +299,9 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
             for (size_t i = 0; i < loop.size(); ++i) {
                 const int a = loop[i], b = loop[(i + 1) % loop.size()];
                 faces.push_back({a, b, c});
-                edges.insert(edgeKey(a, b), 0);
-                edges.insert(edgeKey(b, c), 0);
-                edges.insert(edgeKey(c, a), 0);
+                edges.insert(a, b);
+                edges.insert(b, c);
+                edges.insert(c, a);
                 ++stats.facesAdded;
             }
             ++stats.fans;
