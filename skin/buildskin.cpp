@@ -275,9 +275,10 @@ SkinMesh buildSkin(const SkinInput &input,
         out.timings.estimate = msSince(start);
     }
     std::optional<Surface> kept;
-    bool restored = false;     // the surface is the kept one (out.mesh, if built, is not it)
-    bool meshBuilt = false;    // out.mesh holds the last verified pass's mesh
-    bool meshComplete = false; // ...with every face
+    // out.mesh holds the mesh of the pass the loop ends on (a pass that builds it early ends as
+    // soon as its checks pass), and whether OpenMesh took every face.
+    bool meshBuilt = false;
+    bool meshComplete = false;
     std::vector<Eigen::Vector3d> keptPoints;
     double keptAlpha = alpha;
     // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
@@ -347,7 +348,6 @@ SkinMesh buildSkin(const SkinInput &input,
                 points = std::move(keptPoints);
                 alpha = keptAlpha;
                 out.watertight = true;
-                restored = true;
             }
             break;
         }
@@ -364,7 +364,7 @@ SkinMesh buildSkin(const SkinInput &input,
     out.volume = enclosedVolume(points, surface.faces);
 
     const auto t0 = Clock::now();
-    if (!meshBuilt || restored)
+    if (!meshBuilt)
         out.mesh = toTriMesh(points, surface.faces, surface.samples, &meshComplete);
     if (!meshComplete)
         out.watertight = false; // OpenMesh refused a non-manifold face
