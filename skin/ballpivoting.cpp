@@ -522,22 +522,6 @@ private:
 } // namespace
 
 std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
-                                const SkinSolid &solid,
-                                double radiusFactor,
-                                PivotStats *stats,
-                                const std::atomic<bool> *cancel)
-{
-    if (samples.size() < 3)
-        return {};
-    std::vector<Vec> points;
-    points.reserve(samples.size());
-    for (const auto &s : samples)
-        points.push_back(s.position);
-    const PointIndex index(points);
-    return pivotBall(samples, points, index, solid, radiusFactor, stats, cancel);
-}
-
-std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
                                 const std::vector<Vec> &points,
                                 const PointIndex &index,
                                 const SkinSolid &solid,

@@ -27,14 +27,9 @@ struct PivotStats
 // by more than two faces and orientation is consistent; the result may still have holes and
 // pinched vertices, which closeHoles() repairs. Large sample sets are cut into slabs whose first
 // pass runs on all cores before one pivoter joins them (the same faces up to the order of ties).
-// Returns faces over sample indices, or nothing if cancelled.
-std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
-                                const SkinSolid &solid,
-                                double radiusFactor,
-                                PivotStats *stats = nullptr,
-                                const std::atomic<bool> *cancel = nullptr);
-// The same, given the samples' positions and an index of them (for a caller that searches the
-// samples again afterwards, as hole closing does: one index instead of two).
+// `points` are the samples' positions and `index` an index of them (which the caller may search
+// again afterwards, as hole closing does). Returns faces over sample indices, or nothing if
+// cancelled.
 std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
                                 const std::vector<Eigen::Vector3d> &points,
                                 const PointIndex &index,

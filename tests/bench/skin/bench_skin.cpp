@@ -7,6 +7,7 @@
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 #include "skin/meshverify.h"
+#include "skin/pointindex.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
@@ -39,6 +40,7 @@ struct Prepared
     SkinInput input = testing::octopus();
     SkinSolid solid{input, kOctopusAlpha};
     std::vector<SkinSample> samples;
+    std::vector<Eigen::Vector3d> points; // the samples' positions
     std::vector<SkinFace> faces;
     std::vector<SkinFace> closed;
     // The finished skin (what the final checks see).
@@ -51,12 +53,12 @@ struct Prepared
         meshArrays(buildSkin(input, options).mesh, &finalPoints, &finalFaces);
         samples = sampleSurface(solid, 1.0);
         relaxSamples(solid, samples, 2);
-        faces = pivotBall(samples, solid, 1.3);
-        closed = faces;
-        std::vector<Eigen::Vector3d> points;
         for (const auto &s : samples)
             points.push_back(s.position);
-        closeHoles(points, closed);
+        faces = pivotBall(samples, points, PointIndex(points), solid, 1.3);
+        closed = faces;
+        std::vector<Eigen::Vector3d> closedPoints = points;
+        closeHoles(closedPoints, closed);
     }
 };
 
@@ -92,8 +94,8 @@ void BM_Repulsion(benchmark::State &state)
 void BM_Pivoting(benchmark::State &state)
 {
     const Prepared &p = prepared();
-    for (auto _ : state) {
-        auto faces = pivotBall(p.samples, p.solid, 1.3);
+    for (auto _ : state) { // the index as the pipeline builds it for pivoting
+        auto faces = pivotBall(p.samples, p.points, PointIndex(p.points), p.solid, 1.3);
         benchmark::DoNotOptimize(faces.data());
     }
     state.counters["faces"] = double(p.faces.size());
@@ -102,13 +104,10 @@ void BM_Pivoting(benchmark::State &state)
 void BM_HoleClosing(benchmark::State &state)
 {
     const Prepared &p = prepared();
-    std::vector<Eigen::Vector3d> original;
-    for (const auto &s : p.samples)
-        original.push_back(s.position);
     for (auto _ : state) {
         state.PauseTiming();
         auto faces = p.faces;
-        auto points = original;
+        auto points = p.points;
         state.ResumeTiming();
         closeHoles(points, faces);
         benchmark::DoNotOptimize(faces.data());
