@@ -9,16 +9,17 @@ namespace nereid {
 
 // A map from directed edges a -> b of a mesh being grown to ints, kept by start vertex: up to
 // `Inline` edges of each vertex in a small block of its own, any further ones in an EdgeTable.
-// Vertices beyond the count it was made for (points added later) make it grow.
 // A lookup reads the block of a vertex the growing front has just touched, where one large
 // hash table sends every lookup to a random slot (those cache misses were a sixth of ball
-// pivoting's time).
+// pivoting's time). Blocks are made in the order vertices get their first edge, behind a
+// compact index, so a map that holds only some vertices' edges (a pivoting region's) stays
+// small; vertices beyond the count it was made for (points added later) make the index grow.
 template<int Inline>
 class VertexEdgeMap
 {
 public:
     explicit VertexEdgeMap(std::size_t vertexCount)
-        : m_blocks(vertexCount)
+        : m_blockOf(vertexCount, -1)
     {}
 
     std::size_t size() const { return m_size; }
@@ -27,13 +28,13 @@ public:
     // The value stored for a -> b, or nullptr.
     const int *find(int a, int b) const
     {
-        if (std::size_t(a) >= m_blocks.size())
+        const Block *block = blockOf(a);
+        if (!block)
             return nullptr;
-        const Block &block = m_blocks[std::size_t(a)];
-        for (int i = 0; i < block.inlined; ++i)
-            if (block.ends[i] == b)
-                return &block.values[i];
-        return block.overflowed > 0 ? m_overflow.find(EdgeTable::key(a, b)) : nullptr;
+        for (int i = 0; i < block->inlined; ++i)
+            if (block->ends[i] == b)
+                return &block->values[i];
+        return block->overflowed > 0 ? m_overflow.find(EdgeTable::key(a, b)) : nullptr;
     }
     int *find(int a, int b)
     {
@@ -45,9 +46,14 @@ public:
     {
         if (contains(a, b))
             return false;
-        if (std::size_t(a) >= m_blocks.size())
-            m_blocks.resize(std::size_t(a) + 1);
-        Block &block = m_blocks[std::size_t(a)];
+        if (std::size_t(a) >= m_blockOf.size())
+            m_blockOf.resize(std::size_t(a) + 1, -1);
+        int &id = m_blockOf[std::size_t(a)];
+        if (id < 0) {
+            id = int(m_blocks.size());
+            m_blocks.emplace_back();
+        }
+        Block &block = m_blocks[std::size_t(id)];
         if (block.inlined < Inline) {
             block.ends[block.inlined] = b;
             block.values[block.inlined] = value;
@@ -63,20 +69,20 @@ public:
     // Removes a -> b; false if it was absent.
     bool erase(int a, int b)
     {
-        if (std::size_t(a) >= m_blocks.size())
+        Block *block = const_cast<Block *>(blockOf(a));
+        if (!block)
             return false;
-        Block &block = m_blocks[std::size_t(a)];
-        for (int i = 0; i < block.inlined; ++i)
-            if (block.ends[i] == b) {
-                --block.inlined;
-                block.ends[i] = block.ends[block.inlined];
-                block.values[i] = block.values[block.inlined];
+        for (int i = 0; i < block->inlined; ++i)
+            if (block->ends[i] == b) {
+                --block->inlined;
+                block->ends[i] = block->ends[block->inlined];
+                block->values[i] = block->values[block->inlined];
                 --m_size;
                 return true;
             }
-        if (block.overflowed == 0 || !m_overflow.erase(EdgeTable::key(a, b)))
+        if (block->overflowed == 0 || !m_overflow.erase(EdgeTable::key(a, b)))
             return false;
-        --block.overflowed;
+        --block->overflowed;
         --m_size;
         return true;
     }
@@ -89,6 +95,14 @@ private:
         int inlined = 0;    // edges in ends/values
         int overflowed = 0; // edges in m_overflow
     };
+    const Block *blockOf(int a) const
+    {
+        if (std::size_t(a) >= m_blockOf.size() || m_blockOf[std::size_t(a)] < 0)
+            return nullptr;
+        return &m_blocks[std::size_t(m_blockOf[std::size_t(a)])];
+    }
+
+    std::vector<int> m_blockOf; // per vertex: its block, or -1
     std::vector<Block> m_blocks;
     EdgeTable m_overflow;
     std::size_t m_size = 0;
