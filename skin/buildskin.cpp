@@ -18,7 +18,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <numbers>
 #include <optional>
 
@@ -207,33 +206,6 @@ Surface meshSurface(SkinSolid &solid,
     return s;
 }
 
-// The OpenMesh mesh of points and faces with the samples' normals; `complete` is false if
-// OpenMesh refused a face (a non-manifold one).
-SkinTriMesh toTriMesh(const std::vector<Eigen::Vector3d> &points,
-                      const std::vector<SkinFace> &faces,
-                      const std::vector<SkinSample> &samples,
-                      bool *complete)
-{
-    SkinTriMesh mesh;
-    mesh.reserve(points.size(), faces.size() * 3 / 2, faces.size());
-    std::vector<SkinTriMesh::VertexHandle> handles;
-    handles.reserve(points.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-        handles.push_back(
-            mesh.add_vertex(SkinTriMesh::Point(points[i].x(), points[i].y(), points[i].z())));
-        const Eigen::Vector3d &n = samples[i].normal;
-        mesh.set_normal(handles.back(), SkinTriMesh::Normal(n.x(), n.y(), n.z()));
-    }
-    size_t added = 0;
-    for (const auto &f : faces)
-        if (mesh.add_face(handles[size_t(f[0])], handles[size_t(f[1])], handles[size_t(f[2])])
-                .is_valid())
-            ++added;
-    *complete = added == faces.size();
-    mesh.update_face_normals();
-    return mesh;
-}
-
 } // namespace
 
 SkinMesh buildSkin(const SkinInput &input,
@@ -275,10 +247,6 @@ SkinMesh buildSkin(const SkinInput &input,
         out.timings.estimate = msSince(start);
     }
     std::optional<Surface> kept;
-    // out.mesh holds the mesh of the pass the loop ends on (a pass that builds it early ends as
-    // soon as its checks pass), and whether OpenMesh took every face.
-    bool meshBuilt = false;
-    bool meshComplete = false;
     std::vector<Eigen::Vector3d> keptPoints;
     double keptAlpha = alpha;
     // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
@@ -315,29 +283,13 @@ SkinMesh buildSkin(const SkinInput &input,
             surface.samples.push_back(surface.samples[size_t(o)]);
         // With each sheet on its own vertex, the slivers left in pockets there can go.
         collapseSlivers(points, surface.faces, kCollapseAngle);
+        out.watertight
+            = surface.ok && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
+        out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better; a verified mesh is never
         // traded for an unverified one.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
-        // A pass that ends here if the checks pass (nearly every one) builds its OpenMesh mesh
-        // on another thread meanwhile: the checks are the longest step that only reads the mesh.
-        std::future<SkinTriMesh> pending;
-        bool pendingComplete = false;
-        if (!moved || pass > 0)
-            pending = std::async(std::launch::async, [&] {
-                return toTriMesh(points, surface.faces, surface.samples, &pendingComplete);
-            });
-        out.watertight
-            = surface.ok && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
-        if (pending.valid()) {
-            SkinTriMesh built = pending.get();
-            if (out.watertight) {
-                out.mesh = std::move(built);
-                meshComplete = pendingComplete;
-                meshBuilt = true;
-            }
-        }
-        out.timings.checks += msSince(t0);
         alpha = found;
         const bool lastPass = pass + 1 == kPassResolution.size();
         if (out.watertight && (!moved || pass > 0))
@@ -364,10 +316,24 @@ SkinMesh buildSkin(const SkinInput &input,
     out.volume = enclosedVolume(points, surface.faces);
 
     const auto t0 = Clock::now();
-    if (!meshBuilt)
-        out.mesh = toTriMesh(points, surface.faces, surface.samples, &meshComplete);
-    if (!meshComplete)
+    SkinTriMesh &mesh = out.mesh;
+    mesh.reserve(points.size(), surface.faces.size() * 3 / 2, surface.faces.size());
+    std::vector<SkinTriMesh::VertexHandle> handles;
+    handles.reserve(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+        handles.push_back(
+            mesh.add_vertex(SkinTriMesh::Point(points[i].x(), points[i].y(), points[i].z())));
+        const Eigen::Vector3d &n = surface.samples[i].normal;
+        mesh.set_normal(handles.back(), SkinTriMesh::Normal(n.x(), n.y(), n.z()));
+    }
+    size_t added = 0;
+    for (const auto &f : surface.faces)
+        if (mesh.add_face(handles[size_t(f[0])], handles[size_t(f[1])], handles[size_t(f[2])])
+                .is_valid())
+            ++added;
+    if (added != surface.faces.size())
         out.watertight = false; // OpenMesh refused a non-manifold face
+    mesh.update_face_normals();
     out.timings.output = msSince(t0);
     out.ms = msSince(start);
     return out;
