@@ -69,7 +69,7 @@ public:
     // Removes a -> b; false if it was absent.
     bool erase(int a, int b)
     {
-        Block *block = const_cast<Block *>(blockOf(a));
+        Block *block = blockOf(a);
         if (!block)
             return false;
         for (int i = 0; i < block->inlined; ++i)
@@ -100,6 +100,10 @@ private:
         if (std::size_t(a) >= m_blockOf.size() || m_blockOf[std::size_t(a)] < 0)
             return nullptr;
         return &m_blocks[std::size_t(m_blockOf[std::size_t(a)])];
+    }
+    Block *blockOf(int a)
+    {
+        return const_cast<Block *>(static_cast<const VertexEdgeMap *>(this)->blockOf(a));
     }
 
     std::vector<int> m_blockOf; // per vertex: its block, or -1
