@@ -21,6 +21,15 @@ using Vec = Eigen::Vector3d;
 // The directed edges of the faces (the values are not used).
 using FaceEdges = VertexEdgeMap<7>;
 
+// Adds face (a, b, c) and its edges.
+void addFace(std::vector<SkinFace> &faces, FaceEdges &edges, int a, int b, int c)
+{
+    faces.push_back({a, b, c});
+    edges.insert(a, b);
+    edges.insert(b, c);
+    edges.insert(c, a);
+}
+
 // Simple closed loops of missing directed edges (each hole edge v->u where u->v is a face edge
 // without a twin), split at repeated vertices.
 std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, const FaceEdges &edges)
@@ -213,21 +222,15 @@ bool fillLoop(const std::vector<Vec> &p,
         const int a = loop[best];
         const int b = loop[(best + 1) % n];
         const int c = loop[(best + 2) % n];
-        faces.push_back({a, b, c});
+        addFace(faces, edges, a, b, c);
         near.added(int(faces.size()) - 1);
-        edges.insert(a, b);
-        edges.insert(b, c);
-        edges.insert(c, a);
         ++*added;
         loop.erase(loop.begin() + long((best + 1) % n));
     }
     const int a = loop[0], b = loop[1], c = loop[2];
     if (edges.contains(a, b) || edges.contains(b, c) || edges.contains(c, a))
         return false;
-    faces.push_back({a, b, c});
-    edges.insert(a, b);
-    edges.insert(b, c);
-    edges.insert(c, a);
+    addFace(faces, edges, a, b, c);
     ++*added;
     return true;
 }
@@ -298,10 +301,7 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
             points.push_back(placeCentre(centre));
             for (size_t i = 0; i < loop.size(); ++i) {
                 const int a = loop[i], b = loop[(i + 1) % loop.size()];
-                faces.push_back({a, b, c});
-                edges.insert(a, b);
-                edges.insert(b, c);
-                edges.insert(c, a);
+                addFace(faces, edges, a, b, c);
                 ++stats.facesAdded;
             }
             ++stats.fans;
