@@ -1,5 +1,6 @@
 // Prints the stages, timings and checks of one skin build: `skinprobe [octopus|FILE.nereid|SEED
-// SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0). A
+// SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0; a random
+// creature at its second pose of the property tests with PROBE_POSE=1). A
 // diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
 // for compare_open3d.py.
 
@@ -31,9 +32,17 @@ int main(int argc, char **argv)
         return c >= '0' && c <= '9';
     });
     if (argc > 3 && seed) {
-        const auto cr = testing::randomCreature(1000 + std::strtoull(argv[1], nullptr, 10),
-                                                testing::CreatureShape(std::atoi(argv[2])),
-                                                std::atoi(argv[3]));
+        const auto number = std::strtoull(argv[1], nullptr, 10);
+        auto cr = testing::randomCreature(
+            1000 + number, testing::CreatureShape(std::atoi(argv[2])), std::atoi(argv[3]));
+        // PROBE_POSE=1: the second pose the property tests skin (the first reposing that
+        // succeeds, with their seeds).
+        if (std::getenv("PROBE_POSE") && std::atoi(std::getenv("PROBE_POSE")) == 1)
+            for (int k = 0; k < 8; ++k)
+                if (auto other = testing::reposed(cr, std::uint64_t(77 * number + k), 30)) {
+                    cr = *other;
+                    break;
+                }
         in = *testing::evaluate(cr);
         arg = 4;
     } else if (argc > 1) {
