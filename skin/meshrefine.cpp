@@ -50,6 +50,9 @@ constexpr std::size_t kMissedNeighbours = 6;
 constexpr std::size_t kMissedForIndex = 64;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
+// Passes that even out the patches still coarse after the rounds (moving their corners towards
+// their neighbours' centres, then splitting again).
+constexpr int kEvenPasses = 3;
 // Triangles still thinner than this afterwards get their corners relaxed (the property tests
 // want at least 5 degrees)...
 constexpr double kSliverAngle = 6 * std::numbers::pi / 180;
@@ -294,6 +297,7 @@ public:
             m_changed.erase(std::unique(m_changed.begin(), m_changed.end()), m_changed.end());
             work = m_changed;
         }
+        evenOutCoarsePatches(cancel);
         relaxSlivers();
     }
 
@@ -425,7 +429,8 @@ private:
                     }
                 }
             }
-            bool done = refineEdge(t[size_t(worst)], t[size_t((worst + 1) % 3)], touched);
+            bool done = refineEdge(
+                t[size_t(worst)], t[size_t((worst + 1) % 3)], touched, nullptr, tooLong);
             // Failing that, a face off the solid gets the solid's point nearest its centre
             // (where it bridges a patch of a primitive none of its corners lies on).
             SkinSample inner;
@@ -934,7 +939,11 @@ private:
 
     // Puts a point of the solid onto edge (a, b): a split, or a move of the nearer end. The
     // point is `given`, or the solid's point nearest the edge's midpoint.
-    bool refineEdge(int a, int b, std::vector<int> &touched, const SkinSample *given = nullptr)
+    bool refineEdge(int a,
+                    int b,
+                    std::vector<int> &touched,
+                    const SkinSample *given = nullptr,
+                    bool plainFallback = false)
     {
         const int f1 = faceOf(a, b), f2 = faceOf(b, a);
         if (f1 < 0 || f2 < 0)
@@ -951,7 +960,16 @@ private:
         if (u > kMoveFraction && u < 1 - kMoveFraction && splitEdge(a, b, s, touched))
             return true;
         const int nearer = u < 0.5 ? a : b;
-        return moveVertex(nearer, s, touched);
+        if (moveVertex(nearer, s, touched))
+            return true;
+        // The crease near the midpoint may lie beside the edge, by a third corner: the plain
+        // point of the primitive there splits the edge without a sliver.
+        if (!plainFallback || given || s.kind != SampleKind::Crease
+            || !sampleNear(m_solid, 0.5 * (pa + pb), 0.5 * len, m_resolution, &s, false))
+            return false;
+        s.spacing = std::min(s.spacing, spacingOf(a, b));
+        const double v = (s.position - pa).dot(pb - pa) / (len * len);
+        return v > kMoveFraction && v < 1 - kMoveFraction && splitEdge(a, b, s, touched);
     }
 
     bool splitEdge(int a, int b, const SkinSample &s, std::vector<int> &touched)
@@ -989,18 +1007,9 @@ private:
                     continue;
                 const SkinFace t = m_f[f];
                 for (int v : t) {
-                    if (!fanOf(v, fan))
-                        continue;
-                    Vec middle = Vec::Zero();
-                    for (int g : fan)
-                        middle += m_p[size_t(next(m_f[size_t(g)], v))];
-                    middle /= double(fan.size());
-                    const double reach = (middle - m_p[size_t(v)]).norm();
                     SkinSample sample;
-                    if (reach <= 0
-                        || !sampleNear(m_solid, middle, 2 * reach + 1e-12, m_resolution, &sample))
+                    if (!centreOfNeighbours(v, fan, &sample))
                         continue;
-                    sample.spacing = m_s[size_t(v)].spacing;
                     if (moveVertex(v, sample, touched, MoveGoal::Fatter)) {
                         ++stats.relaxed;
                         moved = true;
@@ -1018,8 +1027,77 @@ private:
         }
     }
 
+    // The solid's point nearest the centre of v's neighbours (where the vertex of a smooth,
+    // even mesh sits), with v's spacing; false if v has no closed fan or there is no such point.
+    bool centreOfNeighbours(int v, std::vector<int> &fan, SkinSample *out) const
+    {
+        if (!fanOf(v, fan))
+            return false;
+        Vec middle = Vec::Zero();
+        for (int g : fan)
+            middle += m_p[size_t(next(m_f[size_t(g)], v))];
+        middle /= double(fan.size());
+        const double reach = (middle - m_p[size_t(v)]).norm();
+        if (reach <= 0 || !sampleNear(m_solid, middle, 2 * reach + 1e-12, m_resolution, out))
+            return false;
+        out->spacing = m_s[size_t(v)].spacing;
+        return true;
+    }
+
+    // Patches still off the solid after the rounds (where hole closing's ears left long edges
+    // that no split could cut without a sliver, say): their corners move towards the centres of
+    // their neighbours, which evens the patch out, and its faces are split and flipped again.
+    void evenOutCoarsePatches(const std::atomic<bool> *cancel)
+    {
+        // The first pass looks at every face, on all cores (faceDeviation() only fills its own
+        // entry of the cache once the cache has its size); later ones at the faces the last
+        // pass changed.
+        m_faceDeviation.resize(std::max(m_faceDeviation.size(), m_f.size()), -1);
+        std::vector<char> offSolid(m_f.size(), 0);
+        parallelChunks(m_f.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
+            for (size_t f = begin; f < end; ++f)
+                offSolid[f] = faceDeviation(int(f)) > m_maxDeviation;
+        });
+        std::vector<int> fan, touched, coarse;
+        for (size_t f = 0; f < m_f.size(); ++f)
+            if (offSolid[f])
+                coarse.push_back(int(f));
+        for (int pass = 0; pass < kEvenPasses && !coarse.empty(); ++pass) {
+            std::vector<int> vertices;
+            for (int f : coarse)
+                for (int v : m_f[size_t(f)])
+                    vertices.push_back(v);
+            std::sort(vertices.begin(), vertices.end());
+            vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+            m_changed.clear();
+            for (int v : vertices) {
+                SkinSample sample;
+                touched.clear();
+                if (centreOfNeighbours(v, fan, &sample)
+                    && moveVertex(v, sample, touched, MoveGoal::Even))
+                    ++stats.relaxed;
+            }
+            std::vector<int> work = coarse;
+            work.insert(work.end(), m_changed.begin(), m_changed.end());
+            std::sort(work.begin(), work.end());
+            work.erase(std::unique(work.begin(), work.end()), work.end());
+            m_changed.clear();
+            splitPass(work, m_f.size(), cancel);
+            work.insert(work.end(), m_changed.begin(), m_changed.end());
+            flipAround(work);
+            work.insert(work.end(), m_changed.begin(), m_changed.end());
+            std::sort(work.begin(), work.end());
+            work.erase(std::unique(work.begin(), work.end()), work.end());
+            coarse.clear();
+            for (int f : work)
+                if (size_t(f) < m_f.size() && faceDeviation(f) > m_maxDeviation)
+                    coarse.push_back(f);
+        }
+    }
+
     // What a vertex move must achieve besides keeping the mesh sound and uncrossed.
     enum class MoveGoal {
+        Even,   ///< shorter edges for their spacing, or closer, or fatter; nothing worse
         Closer, ///< its faces stand less off the solid, none thinner than kMinAngle (unless already)
         Fatter, ///< its thinnest face gets fatter, none standing off more than allowed (unless already)
     };
@@ -1041,8 +1119,21 @@ private:
                 dev = std::max(dev, deviation(centre(m_f[size_t(f)])));
             }
         };
+        const auto longestRelative = [&] {
+            double most = 0;
+            for (int f : fan) {
+                const SkinFace &t = m_f[size_t(f)];
+                for (int k = 0; k < 3; ++k) {
+                    const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                    most = std::max(most,
+                                    (m_p[size_t(a)] - m_p[size_t(b)]).norm() / spacingOf(a, b));
+                }
+            }
+            return most;
+        };
         double angleBefore, devBefore, angleAfter, devAfter;
         measure(angleBefore, devBefore);
+        const double longBefore = goal == MoveGoal::Even ? longestRelative() : 0;
         std::vector<Vec> references;
         for (int f : fan)
             references.push_back(faceNormal(m_f[size_t(f)]));
@@ -1052,11 +1143,26 @@ private:
         m_p[size_t(v)] = s.position;
         m_s[size_t(v)] = s;
         measure(angleAfter, devAfter);
-        const bool meets
-            = goal == MoveGoal::Closer
-                  ? devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle)
-                  : angleAfter > angleBefore + 1e-3
-                        && devAfter <= std::max(m_maxDeviation, devBefore);
+        bool meets = false;
+        switch (goal) {
+        case MoveGoal::Even: {
+            const double longAfter = longestRelative();
+            const bool noWorse = longAfter <= std::max(longBefore, kMaxEdge)
+                                 && angleAfter >= std::min(angleBefore, kMinAngle)
+                                 && devAfter <= std::max(m_maxDeviation, devBefore);
+            meets = noWorse
+                    && (longAfter < 0.95 * longBefore || devAfter < 0.9 * devBefore
+                        || angleAfter > angleBefore + 0.02);
+            break;
+        }
+        case MoveGoal::Closer:
+            meets = devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle);
+            break;
+        case MoveGoal::Fatter:
+            meets = angleAfter > angleBefore + 1e-3
+                    && devAfter <= std::max(m_maxDeviation, devBefore);
+            break;
+        }
         const bool better = meets && acceptable(fan, references, floor);
         if (!better) {
             m_p[size_t(v)] = oldPosition;
@@ -1153,7 +1259,8 @@ bool sampleNear(const SkinSolid &solid,
                 const Eigen::Vector3d &p,
                 double maxMove,
                 double resolution,
-                SkinSample *out)
+                SkinSample *out,
+                bool snapToCrease)
 {
     // The primitive whose surface is nearest; a ball wins a tie with its cone.
     int prim = -1;
@@ -1196,7 +1303,7 @@ bool sampleNear(const SkinSolid &solid,
     }
     // Near a crease (another primitive's surface passes close by), the crease itself: there the
     // mesh needs its vertices to follow the valley instead of bridging it.
-    if (s.kind != SampleKind::Crease) {
+    if (snapToCrease && s.kind != SampleKind::Crease) {
         int other = -1;
         double closest = 0.5 * maxMove;
         solid.forEachNear(s.position, [&](int q) {

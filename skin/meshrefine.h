@@ -17,7 +17,7 @@ struct RefineStats
     int inserted = 0; // samples pivoting passed over, put into the mesh
     int moves = 0;    // vertices moved onto the solid (or a crease) near an edge that stood off
     int flips = 0;    // edges flipped
-    int relaxed = 0;  // corners of slivers moved towards the middle of their neighbours
+    int relaxed = 0;  // corners of slivers or coarse patches moved towards their neighbours' middle
     int rejected = 0; // operations undone because a face would cross another or fold over
 };
 
@@ -28,10 +28,12 @@ struct RefineStats
 // samples' spacing, or cut a corner off a crease that runs past them, get a point of the solid
 // (a sample on the primitive or crease it lands on, so it follows alpha like the others): in
 // the face, on an edge, or by moving the edge's nearer end there; and edges flip where the
-// other diagonal lies closer to the solid or fattens a thin triangle. Each step keeps the mesh
-// a closed, oriented 2-manifold and is taken back if a new face would cross another, turn over
-// against the face it replaces or fold sharper against a neighbour than before. `samples` and
-// `points` are parallel; new vertices are appended to both.
+// other diagonal lies closer to the solid or fattens a thin triangle. Patches still off the solid
+// after that are evened out (their corners moved towards their neighbours' middle) and split
+// again.
+// Each step keeps the mesh a closed, oriented 2-manifold and is taken back if a new face would
+// cross another, turn over against the face it replaces or fold sharper against a neighbour than
+// before. `samples` and `points` are parallel; new vertices are appended to both.
 RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<SkinSample> &samples,
                        std::vector<Eigen::Vector3d> &points,
@@ -40,12 +42,14 @@ RefineStats refineMesh(const SkinSolid &solid,
                        const std::atomic<bool> *cancel = nullptr);
 
 // Puts p onto the solid's surface: onto the primitive nearest to it, or, where that point is
-// covered by another primitive or another's surface passes close by, onto their crease. Returns false if no such point was found
-// within maxMove of p. On success `out` holds the sample (kind, parameters, normal, spacing).
+// covered by another primitive or (with snapToCrease) another's surface passes close by, onto
+// their crease. Returns false if no such point was found within maxMove of p. On success `out`
+// holds the sample (kind, parameters, normal, spacing).
 bool sampleNear(const SkinSolid &solid,
                 const Eigen::Vector3d &p,
                 double maxMove,
                 double resolution,
-                SkinSample *out);
+                SkinSample *out,
+                bool snapToCrease = true);
 
 } // namespace nereid
