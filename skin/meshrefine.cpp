@@ -616,8 +616,6 @@ private:
             }
         }
         m_replaced = {};
-        m_midIndex = VertexEdgeMap<7>(0);
-        m_midDeviation = {};
     }
 
     // The deviation of the midpoint of every edge that does not lie on one smooth piece, on
@@ -638,13 +636,18 @@ private:
                     = deviation(0.5 * (m_p[size_t(edges[i].first)] + m_p[size_t(edges[i].second)]));
         });
         m_midIndex = VertexEdgeMap<7>(m_p.size());
+        m_movedSinceCache.assign(m_p.size(), 0);
         for (size_t i = 0; i < edges.size(); ++i)
             m_midIndex.insert(edges[i].first, edges[i].second, int(i));
     }
-    // Deviation of edge (a, b)'s midpoint (from the cache while it is filled).
+    // Deviation of edge (a, b)'s midpoint (from the cache while neither end has moved since).
     double midDeviation(int a, int b) const
     {
-        if (const int *i = m_midIndex.find(std::min(a, b), std::max(a, b)))
+        const auto moved = [&](int v) {
+            return size_t(v) < m_movedSinceCache.size() && m_movedSinceCache[size_t(v)];
+        };
+        if (const int *i = m_midIndex.find(std::min(a, b), std::max(a, b));
+            i && !moved(a) && !moved(b))
             return m_midDeviation[size_t(*i)];
         return deviation(0.5 * (m_p[size_t(a)] + m_p[size_t(b)]));
     }
@@ -1027,6 +1030,21 @@ private:
         }
     }
 
+    // Does face f stand off the solid: its centre, or the middle of an edge that bridges a
+    // crease (a chord of one smooth piece stands off by its sag only)?
+    bool isCoarse(int f)
+    {
+        if (faceDeviation(f) > m_maxDeviation)
+            return true;
+        const SkinFace &t = m_f[size_t(f)];
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+            if (!onOneSurface(a, b) && midDeviation(a, b) > m_maxDeviation)
+                return true;
+        }
+        return false;
+    }
+
     // The solid's point nearest the centre of v's neighbours (where the vertex of a smooth,
     // even mesh sits), with v's spacing; false if v has no closed fan or there is no such point.
     bool centreOfNeighbours(int v, std::vector<int> &fan, SkinSample *out) const
@@ -1056,7 +1074,7 @@ private:
         std::vector<char> offSolid(m_f.size(), 0);
         parallelChunks(m_f.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
             for (size_t f = begin; f < end; ++f)
-                offSolid[f] = faceDeviation(int(f)) > m_maxDeviation;
+                offSolid[f] = isCoarse(int(f));
         });
         std::vector<int> fan, touched, coarse;
         for (size_t f = 0; f < m_f.size(); ++f)
@@ -1090,7 +1108,7 @@ private:
             work.erase(std::unique(work.begin(), work.end()), work.end());
             coarse.clear();
             for (int f : work)
-                if (size_t(f) < m_f.size() && faceDeviation(f) > m_maxDeviation)
+                if (size_t(f) < m_f.size() && isCoarse(f))
                     coarse.push_back(f);
         }
     }
@@ -1171,6 +1189,8 @@ private:
             return false;
         }
         forgetDeviation(fan);
+        if (size_t(v) < m_movedSinceCache.size())
+            m_movedSinceCache[size_t(v)] = 1;
         touched.insert(touched.end(), fan.begin(), fan.end());
         ++stats.moves;
         return true;
@@ -1242,15 +1262,16 @@ private:
     double m_resolution;
     double m_maxDeviation;
     FaceGrid m_grid;
-    VertexEdgeMap<7> m_edges;           // directed edge -> its face
-    std::vector<int> m_vertexFace;      // one face of each vertex (kept up to date by link())
-    std::vector<int> m_faceCount;       // faces of each vertex (more than its fan's at a pinch)
-    std::vector<float> m_faceDeviation; // faceDeviation()'s cache; negative: not known
-    std::vector<double> m_faceAngle;    // faceAngle()'s cache; negative: not known
-    VertexEdgeMap<7> m_midIndex{0}; // edge (a < b) -> its entry in m_midDeviation, in flipPass()
-    std::vector<double> m_midDeviation; // midDeviation()'s cache
-    std::vector<char> m_replaced;       // faces replaced during flipPass()
-    std::vector<int> m_changed;         // faces changed or made in this round
+    VertexEdgeMap<7> m_edges;            // directed edge -> its face
+    std::vector<int> m_vertexFace;       // one face of each vertex (kept up to date by link())
+    std::vector<int> m_faceCount;        // faces of each vertex (more than its fan's at a pinch)
+    std::vector<float> m_faceDeviation;  // faceDeviation()'s cache; negative: not known
+    std::vector<double> m_faceAngle;     // faceAngle()'s cache; negative: not known
+    VertexEdgeMap<7> m_midIndex{0};      // edge (a < b) -> its entry in m_midDeviation
+    std::vector<double> m_midDeviation;  // midDeviation()'s cache, filled in the first flip pass
+    std::vector<char> m_movedSinceCache; // per vertex: moved since, so its edges' entries are stale
+    std::vector<char> m_replaced;        // faces replaced during flipPass()
+    std::vector<int> m_changed;          // faces changed or made in this round
 };
 
 } // namespace
