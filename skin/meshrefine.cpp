@@ -50,8 +50,8 @@ constexpr std::size_t kMissedNeighbours = 6;
 constexpr std::size_t kMissedForIndex = 64;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
-// Passes that even out the patches still coarse after the rounds (moving their corners towards
-// their neighbours' centres, then splitting again).
+// Passes that even out the patches still off the solid after the rounds (moving their corners
+// towards their neighbours' centres, then splitting again).
 constexpr int kEvenPasses = 3;
 // Triangles still thinner than this afterwards get their corners relaxed (the property tests
 // want at least 5 degrees)...
@@ -221,6 +221,13 @@ private:
     int m_stamp = 0;
 };
 
+// Sorts v and drops its repeats.
+void sortUnique(std::vector<int> &v)
+{
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
 // The primitive that covers x most deeply, other than `own`, `skip` and `skip2`; -1 if none does.
 int coveringPrimitive(const SkinSolid &solid, const Vec &x, int own, int skip, int skip2 = -1)
 {
@@ -293,8 +300,7 @@ public:
             if (stats.splits == before.splits && stats.moves == before.moves
                 && stats.flips == before.flips)
                 break;
-            std::sort(m_changed.begin(), m_changed.end());
-            m_changed.erase(std::unique(m_changed.begin(), m_changed.end()), m_changed.end());
+            sortUnique(m_changed);
             work = m_changed;
         }
         evenOutCoarsePatches(cancel);
@@ -1032,7 +1038,7 @@ private:
 
     // Does face f stand off the solid: its centre, or the middle of an edge that bridges a
     // crease (a chord of one smooth piece stands off by its sag only)?
-    bool isCoarse(int f)
+    bool standsOff(int f)
     {
         if (faceDeviation(f) > m_maxDeviation)
             return true;
@@ -1074,7 +1080,7 @@ private:
         std::vector<char> offSolid(m_f.size(), 0);
         parallelChunks(m_f.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
             for (size_t f = begin; f < end; ++f)
-                offSolid[f] = isCoarse(int(f));
+                offSolid[f] = standsOff(int(f));
         });
         std::vector<int> fan, touched, coarse;
         for (size_t f = 0; f < m_f.size(); ++f)
@@ -1085,8 +1091,7 @@ private:
             for (int f : coarse)
                 for (int v : m_f[size_t(f)])
                     vertices.push_back(v);
-            std::sort(vertices.begin(), vertices.end());
-            vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+            sortUnique(vertices);
             m_changed.clear();
             for (int v : vertices) {
                 SkinSample sample;
@@ -1097,18 +1102,16 @@ private:
             }
             std::vector<int> work = coarse;
             work.insert(work.end(), m_changed.begin(), m_changed.end());
-            std::sort(work.begin(), work.end());
-            work.erase(std::unique(work.begin(), work.end()), work.end());
+            sortUnique(work);
             m_changed.clear();
             splitPass(work, m_f.size(), cancel);
             work.insert(work.end(), m_changed.begin(), m_changed.end());
             flipAround(work);
             work.insert(work.end(), m_changed.begin(), m_changed.end());
-            std::sort(work.begin(), work.end());
-            work.erase(std::unique(work.begin(), work.end()), work.end());
+            sortUnique(work);
             coarse.clear();
             for (int f : work)
-                if (size_t(f) < m_f.size() && isCoarse(f))
+                if (size_t(f) < m_f.size() && standsOff(f))
                     coarse.push_back(f);
         }
     }
