@@ -153,19 +153,37 @@ struct Neighbourhood
     }
 };
 
-bool fillLoop(const std::vector<Vec> &p,
+using PlacePoint = std::function<Vec(const Vec &)>;
+
+// An ear whose new edge would be longer than this many of the loop's mean edge gets a new point
+// instead (see fillLoop)...
+constexpr double kLongEar = 2.5;
+// ...at most this many per edge of the loop.
+constexpr double kAddedPerLoopEdge = 2;
+
+bool fillLoop(std::vector<Vec> &p,
               std::vector<int> &loop,
               std::vector<SkinFace> &faces,
               FaceEdges &edges,
               int *added,
               const std::vector<Vec> *normals,
               const FaceFits &fits,
-              Neighbourhood &near)
+              Neighbourhood &near,
+              const PlacePoint &place)
 {
     // Newell normal of the loop: the side the filling faces must face.
     Vec normal = Vec::Zero();
-    for (size_t i = 0; i < loop.size(); ++i)
+    double perimeter = 0;
+    for (size_t i = 0; i < loop.size(); ++i) {
         normal += p[size_t(loop[i])].cross(p[size_t(loop[(i + 1) % loop.size()])]);
+        perimeter += (p[size_t(loop[(i + 1) % loop.size()])] - p[size_t(loop[i])]).norm();
+    }
+    const double meanEdge = perimeter / double(loop.size());
+    // Normals of the points added here (beyond `normals`).
+    std::vector<Vec> addedNormals;
+    const size_t firstAdded = p.size();
+    // Points added at most, so the loop surely closes (each ear shortens it by one).
+    int budget = place ? int(kAddedPerLoopEdge * double(loop.size())) : 0;
     while (loop.size() > 3) {
         const size_t n = loop.size();
         double bestScore = 1e300;
@@ -187,9 +205,16 @@ bool fillLoop(const std::vector<Vec> &p,
             // the surface, and with a small opening angle.
             double score = angle + (tn.dot(normal) > 0 ? 0 : 10);
             if (normals) {
-                const Vec &na = (*normals)[size_t(a)];
-                const Vec &nb = (*normals)[size_t(b)];
-                const Vec &nc = (*normals)[size_t(c)];
+                const auto normalOf = [&](int v) -> const Vec & {
+                    if (size_t(v) < normals->size())
+                        return (*normals)[size_t(v)];
+                    if (size_t(v) >= firstAdded && size_t(v) - firstAdded < addedNormals.size())
+                        return addedNormals[size_t(v) - firstAdded];
+                    return tn; // a point some earlier closing added: the ear agrees with it
+                };
+                const Vec &na = normalOf(a);
+                const Vec &nb = normalOf(b);
+                const Vec &nc = normalOf(c);
                 if (tn.dot(na) <= 0 || tn.dot(nb) <= 0 || tn.dot(nc) <= 0)
                     score += 20;
             }
@@ -222,6 +247,33 @@ bool fillLoop(const std::vector<Vec> &p,
         const int a = loop[best];
         const int b = loop[(best + 1) % n];
         const int c = loop[(best + 2) % n];
+        // An ear whose new edge would be long for the loop (a wide corner of a big hole) gets a
+        // new point of the solid instead, a loop edge's length in from the corner: two faces
+        // that advance the loop inwards.
+        if (budget > 0 && (p[size_t(c)] - p[size_t(a)]).norm() > kLongEar * meanEdge) {
+            const Vec pa = p[size_t(a)], pb = p[size_t(b)], pc = p[size_t(c)];
+            const Vec inward = (pa - pb).normalized() + (pc - pb).normalized();
+            if (inward.norm() > 1e-6) {
+                const Vec target = pb + meanEdge * inward.normalized();
+                const int m = int(p.size());
+                const Vec pm = place(target);
+                const Vec t1 = (pb - pa).cross(pm - pa), t2 = (pb - pm).cross(pc - pm);
+                p.push_back(pm);
+                addedNormals.push_back((t1 + t2).normalized());
+                if (t1.dot(normal) > 0 && t2.dot(normal) > 0 && !near.crosses(a, b, m)
+                    && !near.crosses(m, b, c)) {
+                    --budget;
+                    addFace(faces, edges, a, b, m);
+                    near.added(int(faces.size()) - 1);
+                    addFace(faces, edges, m, b, c);
+                    near.added(int(faces.size()) - 1);
+                    *added += 2;
+                    loop[(best + 1) % n] = m;
+                    continue;
+                }
+                budget = 0; // the point stays unused: the refiner puts it in (or drops it)
+            }
+        }
         addFace(faces, edges, a, b, c);
         near.added(int(faces.size()) - 1);
         ++*added;
@@ -282,8 +334,15 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
             Neighbourhood near(points, faces, index);
             for (auto loop : loops) {
                 ++stats.loops;
-                if (!fillLoop(
-                        points, loop, faces, edges, &stats.facesAdded, normals, faceFits, near))
+                if (!fillLoop(points,
+                              loop,
+                              faces,
+                              edges,
+                              &stats.facesAdded,
+                              normals,
+                              faceFits,
+                              near,
+                              placeCentre))
                     stuck.push_back(std::move(loop));
             }
         }

@@ -28,11 +28,16 @@ int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFa
 // Closes every hole that ball pivoting left. Boundary loops are walked along the missing
 // directed edges, split at repeated (pinched) vertices into simple loops, and each is filled by
 // ear clipping: always the ear of smallest angle whose triangle faces the loop's outward side
-// and whose new edge does not already exist. Every ear shortens a loop by one, so the pass
-// terminates in at most (boundary edges) steps; a loop with no admissible ear is left open and
-// closed by a fan around a new vertex at its centre, placed by `placeCentre` (e.g. on the solid)
-// and appended to `points`; without placeCentre it is left open and counted in `unclosed` (the
-// mesh is then reported not watertight, never patched over).
+// and whose new edge does not already exist. With `placeCentre`, an ear whose new edge would be
+// long for its loop (the wide corner of a big hole) becomes two faces around a new point instead,
+// placed a mean edge in from the corner (by placeCentre, onto the solid), so big holes fill with
+// faces of their boundary's size rather than ones spanning the hole; at most two per boundary
+// edge. Every ear shortens a loop by one, so the pass terminates in at most (boundary edges)
+// steps after that; a loop with no admissible ear is left open and closed by a fan around a new
+// vertex at its centre, placed by `placeCentre` too. New points are appended to `points`, in the
+// order placeCentre is called (a point whose two faces were refused stays unused). Without
+// placeCentre a stuck loop is left open and counted in `unclosed` (the mesh is then reported not
+// watertight, never patched over).
 // Pieces with fewer than `minPieceFaces` faces are removed first. `points` are world positions.
 // With `normals` (outward unit normals per point) and `faceFits` (true when a candidate face
 // lies on the surface), ears that agree with both are taken first. `index`, if given, is an
