@@ -158,8 +158,10 @@ using PlacePoint = std::function<Vec(const Vec &)>;
 // An ear whose new edge would be longer than this many of the loop's mean edge gets a new point
 // instead (see fillLoop)...
 constexpr double kLongEar = 2.5;
-// ...at most this many per edge of the loop.
+// ...at most this many per edge of the loop, plus this many times the square of its edge count
+// (a round hole of n edges holds about n^2 / 11 points spaced like its boundary).
 constexpr double kAddedPerLoopEdge = 2;
+constexpr double kAddedPerSquare = 0.1;
 
 bool fillLoop(std::vector<Vec> &p,
               std::vector<int> &loop,
@@ -183,7 +185,9 @@ bool fillLoop(std::vector<Vec> &p,
     std::vector<Vec> addedNormals;
     const size_t firstAdded = p.size();
     // Points added at most, so the loop surely closes (each ear shortens it by one).
-    int budget = place ? int(kAddedPerLoopEdge * double(loop.size())) : 0;
+    const double loopEdges = double(loop.size());
+    int budget
+        = place ? int(kAddedPerLoopEdge * loopEdges + kAddedPerSquare * loopEdges * loopEdges) : 0;
     while (loop.size() > 3) {
         const size_t n = loop.size();
         double bestScore = 1e300;

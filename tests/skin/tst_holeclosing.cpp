@@ -1,0 +1,190 @@
+// closeHoles() on a unit sphere with a cap cut out, whose answer is known: the hole closes into a
+// watertight sphere again. With a point placer (onto the sphere) a big cap fills with faces of
+// the boundary's size lying on the sphere, where ear clipping alone (no placer) spans the hole
+// with long flat faces; small holes close by ear clipping either way. (A whole hemisphere is
+// beyond it: along a flat boundary every corner's bisector points into the sphere, and the fill
+// is ear clipping's. Turning to the surface's tangent there cost meshes on the property test.)
+
+#include "skin/holeclosing.h"
+#include "skin/meshchecks.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+using namespace nereid;
+using Vec = Eigen::Vector3d;
+
+namespace {
+
+struct Mesh
+{
+    std::vector<Vec> points;
+    std::vector<SkinFace> faces;
+};
+
+// A unit sphere of `rings` latitude bands and `segments` meridians, faces counter-clockwise seen
+// from outside, with the faces whose centre lies above polar angle `capAngle` (radians) from
+// the north pole removed.
+Mesh sphereWithCapCut(int rings, int segments, double capAngle)
+{
+    Mesh m;
+    m.points.push_back({0, 0, 1});
+    for (int r = 1; r < rings; ++r) {
+        const double theta = std::numbers::pi * r / rings;
+        for (int s = 0; s < segments; ++s) {
+            const double phi = 2 * std::numbers::pi * s / segments;
+            m.points.push_back({std::sin(theta) * std::cos(phi),
+                                std::sin(theta) * std::sin(phi),
+                                std::cos(theta)});
+        }
+    }
+    m.points.push_back({0, 0, -1});
+    const int south = int(m.points.size()) - 1;
+    const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+    std::vector<SkinFace> all;
+    for (int s = 0; s < segments; ++s) {
+        all.push_back({0, at(1, s), at(1, s + 1)});
+        for (int r = 1; r + 1 < rings; ++r) {
+            all.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+            all.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+        }
+        all.push_back({at(rings - 1, s), south, at(rings - 1, s + 1)});
+    }
+    const double zCut = std::cos(capAngle);
+    for (const SkinFace &f : all) {
+        const Vec centre
+            = (m.points[size_t(f[0])] + m.points[size_t(f[1])] + m.points[size_t(f[2])]) / 3;
+        if (centre.normalized().z() < zCut)
+            m.faces.push_back(f);
+    }
+    return m;
+}
+
+double longestEdge(const std::vector<Vec> &p, const std::vector<SkinFace> &faces, size_t first)
+{
+    double longest = 0;
+    for (size_t f = first; f < faces.size(); ++f)
+        for (int k = 0; k < 3; ++k)
+            longest = std::max(
+                longest,
+                (p[size_t(faces[f][size_t(k)])] - p[size_t(faces[f][size_t((k + 1) % 3)])]).norm());
+    return longest;
+}
+
+// How far the centres of faces `first`.. lie off the unit sphere, at most.
+double offSphere(const std::vector<Vec> &p, const std::vector<SkinFace> &faces, size_t first)
+{
+    double worst = 0;
+    for (size_t f = first; f < faces.size(); ++f) {
+        const Vec c
+            = (p[size_t(faces[f][0])] + p[size_t(faces[f][1])] + p[size_t(faces[f][2])]) / 3;
+        worst = std::max(worst, std::abs(c.norm() - 1));
+    }
+    return worst;
+}
+
+} // namespace
+
+class TestHoleClosing : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void capHole_data();
+    void capHole();
+};
+
+void TestHoleClosing::capHole_data()
+{
+    QTest::addColumn<double>("capDegrees");
+    QTest::addColumn<bool>("bigHole"); // its ear-clipped fill would span it with long faces
+    QTest::newRow("small cap") << 12.0 << false;
+    QTest::newRow("cap of 40 degrees") << 40.0 << true;
+    QTest::newRow("cap of 70 degrees") << 70.0 << true;
+    QTest::newRow("cap of 80 degrees") << 80.0 << true;
+}
+
+void TestHoleClosing::capHole()
+{
+    QFETCH(double, capDegrees);
+    QFETCH(bool, bigHole);
+    const Mesh cut = sphereWithCapCut(24, 48, capDegrees * std::numbers::pi / 180);
+    QVERIFY(checkTopology(cut.points.size(), cut.faces).boundaryEdges > 0);
+    // The loop's mean edge, from the cut mesh's boundary (each boundary edge lacks its twin).
+    double boundaryLength = 0;
+    int boundaryEdges = 0;
+    std::set<std::pair<int, int>> directed;
+    for (const SkinFace &f : cut.faces)
+        for (int k = 0; k < 3; ++k)
+            directed.emplace(f[size_t(k)], f[size_t((k + 1) % 3)]);
+    for (const auto &[a, b] : directed)
+        if (!directed.count({b, a})) {
+            boundaryLength += (cut.points[size_t(a)] - cut.points[size_t(b)]).norm();
+            ++boundaryEdges;
+        }
+    const double meanEdge = boundaryLength / boundaryEdges;
+
+    const auto normalsOf = [](const std::vector<Vec> &p) {
+        std::vector<Vec> n;
+        for (const Vec &x : p)
+            n.push_back(x.normalized());
+        return n;
+    };
+    const auto onSphere = [](const Vec &a, const Vec &b, const Vec &c) {
+        return std::abs(((a + b + c) / 3).norm() - 1) < 0.04;
+    };
+
+    // Ear clipping alone.
+    Mesh clipped = cut;
+    const std::vector<Vec> clippedNormals = normalsOf(clipped.points);
+    const HoleStats earStats
+        = closeHoles(clipped.points, clipped.faces, 8, &clippedNormals, onSphere);
+    QCOMPARE(earStats.unclosed, 0);
+    QVERIFY(isWatertight(clipped.points, clipped.faces));
+    QCOMPARE(clipped.points.size(), cut.points.size());
+
+    // With new points placed on the sphere.
+    Mesh advanced = cut;
+    const std::vector<Vec> advancedNormals = normalsOf(advanced.points);
+    const auto toSphere = [](const Vec &x) { return Vec(x.normalized()); };
+    const HoleStats stats
+        = closeHoles(advanced.points, advanced.faces, 8, &advancedNormals, onSphere, toSphere);
+    QCOMPARE(stats.unclosed, 0);
+    QCOMPARE(stats.removedPieces, 0);
+    QVERIFY(isWatertight(advanced.points, advanced.faces));
+    for (size_t v = cut.points.size(); v < advanced.points.size(); ++v)
+        QVERIFY(std::abs(advanced.points[v].norm() - 1) < 1e-12);
+
+    const double earLongest = longestEdge(clipped.points, clipped.faces, cut.faces.size());
+    const double longest = longestEdge(advanced.points, advanced.faces, cut.faces.size());
+    const double earOff = offSphere(clipped.points, clipped.faces, cut.faces.size());
+    const double off = offSphere(advanced.points, advanced.faces, cut.faces.size());
+    qInfo("cap %.0f deg: %d boundary edges (mean %.3f); ear clipping: longest edge %.3f, %.3f off "
+          "the sphere; advancing: %zu points added, longest edge %.3f, %.3f off",
+          capDegrees,
+          boundaryEdges,
+          meanEdge,
+          earLongest,
+          earOff,
+          advanced.points.size() - cut.points.size(),
+          longest,
+          off);
+    if (bigHole) {
+        // Ear clipping spans the hole; the advancing fill keeps to the boundary's scale and to
+        // the sphere.
+        QVERIFY(earLongest > 4 * meanEdge);
+        QVERIFY(advanced.points.size() > cut.points.size());
+        QVERIFY2(longest < 0.6 * earLongest, qPrintable(QString::number(longest)));
+        QVERIFY2(off < 0.5 * earOff, qPrintable(QString::number(off)));
+    } else {
+        QVERIFY(earLongest <= 2.5 * meanEdge);
+        QCOMPARE(advanced.faces, clipped.faces);
+    }
+}
+
+QTEST_APPLESS_MAIN(TestHoleClosing)
+#include "tst_holeclosing.moc"
