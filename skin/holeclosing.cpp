@@ -85,8 +85,9 @@ std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, cons
     return loops;
 }
 
-// Fills one simple loop by ear clipping; false if it got stuck.
+// Does a candidate face lie on the surface? Where does a new point go (onto the surface)?
 using FaceFits = std::function<bool(const Vec &, const Vec &, const Vec &)>;
+using PlacePoint = std::function<Vec(const Vec &)>;
 
 // Faces near a point, for rejecting ears that would cut through the mesh.
 struct Neighbourhood
@@ -153,8 +154,6 @@ struct Neighbourhood
     }
 };
 
-using PlacePoint = std::function<Vec(const Vec &)>;
-
 // An ear whose new edge would be longer than this many of the loop's mean edge gets a new point
 // instead (see fillLoop)...
 constexpr double kLongEar = 2.5;
@@ -163,6 +162,8 @@ constexpr double kLongEar = 2.5;
 constexpr double kAddedPerLoopEdge = 2;
 constexpr double kAddedPerSquare = 0.1;
 
+// Fills one simple loop by ear clipping (advancing into it with new points from `place`, if
+// given); false if it got stuck.
 bool fillLoop(std::vector<Vec> &p,
               std::vector<int> &loop,
               std::vector<SkinFace> &faces,
@@ -319,7 +320,7 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
                      int minPieceFaces,
                      const std::vector<Eigen::Vector3d> *normals,
                      const FaceFits &faceFits,
-                     const std::function<Eigen::Vector3d(const Eigen::Vector3d &)> &placeCentre,
+                     const PlacePoint &placeCentre,
                      const PointIndex *index)
 {
     HoleStats stats;

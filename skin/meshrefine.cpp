@@ -14,7 +14,6 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <unordered_map>
 
 namespace nereid {
 
