@@ -9,6 +9,7 @@ add_library(nereid_skin STATIC
     ballpivoting.cpp ballpivoting.h
     buildskin.cpp buildskin.h
     edgetable.h
+    facegrid.cpp facegrid.h
     vertexedgemap.h
     holeclosing.cpp holeclosing.h
     meshchecks.cpp meshchecks.h
@@ -16,6 +17,7 @@ add_library(nereid_skin STATIC
     meshrefine.cpp meshrefine.h
     slivercollapse.cpp slivercollapse.h
     triangleangle.h
+    trianglepoint.h
     meshverify.cpp meshverify.h
     parallel.h
     pointindex.h

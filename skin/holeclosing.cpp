@@ -1,5 +1,6 @@
 #include "skin/holeclosing.h"
 
+#include "skin/facegrid.h"
 #include "skin/meshchecks.h"
 #include "skin/pointindex.h"
 #include "skin/unionfind.h"
@@ -490,23 +491,32 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
     if (pulled.empty())
         return added;
     // A pull can push a fan through a nearby face (a filled hole, the other sheet): then pull
-    // those copies less, down to not at all (touching in a point is not crossing).
+    // those copies less, down to not at all (touching in a point is not crossing). Only the
+    // faces of the pulled vertices moved, so only their crossings are looked for.
     std::unordered_map<int, size_t> pullOf;
     for (size_t k = 0; k < pulled.size(); ++k)
         pullOf[pulled[k].vertex] = k;
+    std::vector<int> pulledFaces;
+    for (size_t f = 0; f < faces.size(); ++f)
+        if (std::any_of(faces[f].begin(), faces[f].end(), [&](int v) { return pullOf.count(v); }))
+            pulledFaces.push_back(int(f));
+    FaceGrid grid(points, faces, FaceGrid::typicalCell(points, faces));
     std::vector<double> share(pulled.size(), 1.0);
-    std::vector<std::pair<int, int>> pairs;
+    std::vector<int> crossed;
     for (int round = 0; round < 6; ++round) {
-        pairs.clear();
-        countSelfIntersections(points, faces, 100000, &pairs);
         std::vector<size_t> marked;
-        for (const auto &[f, g] : pairs)
-            for (int face : {f, g})
+        for (int f : pulledFaces) {
+            crossed.assign(1, f);
+            grid.crossingFaces(f, crossed);
+            if (crossed.size() == 1)
+                continue;
+            for (int face : crossed)
                 for (int v : faces[size_t(face)]) {
                     auto it = pullOf.find(v);
                     if (it != pullOf.end())
                         marked.push_back(it->second);
                 }
+        }
         if (marked.empty())
             break;
         std::sort(marked.begin(), marked.end());
@@ -516,6 +526,8 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
             points[size_t(pulled[k].vertex)]
                 = pulled[k].from + share[k] * (pulled[k].to - pulled[k].from);
         }
+        for (int f : pulledFaces)
+            grid.insert(f);
     }
     return added;
 }

@@ -1,10 +1,11 @@
 #include "skin/meshrefine.h"
 
-#include "skin/edgetable.h"
+#include "skin/facegrid.h"
 #include "skin/meshchecks.h"
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
 #include "skin/triangleangle.h"
+#include "skin/trianglepoint.h"
 #include "skin/vertexedgemap.h"
 
 #include <algorithm>
@@ -58,168 +59,6 @@ constexpr double kSliverAngle = 6 * std::numbers::pi / 180;
 // ...for at most this many passes.
 constexpr int kSliverPasses = 3;
 
-// The point of triangle (a, b, c) nearest p: its projection onto the plane if that lies inside,
-// else the nearest point of the nearest side.
-Vec nearestOnTriangle(const Vec &p, const Vec &a, const Vec &b, const Vec &c)
-{
-    const Vec n = (b - a).cross(c - a);
-    const double area2 = n.squaredNorm();
-    if (area2 > 0) {
-        const Vec q = p - (p - a).dot(n) / area2 * n;
-        const double u = (b - q).cross(c - q).dot(n) / area2;
-        const double v = (c - q).cross(a - q).dot(n) / area2;
-        if (u >= 0 && v >= 0 && u + v <= 1)
-            return q;
-    }
-    const auto onSegment = [&](const Vec &x, const Vec &y) {
-        const Vec d = y - x;
-        const double t = std::clamp((p - x).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-        return Vec(x + t * d);
-    };
-    Vec best = onSegment(a, b);
-    for (const Vec &q : {onSegment(b, c), onSegment(c, a)})
-        if ((q - p).squaredNorm() < (best - p).squaredNorm())
-            best = q;
-    return best;
-}
-
-// Faces by the cells their bounding boxes touch; entries may be stale (a face index reused for
-// a new triangle), so every hit is tested against the face's current corners. Each cell is a
-// list threaded through one flat array, headed from a flat hash table (a vector per cell made
-// building the grid a third of the refinement's time).
-class FaceGrid
-{
-public:
-    FaceGrid(const std::vector<Vec> &p, const std::vector<SkinFace> &f, double cell)
-        : m_p(p)
-        , m_f(f)
-        , m_cell(cell)
-        , m_heads(f.size() * 2)
-    {
-        m_entries.reserve(f.size() * 3);
-        for (size_t i = 0; i < f.size(); ++i)
-            insert(int(i));
-    }
-
-    void insert(int face)
-    {
-        forCells(face, [&](std::uint64_t key) {
-            const int entry = int(m_entries.size());
-            if (int *head = m_heads.find(key)) {
-                m_entries.push_back({face, *head});
-                *head = entry;
-            } else {
-                m_entries.push_back({face, -1});
-                m_heads.insert(key, entry);
-            }
-        });
-    }
-
-    // Does face `face` cross some other face?
-    bool crosses(int face)
-    {
-        startVisit();
-        bool hit = false;
-        forCells(face, [&](std::uint64_t key) {
-            if (hit)
-                return;
-            const int *head = m_heads.find(key);
-            for (int entry = head ? *head : -1; entry >= 0; entry = m_entries[size_t(entry)].next) {
-                const int other = m_entries[size_t(entry)].face;
-                // Entries of faces taken back may point past the end.
-                if (other == face || size_t(other) >= m_f.size() || !firstVisit(other))
-                    continue;
-                if (trianglesIntersect(m_p, m_f[size_t(face)], m_f[size_t(other)])) {
-                    hit = true;
-                    return;
-                }
-            }
-        });
-        return hit;
-    }
-
-    // The face nearest x among those listed in the cells around x's cell, facing the same way
-    // as `normal` (so not one across a narrow gap); -1 if there is none. `distance` is set.
-    int nearestFace(const Vec &x, const Vec &normal, double *distance)
-    {
-        startVisit();
-        int nearest = -1;
-        double best = std::numeric_limits<double>::max();
-        const auto cell = [&](double v) { return std::int64_t(std::floor(v / m_cell)); };
-        const std::int64_t cx = cell(x.x()), cy = cell(x.y()), cz = cell(x.z());
-        for (std::int64_t dx = -1; dx <= 1; ++dx)
-            for (std::int64_t dy = -1; dy <= 1; ++dy)
-                for (std::int64_t dz = -1; dz <= 1; ++dz) {
-                    const int *head = m_heads.find(packCell(cx + dx, cy + dy, cz + dz));
-                    for (int entry = head ? *head : -1; entry >= 0;
-                         entry = m_entries[size_t(entry)].next) {
-                        const int face = m_entries[size_t(entry)].face;
-                        if (size_t(face) >= m_f.size() || !firstVisit(face))
-                            continue;
-                        const SkinFace &t = m_f[size_t(face)];
-                        const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])],
-                                  &c = m_p[size_t(t[2])];
-                        if ((b - a).cross(c - a).dot(normal) <= 0)
-                            continue;
-                        const double d = (nearestOnTriangle(x, a, b, c) - x).squaredNorm();
-                        if (d < best) {
-                            best = d;
-                            nearest = face;
-                        }
-                    }
-                }
-        *distance = std::sqrt(best);
-        return nearest;
-    }
-
-private:
-    static std::uint64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z)
-    {
-        constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
-        return std::uint64_t(((x & mask) << 42) | ((y & mask) << 21) | (z & mask));
-    }
-    // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
-    void startVisit()
-    {
-        ++m_stamp;
-        if (m_seen.size() < m_f.size())
-            m_seen.resize(m_f.size() * 2, 0);
-    }
-    bool firstVisit(int face)
-    {
-        if (m_seen[size_t(face)] == m_stamp)
-            return false;
-        m_seen[size_t(face)] = m_stamp;
-        return true;
-    }
-
-    template<typename F>
-    void forCells(int face, F &&f) const
-    {
-        const SkinFace &t = m_f[size_t(face)];
-        const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
-        const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
-        const auto cell = [&](double x) { return std::int64_t(std::floor(x / m_cell)); };
-        for (auto x = cell(lo.x()); x <= cell(hi.x()); ++x)
-            for (auto y = cell(lo.y()); y <= cell(hi.y()); ++y)
-                for (auto z = cell(lo.z()); z <= cell(hi.z()); ++z)
-                    f(packCell(x, y, z));
-    }
-
-    const std::vector<Vec> &m_p;
-    const std::vector<SkinFace> &m_f;
-    double m_cell;
-    struct Entry
-    {
-        int face;
-        int next; ///< the cell's next entry, or -1
-    };
-    EdgeTable m_heads; ///< cell key -> its first entry
-    std::vector<Entry> m_entries;
-    std::vector<int> m_seen;
-    int m_stamp = 0;
-};
-
 // Sorts v and drops its repeats.
 void sortUnique(std::vector<int> &v)
 {
@@ -258,7 +97,7 @@ public:
         , m_f(faces)
         , m_resolution(resolution)
         , m_maxDeviation(kMaxDeviation / std::min(1.0, resolution * resolution))
-        , m_grid(points, faces, cellSize(points, faces))
+        , m_grid(points, faces, FaceGrid::typicalCell(points, faces))
         , m_edges(points.size())
     {
         m_vertexFace.assign(points.size(), -1);
@@ -309,18 +148,6 @@ public:
     RefineStats stats;
 
 private:
-    static double cellSize(const std::vector<Vec> &p, const std::vector<SkinFace> &f)
-    {
-        if (f.empty())
-            return 1;
-        std::vector<double> lens;
-        lens.reserve(f.size());
-        for (const auto &t : f)
-            lens.push_back((p[size_t(t[0])] - p[size_t(t[1])]).norm());
-        std::nth_element(lens.begin(), lens.begin() + long(lens.size() / 2), lens.end());
-        return std::max(2 * lens[lens.size() / 2], 1e-12);
-    }
-
     double deviation(const Vec &x) const
     {
         double r = 0;

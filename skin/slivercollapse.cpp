@@ -1,6 +1,6 @@
 #include "skin/slivercollapse.h"
 
-#include "skin/meshchecks.h"
+#include "skin/facegrid.h"
 #include "skin/triangleangle.h"
 
 #include <algorithm>
@@ -21,6 +21,7 @@ public:
         : m_p(points)
         , m_f(faces)
         , m_facesOf(points.size())
+        , m_grid(points, faces, FaceGrid::typicalCell(points, faces))
     {
         for (size_t f = 0; f < faces.size(); ++f)
             for (int v : faces[f])
@@ -80,28 +81,6 @@ private:
         return out;
     }
 
-    // Does face `face` (already in place) cross any other live face?
-    bool crossesAny(int face) const
-    {
-        const SkinFace &t = m_f[size_t(face)];
-        const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
-        const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
-        for (size_t g = 0; g < m_f.size(); ++g) {
-            const SkinFace &o = m_f[g];
-            if (int(g) == face || o == kRemoved)
-                continue;
-            const Vec olo
-                = m_p[size_t(o[0])].cwiseMin(m_p[size_t(o[1])]).cwiseMin(m_p[size_t(o[2])]);
-            const Vec ohi
-                = m_p[size_t(o[0])].cwiseMax(m_p[size_t(o[1])]).cwiseMax(m_p[size_t(o[2])]);
-            if ((olo.array() > hi.array()).any() || (ohi.array() < lo.array()).any())
-                continue;
-            if (trianglesIntersect(m_p, t, o))
-                return true;
-        }
-        return false;
-    }
-
     // Collapses u into v (see collapseSlivers()); false, and nothing changed, where it may not.
     bool collapse(int u, int v, double minAngle)
     {
@@ -149,11 +128,13 @@ private:
             goneFaces.push_back(m_f[size_t(f)]);
             m_f[size_t(f)] = kRemoved;
         }
-        for (int f : moved)
+        for (int f : moved) {
             std::replace(m_f[size_t(f)].begin(), m_f[size_t(f)].end(), u, v);
+            m_grid.insert(f);
+        }
         bool crossing = false;
         for (int f : moved)
-            crossing = crossing || crossesAny(f);
+            crossing = crossing || m_grid.crosses(f);
         if (crossing) {
             for (size_t i = 0; i < moved.size(); ++i)
                 m_f[size_t(moved[i])] = old[i];
@@ -173,6 +154,7 @@ private:
     const std::vector<Vec> &m_p;
     std::vector<SkinFace> &m_f;
     std::vector<std::vector<int>> m_facesOf; ///< per vertex, the faces it lies in
+    FaceGrid m_grid;                         ///< every face, for the crossing test of a collapse
 };
 
 } // namespace

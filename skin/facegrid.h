@@ -1,0 +1,73 @@
+#pragma once
+
+#include "skin/ballpivoting.h"
+#include "skin/edgetable.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace nereid {
+
+// A mesh's faces by the cells of a uniform grid their bounding boxes touch, for the passes that
+// edit a mesh in place and must know whether a changed face crosses another. Entries are only
+// ever added: insert a face again whenever its corners move or its index gets a new triangle,
+// and every hit is tested against the face's current corners, so stale entries cost a test and
+// nothing else. Faces whose first corner is negative count as removed; indices past the end (of
+// faces taken back) are skipped. Each cell is a list threaded through one flat array, headed
+// from a flat hash table (a vector per cell made building the grid a third of the refinement's
+// time).
+class FaceGrid
+{
+public:
+    // The grid references `points` and `faces` and indexes every face; `cell` is the cells'
+    // side (typicalCell() suits the meshes of the skin).
+    FaceGrid(const std::vector<Eigen::Vector3d> &points,
+             const std::vector<SkinFace> &faces,
+             double cell);
+
+    // Twice the median edge length (one edge per face): a few faces per cell.
+    static double typicalCell(const std::vector<Eigen::Vector3d> &points,
+                              const std::vector<SkinFace> &faces);
+
+    // Lists `face` in the cells of its current box.
+    void insert(int face);
+
+    // Does `face` cross some other face (trianglesIntersect())?
+    bool crosses(int face);
+    // Appends every face that `face` crosses to `out`.
+    void crossingFaces(int face, std::vector<int> &out);
+
+    // The face nearest x among those listed in the cells around x's cell, facing the same way
+    // as `normal` (so not one across a narrow gap); -1 if there is none. `distance` is set.
+    int nearestFace(const Eigen::Vector3d &x, const Eigen::Vector3d &normal, double *distance);
+
+private:
+    static std::uint64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z);
+    // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
+    void startVisit();
+    bool firstVisit(int face);
+    bool isLive(int face) const;
+    // Calls f(key) for each cell of the face's current box.
+    template<typename F>
+    void forCells(int face, F &&f) const;
+    // Calls hit(other) for each other face `face` crosses, until it returns true.
+    template<typename Hit>
+    void forCrossings(int face, Hit &&hit);
+
+    const std::vector<Eigen::Vector3d> &m_p;
+    const std::vector<SkinFace> &m_f;
+    double m_cell;
+    struct Entry
+    {
+        int face;
+        int next; ///< the cell's next entry, or -1
+    };
+    EdgeTable m_heads; ///< cell key -> its first entry
+    std::vector<Entry> m_entries;
+    std::vector<int> m_seen;
+    int m_stamp = 0;
+};
+
+} // namespace nereid
