@@ -281,6 +281,9 @@ SkinMesh buildSkin(const SkinInput &input,
         splitPinchedVertices(points, surface.faces, &origin);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
+        // A doubled triangle pinched onto the surface at its corners is a piece of its own once
+        // they are split, and encloses nothing.
+        removeTinyPieces(surface.faces, points.size(), 8);
         // With each sheet on its own vertex, the slivers left in pockets there can go.
         collapseSlivers(points, surface.faces, kCollapseAngle);
         out.watertight
