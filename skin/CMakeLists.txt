@@ -17,6 +17,7 @@ add_library(nereid_skin STATIC
     meshrefine.cpp meshrefine.h
     slivercollapse.cpp slivercollapse.h
     triangleangle.h
+    trimeshbuild.cpp trimeshbuild.h
     trianglepoint.h
     meshverify.cpp meshverify.h
     parallel.h

@@ -10,6 +10,7 @@
 #include "skin/sampling.h"
 #include "skin/slivercollapse.h"
 #include "skin/solid.h"
+#include "skin/trimeshbuild.h"
 #include "skin/volumesearch.h"
 
 #include <QtGlobal>
@@ -319,24 +320,12 @@ SkinMesh buildSkin(const SkinInput &input,
     out.volume = enclosedVolume(points, surface.faces);
 
     const auto t0 = Clock::now();
-    SkinTriMesh &mesh = out.mesh;
-    mesh.reserve(points.size(), surface.faces.size() * 3 / 2, surface.faces.size());
-    std::vector<SkinTriMesh::VertexHandle> handles;
-    handles.reserve(points.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-        handles.push_back(
-            mesh.add_vertex(SkinTriMesh::Point(points[i].x(), points[i].y(), points[i].z())));
-        const Eigen::Vector3d &n = surface.samples[i].normal;
-        mesh.set_normal(handles.back(), SkinTriMesh::Normal(n.x(), n.y(), n.z()));
-    }
-    size_t added = 0;
-    for (const auto &f : surface.faces)
-        if (mesh.add_face(handles[size_t(f[0])], handles[size_t(f[1])], handles[size_t(f[2])])
-                .is_valid())
-            ++added;
-    if (added != surface.faces.size())
+    std::vector<Eigen::Vector3d> normals(points.size());
+    for (size_t i = 0; i < points.size(); ++i)
+        normals[i] = surface.samples[i].normal;
+    if (fillTriMesh(out.mesh, points, normals, surface.faces, out.watertight)
+        != surface.faces.size())
         out.watertight = false; // OpenMesh refused a non-manifold face
-    mesh.update_face_normals();
     out.timings.output = msSince(t0);
     out.ms = msSince(start);
     return out;
