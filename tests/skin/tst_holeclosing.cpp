@@ -8,6 +8,8 @@
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 
+#include "tests/skin/testmeshes.h"
+
 #include <QtTest>
 
 #include <algorithm>
@@ -20,47 +22,19 @@ using Vec = Eigen::Vector3d;
 
 namespace {
 
-struct Mesh
-{
-    std::vector<Vec> points;
-    std::vector<SkinFace> faces;
-};
+using testing::TestMesh;
 
-// A unit sphere of `rings` latitude bands and `segments` meridians, faces counter-clockwise seen
-// from outside, with the faces whose centre lies above polar angle `capAngle` (radians) from
-// the north pole removed.
-Mesh sphereWithCapCut(int rings, int segments, double capAngle)
+// The unit sphere of testing::uvSphere() with the faces whose centre lies above polar angle
+// `capAngle` (radians) from the north pole removed.
+TestMesh sphereWithCapCut(int rings, int segments, double capAngle)
 {
-    Mesh m;
-    m.points.push_back({0, 0, 1});
-    for (int r = 1; r < rings; ++r) {
-        const double theta = std::numbers::pi * r / rings;
-        for (int s = 0; s < segments; ++s) {
-            const double phi = 2 * std::numbers::pi * s / segments;
-            m.points.push_back({std::sin(theta) * std::cos(phi),
-                                std::sin(theta) * std::sin(phi),
-                                std::cos(theta)});
-        }
-    }
-    m.points.push_back({0, 0, -1});
-    const int south = int(m.points.size()) - 1;
-    const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-    std::vector<SkinFace> all;
-    for (int s = 0; s < segments; ++s) {
-        all.push_back({0, at(1, s), at(1, s + 1)});
-        for (int r = 1; r + 1 < rings; ++r) {
-            all.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
-            all.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
-        }
-        all.push_back({at(rings - 1, s), south, at(rings - 1, s + 1)});
-    }
+    TestMesh m = testing::uvSphere(rings, segments);
     const double zCut = std::cos(capAngle);
-    for (const SkinFace &f : all) {
+    std::erase_if(m.faces, [&](const SkinFace &f) {
         const Vec centre
             = (m.points[size_t(f[0])] + m.points[size_t(f[1])] + m.points[size_t(f[2])]) / 3;
-        if (centre.normalized().z() < zCut)
-            m.faces.push_back(f);
-    }
+        return centre.normalized().z() >= zCut;
+    });
     return m;
 }
 
@@ -112,7 +86,7 @@ void TestHoleClosing::capHole()
 {
     QFETCH(double, capDegrees);
     QFETCH(bool, bigHole);
-    const Mesh cut = sphereWithCapCut(24, 48, capDegrees * std::numbers::pi / 180);
+    const TestMesh cut = sphereWithCapCut(24, 48, capDegrees * std::numbers::pi / 180);
     QVERIFY(checkTopology(cut.points.size(), cut.faces).boundaryEdges > 0);
     // The loop's mean edge, from the cut mesh's boundary (each boundary edge lacks its twin).
     double boundaryLength = 0;
@@ -139,7 +113,7 @@ void TestHoleClosing::capHole()
     };
 
     // Ear clipping alone.
-    Mesh clipped = cut;
+    TestMesh clipped = cut;
     const std::vector<Vec> clippedNormals = normalsOf(clipped.points);
     const HoleStats earStats
         = closeHoles(clipped.points, clipped.faces, 8, &clippedNormals, onSphere);
@@ -148,7 +122,7 @@ void TestHoleClosing::capHole()
     QCOMPARE(clipped.points.size(), cut.points.size());
 
     // With new points placed on the sphere.
-    Mesh advanced = cut;
+    TestMesh advanced = cut;
     const std::vector<Vec> advancedNormals = normalsOf(advanced.points);
     const auto toSphere = [](const Vec &x) { return Vec(x.normalized()); };
     const HoleStats stats

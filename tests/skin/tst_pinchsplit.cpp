@@ -7,6 +7,8 @@
 #include "skin/meshchecks.h"
 #include "skin/meshverify.h"
 
+#include "tests/skin/testmeshes.h"
+
 #include <Eigen/Geometry>
 #include <QtTest>
 
@@ -19,25 +21,11 @@ using Vec = Eigen::Vector3d;
 
 namespace {
 
-struct Mesh
-{
-    std::vector<Vec> points;
-    std::vector<SkinFace> faces;
-
-    // The index of point p, added if no point lies within 1e-12 of it.
-    int pointAt(const Vec &p)
-    {
-        for (size_t i = 0; i < points.size(); ++i)
-            if ((points[i] - p).norm() < 1e-12)
-                return int(i);
-        points.push_back(p);
-        return int(points.size()) - 1;
-    }
-};
+using testing::TestMesh;
 
 // An octahedron round `centre` with corners centre +- each column of `frame` (a rotation),
 // faces counter-clockwise seen from outside.
-void addOctahedron(Mesh &m, const Vec &centre, const Eigen::Matrix3d &frame)
+void addOctahedron(TestMesh &m, const Vec &centre, const Eigen::Matrix3d &frame)
 {
     for (int sx : {1, -1})
         for (int sy : {1, -1})
@@ -51,35 +39,6 @@ void addOctahedron(Mesh &m, const Vec &centre, const Eigen::Matrix3d &frame)
             }
 }
 
-// A unit sphere of `rings` latitude bands and `segments` meridians, faces counter-clockwise seen
-// from outside; the poles are points 0 and the last.
-Mesh sphere(int rings, int segments)
-{
-    Mesh m;
-    m.points.push_back({0, 0, 1});
-    for (int r = 1; r < rings; ++r) {
-        const double theta = std::numbers::pi * r / rings;
-        for (int s = 0; s < segments; ++s) {
-            const double phi = 2 * std::numbers::pi * s / segments;
-            m.points.push_back({std::sin(theta) * std::cos(phi),
-                                std::sin(theta) * std::sin(phi),
-                                std::cos(theta)});
-        }
-    }
-    m.points.push_back({0, 0, -1});
-    const int south = int(m.points.size()) - 1;
-    const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-    for (int s = 0; s < segments; ++s) {
-        m.faces.push_back({0, at(1, s), at(1, s + 1)});
-        for (int r = 1; r + 1 < rings; ++r) {
-            m.faces.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
-            m.faces.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
-        }
-        m.faces.push_back({at(rings - 1, s), south, at(rings - 1, s + 1)});
-    }
-    return m;
-}
-
 // A rotation taking x to d (d of unit length), any about d.
 Eigen::Matrix3d frameAlong(const Vec &d)
 {
@@ -87,7 +46,7 @@ Eigen::Matrix3d frameAlong(const Vec &d)
 }
 
 // The vertex that the faces of [first, last) use at `near` (within 0.1 of it).
-int cornerNear(const Mesh &m, size_t first, size_t last, const Vec &near)
+int cornerNear(const TestMesh &m, size_t first, size_t last, const Vec &near)
 {
     int found = -1;
     for (size_t f = first; f < last; ++f)
@@ -130,7 +89,7 @@ private slots:
                   .toRotationMatrix();
         const double t = tilt * std::numbers::pi / 180;
         const Vec d(std::cos(t), std::sin(t), 0);
-        Mesh m;
+        TestMesh m;
         addOctahedron(m, turn * Vec(-1, 0, 0), turn);
         addOctahedron(m, turn * d, turn * frameAlong(d));
         QCOMPARE(m.points.size(), size_t(11)); // the tips share one point
@@ -164,7 +123,7 @@ private slots:
     {
         QFETCH(int, rings);
         QFETCH(int, segments);
-        Mesh m = sphere(rings, segments);
+        TestMesh m = testing::uvSphere(rings, segments);
         const size_t sphereFaces = m.faces.size();
         const int north = 0, south = int(m.points.size()) - 1;
         const int equator = 1 + (rings / 2 - 1) * segments; // on the equator, at phi = 0
@@ -189,7 +148,7 @@ private slots:
     // copy is pulled the whole way.
     void pullsLessWhereAFaceIsInTheWay()
     {
-        Mesh m;
+        TestMesh m;
         addOctahedron(m, Vec(-1, 0, 0), Eigen::Matrix3d::Identity());
         addOctahedron(m, Vec(1, 0, 0), Eigen::Matrix3d::Identity());
         const int s0 = m.pointAt({-0.02, 0.0003, 0.002});
@@ -201,7 +160,7 @@ private slots:
         // at a quarter it does not.
         for (const auto &[tipX, crossing] :
              {std::pair{-0.05, true}, {-0.025, true}, {-0.0125, false}}) {
-            Mesh alone;
+            TestMesh alone;
             addOctahedron(alone, Vec(-1, 0, 0), Eigen::Matrix3d::Identity());
             alone.points[size_t(alone.pointAt(Vec::Zero()))] = Vec(tipX, 0, 0);
             for (const int v : {s0, s1, s2})
@@ -224,8 +183,8 @@ private slots:
     // A closed mesh without a pinch is left as it was.
     void leavesAManifoldAlone()
     {
-        Mesh m = sphere(10, 16);
-        const Mesh before = m;
+        TestMesh m = testing::uvSphere(10, 16);
+        const TestMesh before = m;
         QCOMPARE(splitPinchedVertices(m.points, m.faces), 0);
         QCOMPARE(m.faces, before.faces);
         QCOMPARE(m.points, before.points);

@@ -6,6 +6,8 @@
 #include "skin/meshchecks.h"
 #include "skin/trimeshbuild.h"
 
+#include "tests/skin/testmeshes.h"
+
 #include <QtTest>
 
 #include <algorithm>
@@ -18,17 +20,13 @@ using Vec = Eigen::Vector3d;
 
 namespace {
 
-struct Mesh
-{
-    std::vector<Vec> points;
-    std::vector<SkinFace> faces;
-};
+using testing::TestMesh;
 
 // A torus of `rings` x `segments` quads, each cut in two, faces counter-clockwise seen from
 // outside; every vertex has six faces.
-Mesh torus(int rings, int segments)
+TestMesh torus(int rings, int segments)
 {
-    Mesh m;
+    TestMesh m;
     for (int r = 0; r < rings; ++r)
         for (int s = 0; s < segments; ++s) {
             const double u = 2 * std::numbers::pi * r / rings;
@@ -46,13 +44,13 @@ Mesh torus(int rings, int segments)
 }
 
 // A tetrahedron, outward.
-Mesh tetrahedron()
+TestMesh tetrahedron()
 {
     return {{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}},
             {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}};
 }
 
-std::vector<Vec> unitNormals(const Mesh &m)
+std::vector<Vec> unitNormals(const TestMesh &m)
 {
     std::vector<Vec> n;
     for (const Vec &p : m.points)
@@ -104,7 +102,7 @@ private slots:
     {
         QFETCH(int, shape);
         QFETCH(int, shuffle);
-        Mesh m = shape == 0 ? tetrahedron() : torus(9, 14);
+        TestMesh m = shape == 0 ? tetrahedron() : torus(9, 14);
         if (shuffle) {
             std::mt19937 random(static_cast<unsigned>(shuffle));
             std::shuffle(m.faces.begin(), m.faces.end(), random);
@@ -151,7 +149,7 @@ private slots:
     // face given twice) go through add_face(), which refuses the repeated face.
     void addsOtherMeshesFaceByFace()
     {
-        Mesh open = torus(6, 8);
+        TestMesh open = torus(6, 8);
         open.faces.erase(open.faces.begin() + 3, open.faces.begin() + 5);
         SkinTriMesh mesh;
         QCOMPARE(fillTriMesh(mesh, open.points, unitNormals(open), open.faces, false),
@@ -162,7 +160,7 @@ private slots:
             boundary += mesh.is_boundary(h) ? 1 : 0;
         QCOMPARE(boundary, 4); // the hole of two faces: a loop of four edges
 
-        Mesh doubled = tetrahedron();
+        TestMesh doubled = tetrahedron();
         doubled.faces.push_back(doubled.faces.front());
         SkinTriMesh refused;
         QCOMPARE(fillTriMesh(refused, doubled.points, unitNormals(doubled), doubled.faces, false),
