@@ -1,11 +1,14 @@
-// fillTriMesh() against OpenMesh's own add_face(): on closed meshes the halfedges it builds
-// straight from the face list must give the same mesh (the same faces in the same corner order,
-// the same faces round every vertex, consistent halfedges, no boundary), and on anything else it
-// must be add_face() itself.
+// fillTriMesh() against OpenMesh's own add_face(): on closed meshes (a tetrahedron, a torus with
+// its faces shuffled, the skins of ten random creatures) the halfedges it builds straight from
+// the face list must give the same mesh (the same faces in the same corner order, the same faces
+// round every vertex, consistent halfedges, no boundary), and on anything else it must be
+// add_face() itself.
 
+#include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/trimeshbuild.h"
 
+#include "tests/skin/creatures.h"
 #include "tests/skin/testmeshes.h"
 
 #include <QtTest>
@@ -81,6 +84,47 @@ std::vector<int> cornersOf(const SkinTriMesh &mesh, SkinTriMesh::FaceHandle f)
     return out;
 }
 
+// fillTriMesh() on closed mesh m, against add_face() on the same arrays.
+void compareWithAddFace(const TestMesh &m)
+{
+    QVERIFY(checkTopology(m.points.size(), m.faces).isClosedManifold());
+    const std::vector<Vec> normals = unitNormals(m);
+    SkinTriMesh fast, reference;
+    QCOMPARE(fillTriMesh(fast, m.points, normals, m.faces, true), m.faces.size());
+    QCOMPARE(fillTriMesh(reference, m.points, normals, m.faces, false), m.faces.size());
+
+    QCOMPARE(fast.n_vertices(), reference.n_vertices());
+    QCOMPARE(fast.n_faces(), reference.n_faces());
+    QCOMPARE(fast.n_edges(), reference.n_edges());
+    QCOMPARE(fast.n_edges(), m.faces.size() * 3 / 2);
+    for (auto f : fast.faces()) {
+        const auto corners = cornersOf(fast, f);
+        const SkinFace &given = m.faces[size_t(f.idx())];
+        QCOMPARE(corners, (std::vector<int>{given[0], given[1], given[2]}));
+        QCOMPARE(corners, cornersOf(reference, reference.face_handle(f.idx())));
+        QVERIFY(
+            (toEigen(fast.normal(f)) - toEigen(reference.normal(reference.face_handle(f.idx()))))
+                .norm()
+            < 1e-12);
+    }
+    for (auto v : fast.vertices()) {
+        QCOMPARE(toEigen(fast.normal(v)), normals[size_t(v.idx())]);
+        if (reference.is_isolated(reference.vertex_handle(v.idx()))) {
+            QVERIFY(fast.is_isolated(v)); // a vertex no face uses (the skin's collapses leave some)
+            continue;
+        }
+        QVERIFY(!fast.is_boundary(v));
+        QCOMPARE(facesAround(fast, v), facesAround(reference, reference.vertex_handle(v.idx())));
+    }
+    for (auto h : fast.halfedges()) {
+        QVERIFY(fast.face_handle(h).is_valid());
+        QCOMPARE(fast.next_halfedge_handle(fast.prev_halfedge_handle(h)), h);
+        QCOMPARE(fast.to_vertex_handle(fast.opposite_halfedge_handle(h)),
+                 fast.from_vertex_handle(h));
+        QCOMPARE(fast.to_vertex_handle(h), fast.from_vertex_handle(fast.next_halfedge_handle(h)));
+    }
+}
+
 } // namespace
 
 class TestTriMeshBuild : public QObject
@@ -109,40 +153,29 @@ private slots:
             for (SkinFace &f : m.faces) // the same triangle from another corner
                 std::rotate(f.begin(), f.begin() + random() % 3, f.end());
         }
-        QVERIFY(checkTopology(m.points.size(), m.faces).isClosedManifold());
-        const std::vector<Vec> normals = unitNormals(m);
-        SkinTriMesh fast, reference;
-        QCOMPARE(fillTriMesh(fast, m.points, normals, m.faces, true), m.faces.size());
-        QCOMPARE(fillTriMesh(reference, m.points, normals, m.faces, false), m.faces.size());
+        compareWithAddFace(m);
+    }
 
-        QCOMPARE(fast.n_vertices(), reference.n_vertices());
-        QCOMPARE(fast.n_faces(), reference.n_faces());
-        QCOMPARE(fast.n_edges(), reference.n_edges());
-        QCOMPARE(fast.n_edges(), m.faces.size() * 3 / 2);
-        for (auto f : fast.faces()) {
-            const auto corners = cornersOf(fast, f);
-            const SkinFace &given = m.faces[size_t(f.idx())];
-            QCOMPARE(corners, (std::vector<int>{given[0], given[1], given[2]}));
-            QCOMPARE(corners, cornersOf(reference, reference.face_handle(f.idx())));
-            QVERIFY((toEigen(fast.normal(f))
-                     - toEigen(reference.normal(reference.face_handle(f.idx()))))
-                        .norm()
-                    < 1e-12);
-        }
-        for (auto v : fast.vertices()) {
-            QVERIFY(!fast.is_boundary(v));
-            QCOMPARE(facesAround(fast, v),
-                     facesAround(reference, reference.vertex_handle(v.idx())));
-            QCOMPARE(toEigen(fast.normal(v)), normals[size_t(v.idx())]);
-        }
-        for (auto h : fast.halfedges()) {
-            QVERIFY(fast.face_handle(h).is_valid());
-            QCOMPARE(fast.next_halfedge_handle(fast.prev_halfedge_handle(h)), h);
-            QCOMPARE(fast.to_vertex_handle(fast.opposite_halfedge_handle(h)),
-                     fast.from_vertex_handle(h));
-            QCOMPARE(fast.to_vertex_handle(h),
-                     fast.from_vertex_handle(fast.next_halfedge_handle(h)));
-        }
+    // The skins of random creatures, as buildSkin() gives them.
+    void matchesAddFaceOnSkins_data()
+    {
+        QTest::addColumn<int>("seed");
+        for (int seed = 1; seed <= 10; ++seed)
+            QTest::addRow("creature %d", seed) << seed;
+    }
+    void matchesAddFaceOnSkins()
+    {
+        QFETCH(int, seed);
+        const auto in = testing::evaluate(testing::randomCreature(
+            std::uint64_t(700 + seed), testing::CreatureShape(seed % 4), 4 + seed));
+        QVERIFY(in.has_value());
+        SkinOptions options;
+        options.resolution = 0.6;
+        const SkinMesh skin = buildSkin(*in, options);
+        QVERIFY(skin.watertight);
+        TestMesh m;
+        meshArrays(skin.mesh, &m.points, &m.faces);
+        compareWithAddFace(m);
     }
 
     // An open mesh (a torus with two faces taken out) and a non-manifold one (a tetrahedron's
