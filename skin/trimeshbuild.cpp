@@ -7,6 +7,17 @@ namespace nereid {
 
 namespace {
 
+// Corner c = 3 f + k of the faces stands for the directed edge from faces[f][k] to the next
+// corner of face f.
+int cornerFrom(const std::vector<SkinFace> &faces, size_t c)
+{
+    return faces[c / 3][c % 3];
+}
+int cornerTo(const std::vector<SkinFace> &faces, size_t c)
+{
+    return faces[c / 3][(c % 3 + 1) % 3];
+}
+
 // The corner of the opposite direction for every corner (directed edge) of a closed 2-manifold:
 // the corners are sorted into buckets by their edge's lower vertex (counting sort), and each
 // is paired inside its bucket. False if some edge has not exactly two corners, one each way.
@@ -15,8 +26,8 @@ bool pairCorners(const std::vector<SkinFace> &faces,
                  std::vector<std::uint32_t> &twin)
 {
     const size_t corners = 3 * faces.size();
-    const auto from = [&](size_t c) { return faces[c / 3][c % 3]; };
-    const auto to = [&](size_t c) { return faces[c / 3][(c % 3 + 1) % 3]; };
+    const auto from = [&](size_t c) { return cornerFrom(faces, c); };
+    const auto to = [&](size_t c) { return cornerTo(faces, c); };
     const auto lower = [&](size_t c) { return size_t(std::min(from(c), to(c))); };
     std::vector<std::uint32_t> start(vertexCount + 1, 0);
     for (size_t c = 0; c < corners; ++c) {
@@ -69,9 +80,6 @@ size_t fillTriMesh(SkinTriMesh &mesh,
         const Eigen::Vector3d &n = normals[i];
         mesh.set_normal(v, SkinTriMesh::Normal(n.x(), n.y(), n.z()));
     }
-    // Corner c = 3 f + k stands for the directed edge from faces[f][k] to the next corner.
-    const auto from = [&](size_t c) { return faces[c / 3][c % 3]; };
-    const auto to = [&](size_t c) { return faces[c / 3][(c % 3 + 1) % 3]; };
     std::vector<std::uint32_t> twin;
     if (closedManifold && !pairCorners(faces, points.size(), twin))
         closedManifold = false;
@@ -88,7 +96,8 @@ size_t fillTriMesh(SkinTriMesh &mesh,
     std::vector<HalfedgeHandle> halfedge(twin.size());
     for (size_t c = 0; c < twin.size(); ++c)
         if (c < twin[c]) {
-            halfedge[c] = mesh.new_edge(VertexHandle(from(c)), VertexHandle(to(c)));
+            halfedge[c] = mesh.new_edge(VertexHandle(cornerFrom(faces, c)),
+                                        VertexHandle(cornerTo(faces, c)));
             halfedge[twin[c]] = mesh.opposite_halfedge_handle(halfedge[c]);
         }
     for (size_t f = 0; f < faces.size(); ++f) {
