@@ -1,6 +1,6 @@
 nereid_add_test(NAME tst_skinchecks SOURCES tst_skinchecks.cpp creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_skinproperties SOURCES tst_skinproperties.cpp creatures.h skindistance.h
-                LIBS nereid_skin)
+                testmeshes.h LIBS nereid_skin)
 nereid_add_test(NAME tst_meshverify SOURCES tst_meshverify.cpp creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_slivercollapse SOURCES tst_slivercollapse.cpp LIBS nereid_skin)
 nereid_add_test(NAME tst_holeclosing SOURCES tst_holeclosing.cpp testmeshes.h LIBS nereid_skin)

@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -90,6 +91,113 @@ inline std::vector<Eigen::Vector3d> denseSolidSamples(const SkinSolid &solid)
     return out;
 }
 
+// Exact distances from points to a triangle mesh: the faces bucketed by their bounding boxes
+// in a uniform grid (cells of about twice the mean edge), searched within a bound. The faces around a
+// point's nearest vertices are not enough: next to a patch of tiny faces (a thin arm's tip) the
+// nearest vertices may all be theirs while a large face passes much closer.
+class MeshDistance
+{
+public:
+    MeshDistance(const std::vector<Eigen::Vector3d> &p, const std::vector<SkinFace> &f)
+        : m_p(p)
+        , m_f(f)
+        , m_seen(f.size(), 0)
+    {
+        if (f.empty())
+            return;
+        double edges = 0;
+        m_lo = m_hi = p[size_t(f[0][0])];
+        for (const auto &t : f)
+            for (int k = 0; k < 3; ++k) {
+                edges += (p[size_t(t[size_t(k)])] - p[size_t(t[size_t((k + 1) % 3)])]).norm();
+                m_lo = m_lo.cwiseMin(p[size_t(t[size_t(k)])]);
+                m_hi = m_hi.cwiseMax(p[size_t(t[size_t(k)])]);
+            }
+        if (!m_lo.allFinite() || !m_hi.allFinite()) {
+            // No grid for a broken mesh: one cell, searched whole.
+            m_lo = m_hi = Eigen::Vector3d::Zero();
+            for (size_t i = 0; i < f.size(); ++i)
+                m_cells[0].push_back(int(i));
+            return;
+        }
+        // Coarsened until there are at most a few cells per face.
+        m_cell = std::max(2 * edges / double(3 * f.size()), 1e-9);
+        for (;;) {
+            double cells = 1;
+            for (int k = 0; k < 3; ++k)
+                cells *= std::floor((m_hi[k] - m_lo[k]) / m_cell) + 1;
+            if (cells <= 8.0 * double(f.size()) + 64)
+                break;
+            m_cell *= 1.5;
+        }
+        for (int k = 0; k < 3; ++k)
+            m_dims[k] = int((m_hi[k] - m_lo[k]) / m_cell) + 1;
+        m_cells.resize(size_t(m_dims[0]) * size_t(m_dims[1]) * size_t(m_dims[2]));
+        for (size_t i = 0; i < f.size(); ++i) {
+            const auto &t = f[i];
+            const Eigen::Vector3d a = p[size_t(t[0])], b = p[size_t(t[1])], c = p[size_t(t[2])];
+            forCells(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c), [&](size_t cell) {
+                m_cells[cell].push_back(int(i));
+            });
+        }
+    }
+
+    // The distance from q to the nearest face, given that some face lies within `bound`.
+    double distance(const Eigen::Vector3d &q, double bound)
+    {
+        ++m_stamp;
+        double best = bound;
+        const Eigen::Vector3d reach = Eigen::Vector3d::Constant(bound);
+        forCells(q - reach, q + reach, [&](size_t cell) {
+            for (int face : m_cells[cell]) {
+                if (m_seen[size_t(face)] == m_stamp)
+                    continue;
+                m_seen[size_t(face)] = m_stamp;
+                const auto &t = m_f[size_t(face)];
+                best = std::min(
+                    best,
+                    (closestOnTriangle(q, m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])])
+                     - q)
+                        .norm());
+            }
+        });
+        return best;
+    }
+
+private:
+    template<typename Visit>
+    void forCells(const Eigen::Vector3d &from, const Eigen::Vector3d &to, Visit visit) const
+    {
+        if (m_dims[0] * m_dims[1] * m_dims[2] == 1) {
+            visit(size_t(0));
+            return;
+        }
+        // Clamped as doubles: an unbounded search reaches far past the grid.
+        const auto index = [&](double x, int k) {
+            return int(std::clamp(std::floor((x - m_lo[k]) / m_cell), 0.0, double(m_dims[k] - 1)));
+        };
+        int lo[3], hi[3];
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = index(from[k], k);
+            hi[k] = index(to[k], k);
+        }
+        for (int x = lo[0]; x <= hi[0]; ++x)
+            for (int y = lo[1]; y <= hi[1]; ++y)
+                for (int z = lo[2]; z <= hi[2]; ++z)
+                    visit((size_t(x) * size_t(m_dims[1]) + size_t(y)) * size_t(m_dims[2])
+                          + size_t(z));
+    }
+
+    const std::vector<Eigen::Vector3d> &m_p;
+    const std::vector<SkinFace> &m_f;
+    Eigen::Vector3d m_lo = Eigen::Vector3d::Zero(), m_hi = Eigen::Vector3d::Zero();
+    double m_cell = 1;
+    int m_dims[3] = {1, 1, 1};
+    std::vector<std::vector<int>> m_cells = std::vector<std::vector<int>>(1);
+    std::vector<unsigned> m_seen;
+    unsigned m_stamp = 0;
+};
+
 // The worst point of each side and how far it is, in local radii.
 struct SkinDistance
 {
@@ -99,7 +207,7 @@ struct SkinDistance
 };
 
 // Mesh -> solid over every vertex and face centre; solid -> mesh over the dense sampling, each
-// point searched among the faces around its eight nearest vertices.
+// point's distance to the nearest face (bounded first by the faces around its nearest vertex).
 inline SkinDistance skinDistance(const SkinSolid &solid,
                                  const std::vector<Eigen::Vector3d> &p,
                                  const std::vector<SkinFace> &f)
@@ -116,26 +224,28 @@ inline SkinDistance skinDistance(const SkinSolid &solid,
         noteMesh(q);
     for (const auto &face : f)
         noteMesh((p[size_t(face[0])] + p[size_t(face[1])] + p[size_t(face[2])]) / 3);
+    if (f.empty())
+        return out;
 
     std::vector<std::vector<int>> vertexFaces(p.size());
     for (size_t i = 0; i < f.size(); ++i)
         for (int k : f[i])
             vertexFaces[size_t(k)].push_back(int(i));
     const PointIndex index(p);
+    MeshDistance mesh(p, f);
     for (const Eigen::Vector3d &q : denseSolidSamples(solid)) {
-        std::uint32_t idx[8];
-        double d2[8];
-        const size_t n = index.nearest(q, 8, idx, d2);
-        double best = 1e300;
-        for (size_t k = 0; k < n; ++k)
-            for (int face : vertexFaces[idx[k]]) {
+        std::uint32_t idx[1];
+        double d2[1];
+        double bound = 1e300;
+        if (index.nearest(q, 1, idx, d2) == 1)
+            for (int face : vertexFaces[idx[0]]) {
                 const auto &t = f[size_t(face)];
-                best = std::min(
-                    best,
+                bound = std::min(
+                    bound,
                     (closestOnTriangle(q, p[size_t(t[0])], p[size_t(t[1])], p[size_t(t[2])]) - q)
                         .norm());
             }
-        const double r = best / solid.localRadius(q);
+        const double r = mesh.distance(q, bound) / solid.localRadius(q);
         if (r > out.solidToMesh) {
             out.solidToMesh = r;
             out.worstSolidPoint = q;

@@ -21,13 +21,17 @@
 
 #include "tests/skin/creatures.h"
 #include "tests/skin/skindistance.h"
+#include "tests/skin/testmeshes.h"
 
 #include <QtTest>
 
 #include <numeric>
+#include <random>
 
 using namespace nereid;
 using Vec = Eigen::Vector3d;
+
+Q_DECLARE_METATYPE(nereid::testing::TestMesh)
 
 namespace {
 
@@ -187,9 +191,83 @@ class TestSkinProperties : public QObject
     Q_OBJECT
 
 private slots:
+    void meshDistance_data();
+    void meshDistance();
     void randomCreatures();
     void splitPivoting();
 };
+
+// The exact point-to-mesh distance the solid -> mesh side relies on: against every face, for
+// points around a perturbed sphere, and next to a patch of tiny faces whose vertices are all
+// nearer than those of the large face that passes nearest.
+void TestSkinProperties::meshDistance_data()
+{
+    QTest::addColumn<testing::TestMesh>("mesh");
+    QTest::addColumn<std::vector<Vec>>("queries");
+    QTest::addColumn<bool>("tinyPatch");
+
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    for (int seed = 0; seed < 3; ++seed) {
+        testing::TestMesh sphere = testing::uvSphere(8 + 4 * seed, 12 + 6 * seed);
+        for (Vec &q : sphere.points)
+            q *= 1 + 0.2 * unit(random);
+        std::vector<Vec> queries;
+        for (int k = 0; k < 400; ++k)
+            queries.push_back(1.5 * Vec(unit(random), unit(random), unit(random)));
+        QTest::addRow("perturbed sphere %d", seed) << sphere << queries << false;
+    }
+    // A large face in z = 0 and, 0.4 above it, a patch of faces 0.05 across; the point 0.1
+    // above the large face is nearer to it than to any face of the patch, whose vertices are
+    // all nearer to it than the large face's corners.
+    testing::TestMesh patch;
+    patch.faces.push_back(
+        {patch.pointAt({-4, -4, 0}), patch.pointAt({4, -4, 0}), patch.pointAt({0, 4, 0})});
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j) {
+            const auto at = [&](int x, int y) {
+                return patch.pointAt({-0.25 + 0.05 * x, -0.25 + 0.05 * y, 0.4});
+            };
+            patch.faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            patch.faces.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    QTest::addRow("large face beside a patch of tiny ones")
+        << patch << std::vector<Vec>{Vec(0, 0, 0.1), Vec(0.1, -0.05, 0.12)} << true;
+}
+
+void TestSkinProperties::meshDistance()
+{
+    QFETCH(testing::TestMesh, mesh);
+    QFETCH(std::vector<Vec>, queries);
+    QFETCH(bool, tinyPatch);
+    const auto toFace = [&](const Vec &q, const SkinFace &t) {
+        return (testing::closestOnTriangle(q,
+                                           mesh.points[size_t(t[0])],
+                                           mesh.points[size_t(t[1])],
+                                           mesh.points[size_t(t[2])])
+                - q)
+            .norm();
+    };
+    testing::MeshDistance distance(mesh.points, mesh.faces);
+    for (const Vec &q : queries) {
+        double exact = 1e300;
+        for (const SkinFace &t : mesh.faces)
+            exact = std::min(exact, toFace(q, t));
+        // Any face bounds the search; the bound may be loose.
+        QCOMPARE(distance.distance(q, toFace(q, mesh.faces.back())), exact);
+        if (tinyPatch) {
+            // The faces around the nearest vertex (all of the patch) lie further off.
+            double nearestVertex = 1e300, aroundIt = 1e300;
+            for (const Vec &v : mesh.points)
+                nearestVertex = std::min(nearestVertex, (v - q).norm());
+            for (const SkinFace &t : mesh.faces)
+                for (int v : t)
+                    if ((mesh.points[size_t(v)] - q).norm() == nearestVertex)
+                        aroundIt = std::min(aroundIt, toFace(q, t));
+            QVERIFY(aroundIt > 2 * exact);
+        }
+    }
+}
 
 void TestSkinProperties::randomCreatures()
 {
