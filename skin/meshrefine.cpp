@@ -48,6 +48,10 @@ constexpr std::size_t kDeviationChunk = 4096;
 constexpr std::size_t kMissedNeighbours = 6;
 // ...found through a kd-tree of the used vertices when more than this many were passed over.
 constexpr std::size_t kMissedForIndex = 64;
+// A move meant to bring a vertex's faces closer to the solid must cut their deviation by at
+// least this factor: each move queues its faces again, and moves that gain next to nothing
+// crept on towards their limit by the thousand (over a second on one creature).
+constexpr double kCloserFactor = 0.98;
 // Rounds of splitting, moving and flipping.
 constexpr int kRounds = 4;
 // Passes that even out the patches still off the solid after the rounds (moving their corners
@@ -944,8 +948,8 @@ private:
 
     // What a vertex move must achieve besides keeping the mesh sound and uncrossed.
     enum class MoveGoal {
-        Even,   ///< shorter edges for their spacing, or closer, or fatter; nothing worse
-        Closer, ///< its faces stand less off the solid, none thinner than kMinAngle (unless already)
+        Even, ///< shorter edges for their spacing, or closer, or fatter; nothing worse
+        Closer, ///< its faces stand off the solid kCloserFactor less, none thinner than kMinAngle (unless already)
         Fatter, ///< its thinnest face gets fatter, none standing off more than allowed (unless already)
     };
 
@@ -1003,7 +1007,8 @@ private:
             break;
         }
         case MoveGoal::Closer:
-            meets = devAfter < devBefore && angleAfter >= std::min(angleBefore, kMinAngle);
+            meets = devAfter < kCloserFactor * devBefore
+                    && angleAfter >= std::min(angleBefore, kMinAngle);
             break;
         case MoveGoal::Fatter:
             meets = angleAfter > angleBefore + 1e-3
