@@ -2,7 +2,8 @@
 // SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0; a random
 // creature at its second pose of the property tests with PROBE_POSE=1). A
 // diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
-// for compare_open3d.py.
+// for compare_open3d.py; PROBE_NEAR=1 lists the mesh vertices nearest the worst point of the
+// solid, with the primitives they lie on.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -116,6 +117,17 @@ int main(int argc, char **argv)
         std::printf("distance solid->mesh %.4f at %s\n",
                     d.solidToMesh,
                     testing::describePoint(solid, in, d.worstSolidPoint).c_str());
+        if (std::getenv("PROBE_NEAR")) {
+            std::vector<std::pair<double, size_t>> near;
+            for (size_t i = 0; i < p.size(); ++i)
+                near.emplace_back((p[i] - d.worstSolidPoint).norm(), i);
+            std::sort(near.begin(), near.end());
+            for (size_t k = 0; k < std::min<size_t>(near.size(), 12); ++k)
+                std::printf("  vertex %zu at %.3f: %s\n",
+                            near[k].second,
+                            near[k].first,
+                            testing::describePoint(solid, in, p[near[k].second]).c_str());
+        }
     }
     if (const char *xyzn = std::getenv("PROBE_XYZN")) {
         // The mesh's vertices with their normals, for other tools' reconstructions.
