@@ -948,8 +948,8 @@ private:
 
     // What a vertex move must achieve besides keeping the mesh sound and uncrossed.
     enum class MoveGoal {
-        Even, ///< shorter edges for their spacing, or closer, or fatter; nothing worse
-        Closer, ///< its faces stand off the solid kCloserFactor less, none thinner than kMinAngle (unless already)
+        Even,   ///< shorter edges for their spacing, or closer, or fatter; nothing worse
+        Closer, ///< its faces stand off the solid 2% less, none thinner than kMinAngle (unless so)
         Fatter, ///< its thinnest face gets fatter, none standing off more than allowed (unless already)
     };
 

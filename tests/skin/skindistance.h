@@ -92,9 +92,9 @@ inline std::vector<Eigen::Vector3d> denseSolidSamples(const SkinSolid &solid)
 }
 
 // Exact distances from points to a triangle mesh: the faces bucketed by their bounding boxes
-// in a uniform grid (cells of about twice the mean edge), searched within a bound. The faces around a
-// point's nearest vertices are not enough: next to a patch of tiny faces (a thin arm's tip) the
-// nearest vertices may all be theirs while a large face passes much closer.
+// in a uniform grid (cells of about twice the mean edge), searched within a bound. The faces
+// around a point's nearest vertices are not enough: next to a patch of tiny faces (a thin arm's
+// tip) the nearest vertices may all be theirs while a large face passes much closer.
 class MeshDistance
 {
 public:
