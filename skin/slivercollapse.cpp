@@ -42,13 +42,22 @@ public:
                     (m_p[size_t(t[size_t(k)])] - m_p[size_t(t[size_t((k + 1) % 3)])]).squaredNorm(),
                     k};
             std::sort(edges.begin(), edges.end());
+            bool done = false;
             for (const auto &[length, k] : edges) {
                 const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
                 if (collapse(a, b, minAngle) || collapse(b, a, minAngle)) {
                     ++collapsed;
+                    done = true;
                     break;
                 }
             }
+            // A cap (a corner near 180 degrees) whose edges may not collapse: flip an edge,
+            // longest first (which splits the wide corner in two).
+            for (size_t e = 3; !done && e-- > 0;)
+                if (flip(int(f), edges[e].second)) {
+                    ++collapsed;
+                    done = true;
+                }
         }
         m_f.erase(std::remove(m_f.begin(), m_f.end(), kRemoved), m_f.end());
         return collapsed;
@@ -148,6 +157,62 @@ private:
         std::erase_if(m_facesOf[size_t(v)], [&](int f) { return m_f[size_t(f)] == kRemoved; });
         m_facesOf[size_t(v)].insert(m_facesOf[size_t(v)].end(), moved.begin(), moved.end());
         m_facesOf[size_t(u)].clear();
+        return true;
+    }
+
+    // The face across edge (a, b) of a face holding it as a->b; -1 if there is none.
+    int faceAcross(int a, int b) const
+    {
+        for (int g : m_facesOf[size_t(b)]) {
+            const SkinFace &t = m_f[size_t(g)];
+            for (int k = 0; k < 3; ++k)
+                if (t[size_t(k)] == b && t[size_t((k + 1) % 3)] == a)
+                    return g;
+        }
+        return -1;
+    }
+
+    // Flips edge k of face f (from corner k to corner k + 1): faces (a, b, w) and (b, a, x)
+    // become (a, x, w) and (x, b, w). Only where edge w-x is new, neither face turns over, the
+    // thinner of the two gets wider and neither crosses another face; false, and nothing
+    // changed, otherwise.
+    bool flip(int f, int k)
+    {
+        const SkinFace t = m_f[size_t(f)];
+        const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)], w = t[size_t((k + 2) % 3)];
+        const int g = faceAcross(a, b);
+        if (g < 0)
+            return false;
+        const SkinFace u = m_f[size_t(g)];
+        int x = -1;
+        for (int v : u)
+            if (v != a && v != b)
+                x = v;
+        if (x < 0 || x == w)
+            return false;
+        for (int h : m_facesOf[size_t(w)])
+            if (has(m_f[size_t(h)], x))
+                return false; // w-x is an edge already
+        const SkinFace nf{a, x, w}, ng{x, b, w};
+        const double before = std::min(thinnest(t), thinnest(u));
+        if (std::min(thinnest(nf), thinnest(ng)) <= before)
+            return false;
+        const Vec n = normal(t) + normal(u);
+        if (!(normal(nf).dot(n) > 0) || !(normal(ng).dot(n) > 0))
+            return false;
+        m_f[size_t(f)] = nf;
+        m_f[size_t(g)] = ng;
+        m_grid.insert(f);
+        m_grid.insert(g);
+        if (m_grid.crosses(f) || m_grid.crosses(g)) {
+            m_f[size_t(f)] = t;
+            m_f[size_t(g)] = u;
+            return false;
+        }
+        std::erase(m_facesOf[size_t(a)], g);
+        std::erase(m_facesOf[size_t(b)], f);
+        m_facesOf[size_t(w)].push_back(g);
+        m_facesOf[size_t(x)].push_back(f);
         return true;
     }
 

@@ -13,10 +13,12 @@ namespace nereid {
 // go, and the first end's other faces take the second end. Tried for each edge of a sliver,
 // shortest first, and kept only where the mesh stays closed and manifold (the edge's ends share
 // no neighbours but the two across it), no face turns over or comes out thinner than the ones it
-// replaces, and none of the new faces crosses another. For the slivers pivoting and hole closing
-// leave in pockets at pinched vertices, once splitPinchedVertices() has given each sheet its own
-// vertex. The collapsed vertices stay in `points`, referenced by no face. Returns the number of
-// edges collapsed.
+// replaces, and none of the new faces crosses another. A sliver no collapse may remove (a cap,
+// its wide corner hemmed in) has an edge flipped instead, longest first, where that widens the
+// thinner of the two faces, turns neither over and crosses nothing. For the slivers pivoting and
+// hole closing leave in pockets at pinched vertices, once splitPinchedVertices() has given each
+// sheet its own vertex. The collapsed vertices stay in `points`, referenced by no face. Returns
+// the number of slivers removed (edges collapsed or flipped).
 int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
                     std::vector<SkinFace> &faces,
                     double minAngle);

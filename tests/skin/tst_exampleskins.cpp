@@ -94,6 +94,7 @@ void TestExampleSkins::everyFrame()
     for (double frame : visit) {
         evaluatePoseInto(pose, data.graph, frame);
         const SkinInput in = skinInputFromPose(data.graph, pose);
+        const double hint = options.alphaHint;
         const SkinMesh m = buildSkin(in, options);
         options.alphaHint = m.alpha;
         ++frames;
@@ -139,9 +140,11 @@ void TestExampleSkins::everyFrame()
         const bool meets = d.meshToSolid <= 0.05 && d.solidToMesh <= 0.05 && angles.minAngle >= 5;
         meeting += meets ? 1 : 0;
         if (!meets && qEnvironmentVariableIsSet("NEREID_SKIN_VERBOSE"))
-            qInfo("frame %g: distance %.3f / %.3f local radii, smallest angle %.1f; worst mesh "
-                  "point %s; worst solid point %s",
+            qInfo("frame %g (skinprobe PROBE_FRAME=%g PROBE_HINT=%.17g): distance %.3f / %.3f "
+                  "local radii, smallest angle %.1f; worst mesh point %s; worst solid point %s",
                   frame,
+                  frame,
+                  hint,
                   d.meshToSolid,
                   d.solidToMesh,
                   angles.minAngle,

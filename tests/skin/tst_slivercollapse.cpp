@@ -1,7 +1,7 @@
 // collapseSlivers() on small closed meshes whose answer is known: needles next to a vertex go
 // and give back the mesh without them, still closed, manifold, outward and of the same volume;
-// on a tetrahedron, where any collapse would break the mesh, and on a mesh without slivers,
-// nothing changes. (On skins, tst_skinproperties counts what is left under 5 degrees.)
+// a cap that no collapse may remove has its long edge flipped; on a tetrahedron, where any
+// collapse or flip would break the mesh, and on a mesh without slivers, nothing changes. (On skins, tst_skinproperties counts what is left under 5 degrees.)
 
 #include "skin/meshchecks.h"
 #include "skin/slivercollapse.h"
@@ -49,6 +49,31 @@ Mesh withPointNearCorner(Mesh m, int face, double t, double lift)
     return m;
 }
 
+// The octahedron with face {0, 2, 4} cut into seven: a cap (0, 2, w) with w a height `capHeight`
+// above the middle of edge 0-2, and two points c, d a height `sideHeight` above the edge, half
+// way from w to its ends, so that collapsing w into either end would leave a face under five
+// degrees and every other collapse turns a face over or breaks the link condition. In the face's
+// own coordinates x runs from corner 0 (-1) to corner 2 (1) and y towards corner 4.
+Mesh withCapOnEdge(double capHeight, double sideHeight)
+{
+    Mesh m = octahedron();
+    const Vec a = m.points[0], b = m.points[2], top = m.points[4];
+    const Vec middle = (a + b) / 2;
+    const double topHeight = (top - middle).norm() / (b - middle).norm(); // in half edges
+    const auto at = [&](double x, double y) {
+        return Vec(middle + x * (b - middle) + y / topHeight * (top - middle));
+    };
+    const int w = 6, c = 7, d = 8;
+    m.points.push_back(at(0, capHeight));
+    m.points.push_back(at(0.5, sideHeight));
+    m.points.push_back(at(-0.5, sideHeight));
+    m.faces[0] = {0, 2, w};
+    for (const SkinFace &f :
+         std::vector<SkinFace>{{2, c, w}, {c, d, w}, {d, 0, w}, {2, 4, c}, {c, 4, d}, {d, 4, 0}})
+        m.faces.push_back(f);
+    return m;
+}
+
 int thinFaces(const Mesh &m)
 {
     std::vector<double> angles;
@@ -65,6 +90,8 @@ class TestSliverCollapse : public QObject
 private slots:
     void needlesGo_data();
     void needlesGo();
+    void capsFlip_data();
+    void capsFlip();
     void tetrahedronStays();
     void fatMeshesStay();
 };
@@ -99,9 +126,50 @@ void TestSliverCollapse::needlesGo()
     QVERIFY(std::abs(enclosedVolume(m.points, m.faces) - 4.0 / 3.0) < 1e-9);
 }
 
+void TestSliverCollapse::capsFlip_data()
+{
+    QTest::addColumn<double>("capHeight");
+    QTest::addColumn<double>("sideHeight");
+    for (double cap : {0.03, 0.05})
+        for (double side : {0.1, 0.12})
+            QTest::addRow("cap %.2f, sides %.2f", cap, side) << cap << side;
+}
+
+void TestSliverCollapse::capsFlip()
+{
+    QFETCH(double, capHeight);
+    QFETCH(double, sideHeight);
+    Mesh m = withCapOnEdge(capHeight, sideHeight);
+    QCOMPARE(thinFaces(m), 1);
+    QVERIFY(std::abs(enclosedVolume(m.points, m.faces) - 4.0 / 3.0) < 1e-9);
+    QCOMPARE(collapseSlivers(m.points, m.faces, kFiveDegrees), 1);
+    QCOMPARE(m.faces.size(), std::size_t(14));
+    QCOMPARE(thinFaces(m), 0);
+    // Edge 0-2 gave way to w-5: faces (0, 5, w) and (5, 2, w) replace (0, 2, w) and (2, 0, 5).
+    const auto hasFace = [&](SkinFace f) {
+        for (int turn = 0; turn < 3; ++turn) {
+            if (std::find(m.faces.begin(), m.faces.end(), f) != m.faces.end())
+                return true;
+            std::rotate(f.begin(), f.begin() + 1, f.end());
+        }
+        return false;
+    };
+    QVERIFY(hasFace({0, 5, 6}));
+    QVERIFY(hasFace({5, 2, 6}));
+    const TopologyReport topology = checkTopology(m.points.size(), m.faces);
+    QVERIFY(topology.isClosedManifold());
+    QCOMPARE(countSelfIntersections(m.points, m.faces), 0);
+    // The octahedron less the tetrahedron (0, 2, w, 5) that the new edge cuts off.
+    const Vec &p0 = m.points[0], &p2 = m.points[2], &w = m.points[6], &p5 = m.points[5];
+    const double cutOff = std::abs((p0 - p5).cross(p2 - p5).dot(w - p5)) / 6;
+    QVERIFY(cutOff > 0);
+    QVERIFY(std::abs(enclosedVolume(m.points, m.faces) - (4.0 / 3.0 - cutOff)) < 1e-9);
+}
+
 void TestSliverCollapse::tetrahedronStays()
 {
-    // A tetrahedron with a needle: any collapse would leave two faces back to back.
+    // A tetrahedron with a needle: any collapse would leave two faces back to back, and any
+    // flip would make an edge it has already.
     Mesh m;
     m.points = {{0, 0, 0}, {1, 0, 0}, {0.01, 0.02, 0}, {0, 0, 1}};
     m.faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
