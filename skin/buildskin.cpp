@@ -107,7 +107,10 @@ Surface meshSurface(SkinSolid &solid,
               const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
               return std::abs(solid.distance(c)) <= 0.04 * solid.localRadius(c);
           };
-    // A fan centre goes onto the nearest primitive, as a sample that follows it with alpha.
+    // A fan centre goes onto the solid, as a sample that follows it with alpha: onto the
+    // nearest primitive, or onto a crease where that point is covered by another primitive or
+    // another's surface passes close by (a vertex on the covered part of a surface lies inside
+    // the solid).
     std::vector<SkinSample> centres;
     const auto placeCentre = [&](const Eigen::Vector3d &p) {
         int prim = -1;
@@ -120,6 +123,10 @@ Surface meshSurface(SkinSolid &solid,
             c.prim = prim;
             c.spacing = spacingOn(solid, prim, p, resolution);
             moveOnPrimitive(solid, c, p);
+            SkinSample uncovered;
+            if (sampleNear(
+                    solid, p, 2 * (c.position - p).norm() + c.spacing, resolution, &uncovered))
+                c = uncovered;
         }
         centres.push_back(c);
         return c.position;
