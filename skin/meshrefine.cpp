@@ -117,9 +117,12 @@ public:
         const size_t budget = m_f.size();
         // Every face's deviation at once, on all cores (a pure function of the geometry).
         m_faceDeviation.resize(m_f.size());
+        m_straddleDeviation.resize(m_f.size());
         parallelChunks(m_f.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
-            for (size_t f = begin; f < end; ++f)
+            for (size_t f = begin; f < end; ++f) {
                 m_faceDeviation[f] = float(deviation(centre(m_f[f])));
+                m_straddleDeviation[f] = float(straddleDeviation(m_f[f]));
+            }
         });
         // The first round looks at every face, later ones at the faces the last one changed.
         std::vector<int> work(m_f.size());
@@ -196,6 +199,8 @@ private:
         for (int f : faces) {
             if (size_t(f) < m_faceDeviation.size())
                 m_faceDeviation[size_t(f)] = -1;
+            if (size_t(f) < m_straddleDeviation.size())
+                m_straddleDeviation[size_t(f)] = -1;
             if (size_t(f) < m_faceAngle.size())
                 m_faceAngle[size_t(f)] = -1;
         }
@@ -245,11 +250,13 @@ private:
             if (!tooLong) {
                 if (faceDeviation(f) <= m_maxDeviation) {
                     // On the solid, but maybe a crease or a corner of creases runs by under
-                    // the mesh.
+                    // the mesh, or a face across one stands off away from its centre.
                     SkinSample crease;
                     int nearest = -1;
                     if (creaseOffMesh(t, &crease, &nearest)
                         && insertPoint(nearest, crease, touched))
+                        work.insert(work.end(), touched.begin(), touched.end());
+                    else if (straddlerOffSolid(f, &crease) && insertPoint(f, crease, touched))
                         work.insert(work.end(), touched.begin(), touched.end());
                     continue;
                 }
@@ -776,6 +783,54 @@ private:
         return found;
     }
 
+    // A face whose corners lie on primitives meeting at a crease is flat across a bend of the
+    // surface, so its centre may lie on the solid while points nearer its corners stand off.
+    // How far the one of the points half way from the centre to each corner that stands off
+    // most does, in the smallest radius of those primitives (the solid's points under the face
+    // have that one's radius as theirs, though the face's points may be nearer another), and
+    // where it is; 0 for a face not across a crease. Const: it runs on all cores up front.
+    double straddleDeviation(const SkinFace &t, Vec *at = nullptr) const
+    {
+        std::array<int, 9> prims;
+        const int n = primitivesOf(t, prims);
+        bool crease = false;
+        for (int i = 0; i < n && !crease; ++i)
+            for (int j = i + 1; j < n && !crease; ++j)
+                crease = !m_solid.isSmoothNeighbour(prims[size_t(i)], prims[size_t(j)]);
+        if (!crease)
+            return 0;
+        double radius = std::numeric_limits<double>::max();
+        for (int i = 0; i < n; ++i)
+            radius = std::min(radius, m_solid.primitiveRadius(prims[size_t(i)]));
+        const Vec c = centre(t);
+        double worst = 0;
+        for (int v : t) {
+            const Vec x = 0.5 * (c + m_p[size_t(v)]);
+            const double d = std::abs(m_solid.distance(x)) / radius;
+            if (d > worst) {
+                worst = d;
+                if (at)
+                    *at = x;
+            }
+        }
+        return worst;
+    }
+    // The solid's point nearest the worst of those points of face f, if it stands off by more
+    // than allowed.
+    bool straddlerOffSolid(int f, SkinSample *out)
+    {
+        if (m_straddleDeviation.size() < m_f.size())
+            m_straddleDeviation.resize(m_f.size(), -1);
+        float &cached = m_straddleDeviation[size_t(f)];
+        if (cached >= 0 && cached <= m_maxDeviation)
+            return false;
+        const SkinFace &t = m_f[size_t(f)];
+        Vec at = centre(t);
+        cached = float(straddleDeviation(t, &at));
+        return cached > m_maxDeviation
+               && sampleNear(m_solid, at, 0.5 * longestEdge(t), m_resolution, out);
+    }
+
     // Puts a point of the solid onto edge (a, b): a split, or a move of the nearer end. The
     // point is `given`, or the solid's point nearest the edge's midpoint.
     bool refineEdge(int a,
@@ -1096,13 +1151,14 @@ private:
     double m_resolution;
     double m_maxDeviation;
     FaceGrid m_grid;
-    VertexEdgeMap<7> m_edges;            // directed edge -> its face
-    std::vector<int> m_vertexFace;       // one face of each vertex (kept up to date by link())
-    std::vector<int> m_faceCount;        // faces of each vertex (more than its fan's at a pinch)
-    std::vector<float> m_faceDeviation;  // faceDeviation()'s cache; negative: not known
-    std::vector<double> m_faceAngle;     // faceAngle()'s cache; negative: not known
-    VertexEdgeMap<7> m_midIndex{0};      // edge (a < b) -> its entry in m_midDeviation
-    std::vector<double> m_midDeviation;  // midDeviation()'s cache, filled in the first flip pass
+    VertexEdgeMap<7> m_edges;               // directed edge -> its face
+    std::vector<int> m_vertexFace;          // one face of each vertex (kept up to date by link())
+    std::vector<int> m_faceCount;           // faces of each vertex (more than its fan's at a pinch)
+    std::vector<float> m_faceDeviation;     // faceDeviation()'s cache; negative: not known
+    std::vector<float> m_straddleDeviation; // straddleDeviation()'s, for straddlerOffSolid()
+    std::vector<double> m_faceAngle;        // faceAngle()'s cache; negative: not known
+    VertexEdgeMap<7> m_midIndex{0};         // edge (a < b) -> its entry in m_midDeviation
+    std::vector<double> m_midDeviation;     // midDeviation()'s cache, filled in the first flip pass
     std::vector<char> m_movedSinceCache; // per vertex: moved since, so its edges' entries are stale
     std::vector<char> m_replaced;        // faces replaced during flipPass()
     std::vector<int> m_changed;          // faces changed or made in this round

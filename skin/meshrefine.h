@@ -25,12 +25,13 @@ struct RefineStats
 // first every unused sample that lies off the mesh (pivoting passed over it, in a crease's
 // valley say) goes into the face nearest it; then, for a few rounds, faces that stand off the
 // solid by more than a small fraction of the local radius, or have an edge long for its
-// samples' spacing, or cut a corner off a crease that runs past them, get a point of the solid
-// (a sample on the primitive or crease it lands on, so it follows alpha like the others): in
-// the face, on an edge, or by moving the edge's nearer end there; and edges flip where the
-// other diagonal lies closer to the solid or fattens a thin triangle. Patches still off the solid
-// after that are evened out (their corners moved towards their neighbours' middle) and split
-// again.
+// samples' spacing, or cut a corner off a crease that runs past them, or lie across a crease and
+// stand off away from their centre (judged by the smaller primitive's radius), get a point of
+// the solid (a sample on the primitive or crease it lands on, so it follows alpha like the
+// others): in the face, on an edge, or by moving the edge's nearer end there; and edges flip
+// where the other diagonal lies closer to the solid or fattens a thin triangle. Patches still
+// off the solid after that are evened out (their corners moved towards their neighbours'
+// middle) and split again.
 // Each step keeps the mesh a closed, oriented 2-manifold and is taken back if a new face would
 // cross another, turn over against the face it replaces or fold sharper against a neighbour than
 // before. `samples` and `points` are parallel; new vertices are appended to both.

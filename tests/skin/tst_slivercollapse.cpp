@@ -1,7 +1,8 @@
 // collapseSlivers() on small closed meshes whose answer is known: needles next to a vertex go
 // and give back the mesh without them, still closed, manifold, outward and of the same volume;
 // a cap that no collapse may remove has its long edge flipped; on a tetrahedron, where any
-// collapse or flip would break the mesh, and on a mesh without slivers, nothing changes. (On skins, tst_skinproperties counts what is left under 5 degrees.)
+// collapse or flip would break the mesh, and on a mesh without slivers, nothing changes. (On
+// skins, tst_skinproperties counts what is left under 5 degrees.)
 
 #include "skin/meshchecks.h"
 #include "skin/slivercollapse.h"
