@@ -112,6 +112,14 @@ Surface meshSurface(SkinSolid &solid,
     // another's surface passes close by (a vertex on the covered part of a surface lies inside
     // the solid).
     std::vector<SkinSample> centres;
+    const auto onPrimitive = [&](int prim, const Eigen::Vector3d &p) {
+        SkinSample c;
+        c.kind = solid.isCone(prim) ? SampleKind::Cone : SampleKind::Ball;
+        c.prim = prim;
+        c.spacing = spacingOn(solid, prim, p, resolution);
+        moveOnPrimitive(solid, c, p);
+        return c;
+    };
     const auto placeCentre = [&](const Eigen::Vector3d &p) {
         int prim = -1;
         solid.distance(p, &prim);
@@ -119,14 +127,23 @@ Surface meshSurface(SkinSolid &solid,
         if (prim < 0) {
             c = s.samples.front();
         } else {
-            c.kind = solid.isCone(prim) ? SampleKind::Cone : SampleKind::Ball;
-            c.prim = prim;
-            c.spacing = spacingOn(solid, prim, p, resolution);
-            moveOnPrimitive(solid, c, p);
+            c = onPrimitive(prim, p);
             SkinSample uncovered;
             if (sampleNear(
-                    solid, p, 2 * (c.position - p).norm() + c.spacing, resolution, &uncovered))
+                    solid, p, 2 * (c.position - p).norm() + c.spacing, resolution, &uncovered)) {
                 c = uncovered;
+            } else {
+                // Still inside another primitive (p lay deep in the solid, by a corner where no
+                // crease point is clear of a third): onto the surface of the one that covers
+                // it, and so on out, until the point is on the solid's surface.
+                for (int hop = 0; hop < 4; ++hop) {
+                    int cover = -1;
+                    const double d = solid.distance(c.position, &cover);
+                    if (cover < 0 || cover == c.prim || d >= -1e-6 * solid.primitiveRadius(cover))
+                        break;
+                    c = onPrimitive(cover, c.position);
+                }
+            }
         }
         centres.push_back(c);
         return c.position;
