@@ -128,20 +128,25 @@ Surface meshSurface(SkinSolid &solid,
             c = s.samples.front();
         } else {
             c = onPrimitive(prim, p);
+            const double reach = 2 * (c.position - p).norm() + c.spacing;
             SkinSample uncovered;
-            if (sampleNear(
-                    solid, p, 2 * (c.position - p).norm() + c.spacing, resolution, &uncovered)) {
+            if (sampleNear(solid, p, reach, resolution, &uncovered)) {
                 c = uncovered;
             } else {
                 // Still inside another primitive (p lay deep in the solid, by a corner where no
                 // crease point is clear of a third): onto the surface of the one that covers
-                // it, and so on out, until the point is on the solid's surface.
+                // it, and so on out, if the point stays as near p.
+                SkinSample out = c;
                 for (int hop = 0; hop < 4; ++hop) {
                     int cover = -1;
-                    const double d = solid.distance(c.position, &cover);
-                    if (cover < 0 || cover == c.prim || d >= -1e-6 * solid.primitiveRadius(cover))
+                    const double d = solid.distance(out.position, &cover);
+                    if (cover < 0 || cover == out.prim
+                        || d >= -1e-6 * solid.primitiveRadius(cover)) {
+                        if ((out.position - p).norm() <= reach)
+                            c = out;
                         break;
-                    c = onPrimitive(cover, c.position);
+                    }
+                    out = onPrimitive(cover, out.position);
                 }
             }
         }
