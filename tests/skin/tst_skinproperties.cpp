@@ -6,7 +6,7 @@
 // Asserted: every mesh is watertight (closed 2-manifold, outward, no self-intersections, by
 // these independent checks), its `watertight` flag says so, it meets the volume bound, and its
 // alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are not met by
-// every mesh yet (about 92% meet every property): they are printed, and held to floors that
+// every mesh yet (about 94% meet every property): they are printed, and held to floors that
 // keep what has been reached — at least 85% of the meshes meet every property, no point is
 // further than 0.5 local radii from the other surface, and fewer than one triangle in 10 000
 // has an angle under 5 degrees. NEREID_SKIN_VERBOSE=2 says where the worst points of each
