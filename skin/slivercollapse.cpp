@@ -58,6 +58,12 @@ public:
                     ++collapsed;
                     done = true;
                 }
+            // A corner with three faces only, in a folded pocket: take it out.
+            for (int v : t)
+                if (!done && removeCorner(v, minAngle)) {
+                    ++collapsed;
+                    done = true;
+                }
         }
         m_f.erase(std::remove(m_f.begin(), m_f.end(), kRemoved), m_f.end());
         return collapsed;
@@ -214,6 +220,83 @@ private:
         m_facesOf[size_t(w)].push_back(g);
         m_facesOf[size_t(x)].push_back(f);
         return true;
+    }
+
+    // Takes out vertex w where it has three faces: they become the one triangle of its
+    // neighbours, in the order they run round w. In the folded pockets this is for, w sticks
+    // out of three nearly collinear neighbours and that triangle is itself a needle, so its
+    // shortest edge is collapsed at once; the removal stands only with that collapse, or where
+    // the triangle is fat, faces the old faces' way and crosses nothing. False, and nothing
+    // changed, otherwise.
+    bool removeCorner(int w, double minAngle)
+    {
+        const std::vector<int> fan = m_facesOf[size_t(w)];
+        if (fan.size() != 3)
+            return false;
+        // Each face (w, a, b), turned so that w comes first, gives the link's step a -> b.
+        std::array<int, 3> from{}, to{};
+        for (size_t i = 0; i < 3; ++i) {
+            SkinFace t = m_f[size_t(fan[i])];
+            while (t[0] != w)
+                std::rotate(t.begin(), t.begin() + 1, t.end());
+            from[i] = t[1];
+            to[i] = t[2];
+        }
+        const auto after = [&](int a) {
+            for (size_t i = 0; i < 3; ++i)
+                if (from[i] == a)
+                    return to[i];
+            return -1;
+        };
+        const int x = from[0], y = to[0], z = after(y);
+        if (z < 0 || z == x || after(z) != x)
+            return false;
+        for (int g : m_facesOf[size_t(x)])
+            if (has(m_f[size_t(g)], y) && has(m_f[size_t(g)], z)
+                && std::find(fan.begin(), fan.end(), g) == fan.end())
+                return false; // the triangle is there already: a tetrahedron
+        const SkinFace triangle{x, y, z};
+        Vec n = Vec::Zero();
+        std::array<SkinFace, 3> old;
+        for (size_t i = 0; i < 3; ++i) {
+            old[i] = m_f[size_t(fan[i])];
+            n += normal(old[i]);
+        }
+        const std::array<int, 4> touched{x, y, z, w};
+        std::array<std::vector<int>, 4> lists;
+        for (size_t i = 0; i < 4; ++i)
+            lists[i] = m_facesOf[size_t(touched[i])];
+        m_f[size_t(fan[0])] = triangle;
+        m_f[size_t(fan[1])] = m_f[size_t(fan[2])] = kRemoved;
+        for (int v : {x, y, z}) {
+            std::vector<int> &of = m_facesOf[size_t(v)];
+            std::erase_if(of, [&](int g) { return g == fan[1] || g == fan[2]; });
+            if (std::find(of.begin(), of.end(), fan[0]) == of.end())
+                of.push_back(fan[0]);
+        }
+        m_facesOf[size_t(w)].clear();
+        m_grid.insert(fan[0]);
+        bool kept = false;
+        if (thinnest(triangle) >= minAngle) {
+            kept = normal(triangle).dot(n) > 0 && !m_grid.crosses(fan[0]);
+        } else {
+            int a = x, b = y;
+            double shortest = (m_p[size_t(x)] - m_p[size_t(y)]).squaredNorm();
+            for (const auto &[p, q] : {std::pair{y, z}, std::pair{z, x}})
+                if ((m_p[size_t(p)] - m_p[size_t(q)]).squaredNorm() < shortest) {
+                    shortest = (m_p[size_t(p)] - m_p[size_t(q)]).squaredNorm();
+                    a = p;
+                    b = q;
+                }
+            kept = collapse(a, b, minAngle) || collapse(b, a, minAngle);
+        }
+        if (!kept) {
+            for (size_t i = 0; i < 3; ++i)
+                m_f[size_t(fan[i])] = old[i];
+            for (size_t i = 0; i < 4; ++i)
+                m_facesOf[size_t(touched[i])] = lists[i];
+        }
+        return kept;
     }
 
     const std::vector<Vec> &m_p;

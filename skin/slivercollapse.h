@@ -15,10 +15,12 @@ namespace nereid {
 // no neighbours but the two across it), no face turns over or comes out thinner than the ones it
 // replaces, and none of the new faces crosses another. A sliver no collapse may remove (a cap,
 // its wide corner hemmed in) has an edge flipped instead, longest first, where that widens the
-// thinner of the two faces, turns neither over and crosses nothing. For the slivers pivoting and
-// hole closing leave in pockets at pinched vertices, once splitPinchedVertices() has given each
-// sheet its own vertex. The collapsed vertices stay in `points`, referenced by no face. Returns
-// the number of slivers removed (edges collapsed or flipped).
+// thinner of the two faces, turns neither over and crosses nothing. A corner of a sliver with
+// three faces only, folded into a pocket, is taken out (its faces become the triangle of its
+// neighbours, and where that is a needle, its shortest edge is collapsed with it). For the
+// slivers pivoting and hole closing leave in pockets at pinched vertices, once
+// splitPinchedVertices() has given each sheet its own vertex. The collapsed vertices stay in
+// `points`, referenced by no face. Returns the number of slivers removed.
 int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
                     std::vector<SkinFace> &faces,
                     double minAngle);

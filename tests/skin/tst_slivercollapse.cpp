@@ -1,8 +1,9 @@
 // collapseSlivers() on small closed meshes whose answer is known: needles next to a vertex go
 // and give back the mesh without them, still closed, manifold, outward and of the same volume;
-// a cap that no collapse may remove has its long edge flipped; on a tetrahedron, where any
-// collapse or flip would break the mesh, and on a mesh without slivers, nothing changes. (On
-// skins, tst_skinproperties counts what is left under 5 degrees.)
+// a cap that no collapse may remove has its long edge flipped; a corner of three faces folded
+// into a pocket goes with the needle its removal leaves; on a tetrahedron, where any collapse or
+// flip would break the mesh, and on a mesh without slivers, nothing changes. (On skins,
+// tst_skinproperties counts what is left under 5 degrees.)
 
 #include "skin/meshchecks.h"
 #include "skin/slivercollapse.h"
@@ -75,6 +76,29 @@ Mesh withCapOnEdge(double capHeight, double sideHeight)
     return m;
 }
 
+// The octahedron with edge 0-2 split at y, a fraction `t` of the way from corner 0, and a
+// vertex w of three faces in face (0, y, 4): a height `height` (in edge lengths 0-y) from the
+// middle of 0-y towards corner 4, pushed `sink` (in the same units) into the solid. w sticks out
+// of a needle (0, y, 4) in a pocket; the faces round it are slivers.
+Mesh withFoldedCorner(double t, double height, double sink)
+{
+    Mesh m = octahedron();
+    const Vec p0 = m.points[0], p2 = m.points[2], p4 = m.points[4];
+    const int y = 6, w = 7;
+    const Vec py = p0 + t * (p2 - p0);
+    const double unit = (py - p0).norm();
+    const Vec up = (p4 - 0.5 * (p0 + py)).normalized();
+    const Vec out = (py - p0).cross(p4 - p0).normalized();
+    m.points.push_back(py);
+    m.points.push_back(0.5 * (p0 + py) + height * unit * up - sink * unit * out);
+    // Faces (0, 2, 4) and (2, 0, 5) split at y; (0, y, 4) split at w.
+    m.faces[0] = {y, 2, 4};
+    m.faces[4] = {2, y, 5};
+    for (const SkinFace &f : std::vector<SkinFace>{{y, 0, 5}, {0, y, w}, {y, 4, w}, {4, 0, w}})
+        m.faces.push_back(f);
+    return m;
+}
+
 int thinFaces(const Mesh &m)
 {
     std::vector<double> angles;
@@ -93,6 +117,8 @@ private slots:
     void needlesGo();
     void capsFlip_data();
     void capsFlip();
+    void foldedCornersGo_data();
+    void foldedCornersGo();
     void tetrahedronStays();
     void fatMeshesStay();
 };
@@ -165,6 +191,49 @@ void TestSliverCollapse::capsFlip()
     const double cutOff = std::abs((p0 - p5).cross(p2 - p5).dot(w - p5)) / 6;
     QVERIFY(cutOff > 0);
     QVERIFY(std::abs(enclosedVolume(m.points, m.faces) - (4.0 / 3.0 - cutOff)) < 1e-9);
+}
+
+void TestSliverCollapse::foldedCornersGo_data()
+{
+    QTest::addColumn<double>("t");
+    QTest::addColumn<double>("height");
+    QTest::addColumn<double>("sink");
+    for (double t : {0.01, 0.02})
+        for (double height : {0.05, 0.2})
+            for (double sink : {0.6, 1.0, 2.0})
+                QTest::addRow("t %.2f, height %.2f, sink %.1f", t, height, sink)
+                    << t << height << sink;
+}
+
+void TestSliverCollapse::foldedCornersGo()
+{
+    QFETCH(double, t);
+    QFETCH(double, height);
+    QFETCH(double, sink);
+    Mesh m = withFoldedCorner(t, height, sink);
+    QVERIFY(checkTopology(m.points.size(), m.faces).isClosedManifold());
+    const int before = thinFaces(m);
+    QVERIFY(before >= 2);
+    const int removed = collapseSlivers(m.points, m.faces, kFiveDegrees);
+    QVERIFY(removed >= 1);
+    QCOMPARE(thinFaces(m), 0);
+    QVERIFY(checkTopology(m.points.size(), m.faces).isClosedManifold());
+    QCOMPARE(countSelfIntersections(m.points, m.faces), 0);
+    // w went, and one of 0 and y into the other: the octahedron again, outward, its corner 0
+    // where either of them was.
+    QCOMPARE(m.faces.size(), std::size_t(8));
+    const auto used = [&](int v) {
+        return std::any_of(m.faces.begin(), m.faces.end(), [&](const SkinFace &f) {
+            return std::find(f.begin(), f.end(), v) != f.end();
+        });
+    };
+    QVERIFY(!used(7));
+    QVERIFY(used(0) != used(6));
+    Mesh moved = octahedron();
+    moved.points[0] = m.points[6];
+    const double volume = enclosedVolume(m.points, m.faces);
+    QVERIFY(std::abs(volume - 4.0 / 3.0) < 1e-9
+            || std::abs(volume - enclosedVolume(moved.points, moved.faces)) < 1e-9);
 }
 
 void TestSliverCollapse::tetrahedronStays()
