@@ -30,7 +30,7 @@ public:
 
     int run(double minAngle)
     {
-        int collapsed = 0;
+        int removed = 0;
         for (size_t f = 0; f < m_f.size(); ++f) {
             if (m_f[f] == kRemoved || thinnest(m_f[f]) >= minAngle)
                 continue;
@@ -46,7 +46,7 @@ public:
             for (const auto &[length, k] : edges) {
                 const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
                 if (collapse(a, b, minAngle) || collapse(b, a, minAngle)) {
-                    ++collapsed;
+                    ++removed;
                     done = true;
                     break;
                 }
@@ -55,18 +55,18 @@ public:
             // longest first (which splits the wide corner in two).
             for (size_t e = 3; !done && e-- > 0;)
                 if (flip(int(f), edges[e].second)) {
-                    ++collapsed;
+                    ++removed;
                     done = true;
                 }
             // A corner with three faces only, in a folded pocket: take it out.
             for (int v : t)
                 if (!done && removeCorner(v, minAngle)) {
-                    ++collapsed;
+                    ++removed;
                     done = true;
                 }
         }
         m_f.erase(std::remove(m_f.begin(), m_f.end(), kRemoved), m_f.end());
-        return collapsed;
+        return removed;
     }
 
 private:
