@@ -112,14 +112,6 @@ Surface meshSurface(SkinSolid &solid,
     // another's surface passes close by (a vertex on the covered part of a surface lies inside
     // the solid).
     std::vector<SkinSample> centres;
-    const auto onPrimitive = [&](int prim, const Eigen::Vector3d &p) {
-        SkinSample c;
-        c.kind = solid.isCone(prim) ? SampleKind::Cone : SampleKind::Ball;
-        c.prim = prim;
-        c.spacing = spacingOn(solid, prim, p, resolution);
-        moveOnPrimitive(solid, c, p);
-        return c;
-    };
     const auto placeCentre = [&](const Eigen::Vector3d &p) {
         int prim = -1;
         solid.distance(p, &prim);
@@ -127,7 +119,7 @@ Surface meshSurface(SkinSolid &solid,
         if (prim < 0) {
             c = s.samples.front();
         } else {
-            c = onPrimitive(prim, p);
+            c = primitiveSample(solid, prim, p, resolution);
             const double reach = 2 * (c.position - p).norm() + c.spacing;
             SkinSample uncovered;
             if (sampleNear(solid, p, reach, resolution, &uncovered)) {
@@ -146,7 +138,7 @@ Surface meshSurface(SkinSolid &solid,
                             c = out;
                         break;
                     }
-                    out = onPrimitive(cover, out.position);
+                    out = primitiveSample(solid, cover, out.position, resolution);
                 }
             }
         }

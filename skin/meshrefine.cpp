@@ -1186,22 +1186,14 @@ bool sampleNear(const SkinSolid &solid,
     });
     if (prim < 0)
         return false;
-    SkinSample s;
-    const auto onPrimitive = [&](int q, const Vec &target) {
-        s = SkinSample{};
-        s.kind = solid.isCone(q) ? SampleKind::Cone : SampleKind::Ball;
-        s.prim = q;
-        s.spacing = spacingOn(solid, q, target, resolution);
-        moveOnPrimitive(solid, s, target);
-    };
-    onPrimitive(prim, p);
+    SkinSample s = primitiveSample(solid, prim, p, resolution);
     // Covered by a primitive tangent to this one: the surface there is that one's.
     for (int hop = 0; hop < 3; ++hop) {
         const int cover = coveringPrimitive(solid, s.position, s.prim, -1);
         if (cover < 0)
             break;
         if (solid.isSmoothNeighbour(s.prim, cover)) {
-            onPrimitive(cover, p);
+            s = primitiveSample(solid, cover, p, resolution);
             continue;
         }
         // A crease: the intersection curve of the two surfaces.

@@ -200,6 +200,19 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
     return false;
 }
 
+SkinSample primitiveSample(const SkinSolid &solid,
+                           int prim,
+                           const Eigen::Vector3d &target,
+                           double resolution)
+{
+    SkinSample s;
+    s.kind = solid.isCone(prim) ? SampleKind::Cone : SampleKind::Ball;
+    s.prim = prim;
+    s.spacing = spacingOn(solid, prim, target, resolution);
+    moveOnPrimitive(solid, s, target);
+    return s;
+}
+
 void moveOnPrimitive(const SkinSolid &solid, SkinSample &s, const Eigen::Vector3d &target)
 {
     if (s.kind == SampleKind::Ball) {

@@ -77,6 +77,12 @@ SkinSample cornerSample(
 // in the primitive's parameters).
 void moveOnPrimitive(const SkinSolid &solid, SkinSample &sample, const Eigen::Vector3d &target);
 
+// A sample on ball or cone `prim` at its point nearest `target`, with the spacing there.
+SkinSample primitiveSample(const SkinSolid &solid,
+                           int prim,
+                           const Eigen::Vector3d &target,
+                           double resolution);
+
 // Target spacing on primitive `prim` near point p (world units).
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);
 
