@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 namespace nereid {
 
@@ -17,6 +18,9 @@ namespace {
 // Least volume spanned by the three unit normals at a corner (their determinant) for the corner
 // to count as one: below it two surfaces are nearly tangent there.
 constexpr double kCornerMinSpan = 0.02;
+
+// Samples per thread when the conflicts between contested samples are looked up.
+constexpr std::size_t kConflictChunk = 4096;
 
 bool isCancelled(const std::atomic<bool> *cancel)
 {
@@ -430,6 +434,9 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
     });
     if (isCancelled(cancel))
         return {};
+    // The paper's second remedy: redraw (here: drop) a sample that lands too close to one
+    // already accepted. Creases go first so the curves stay sampled, then finer samples first
+    // so refined regions replace the coarse lattice there.
     std::vector<SkinSample> kept, seam, creases;
     for (PrimitiveSamples &p : perPrimitive) {
         kept.insert(kept.end(), p.kept.begin(), p.kept.end());
@@ -437,43 +444,54 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
         creases.insert(creases.end(), p.creases.begin(), p.creases.end());
         p = PrimitiveSamples{};
     }
-
-    // The paper's second remedy: redraw (here: drop) a sample that lands too close to one
-    // already accepted. Creases go first so the curves stay sampled, then finer samples first
-    // so refined regions replace the coarse lattice there.
-    std::vector<SkinSample> contested = std::move(creases);
-    const auto byKindAndSpacing
-        = [](const SkinSample &a, const SkinSample &b) { return a.spacing < b.spacing; };
-    std::sort(contested.begin(), contested.end(), byKindAndSpacing);
-    const size_t creaseCount = contested.size();
-    std::sort(seam.begin(), seam.end(), byKindAndSpacing);
-    contested.insert(contested.end(), seam.begin(), seam.end());
+    // Sorted as indices (the samples are large), which gives the same order.
+    const auto bySpacing = [](const std::vector<SkinSample> &v) {
+        std::vector<std::uint32_t> order(v.size());
+        std::iota(order.begin(), order.end(), 0u);
+        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return v[a].spacing < v[b].spacing;
+        });
+        return order;
+    };
+    const size_t creaseCount = creases.size();
+    std::vector<SkinSample> contested;
+    contested.reserve(creases.size() + seam.size());
+    for (std::uint32_t i : bySpacing(creases))
+        contested.push_back(creases[i]);
+    for (std::uint32_t i : bySpacing(seam))
+        contested.push_back(seam[i]);
+    creases = {};
+    seam = {};
     std::vector<Eigen::Vector3d> points;
     points.reserve(contested.size());
-    double maxSpacing = 0;
-    for (const auto &s : contested) {
+    for (const auto &s : contested)
         points.push_back(s.position);
-        maxSpacing = std::max(maxSpacing, s.spacing);
-    }
     std::vector<char> removed(contested.size(), 0);
     if (!points.empty()) {
-        PointIndex index(points);
-        std::vector<std::pair<std::uint32_t, double>> found;
-        for (size_t i = 0; i < contested.size(); ++i) {
-            if (removed[i])
-                continue;
-            // A later (coarser) sample j conflicts within 0.6 * min(s_i, s_j) = 0.6 * s_i.
-            index.radius(points[i], 0.7 * contested[i].spacing, found);
-            for (const auto &[j, d2] : found) {
-                if (j <= i || removed[j])
-                    continue;
-                const bool bothCrease = i < creaseCount && j < creaseCount;
-                const double limit = (bothCrease ? 0.7 : 0.6)
-                                     * std::min(contested[i].spacing, contested[j].spacing);
-                if (d2 < limit * limit)
-                    removed[j] = 1;
+        // Which later (coarser) samples j each sample i would drop: within 0.6 * min(s_i, s_j)
+        // = 0.6 * s_i, 0.7 between two crease samples. Independent queries, on all cores; the
+        // drops themselves go in order below.
+        const PointIndex index(points);
+        std::vector<std::vector<std::uint32_t>> drops(contested.size());
+        parallelChunks(contested.size(), kConflictChunk, [&](size_t begin, size_t end, int) {
+            std::vector<std::pair<std::uint32_t, double>> found;
+            for (size_t i = begin; i < end; ++i) {
+                index.radius(points[i], 0.7 * contested[i].spacing, found);
+                for (const auto &[j, d2] : found) {
+                    if (j <= i)
+                        continue;
+                    const bool bothCrease = i < creaseCount && j < creaseCount;
+                    const double limit = (bothCrease ? 0.7 : 0.6)
+                                         * std::min(contested[i].spacing, contested[j].spacing);
+                    if (d2 < limit * limit)
+                        drops[i].push_back(j);
+                }
             }
-        }
+        });
+        for (size_t i = 0; i < contested.size(); ++i)
+            if (!removed[i])
+                for (std::uint32_t j : drops[i])
+                    removed[j] = 1;
     }
     for (size_t i = 0; i < contested.size(); ++i)
         if (!removed[i])
