@@ -68,7 +68,7 @@ Surface meshSurface(SkinSolid &solid,
     if (isCancelled(cancel))
         return s;
     t0 = Clock::now();
-    relaxSamples(solid, s.samples, 2);
+    relaxSamples(solid, s.samples, kRepulsionRounds);
     t.repulsion += msSince(t0);
     t0 = Clock::now();
     std::vector<Eigen::Vector3d> points(s.samples.size());

@@ -52,7 +52,7 @@ struct Prepared
         options.alphaHint = kOctopusAlpha;
         meshArrays(buildSkin(input, options).mesh, &finalPoints, &finalFaces);
         samples = sampleSurface(solid, 1.0);
-        relaxSamples(solid, samples, 2);
+        relaxSamples(solid, samples, kRepulsionRounds);
         for (const auto &s : samples)
             points.push_back(s.position);
         faces = pivotBall(samples, points, PointIndex(points), solid, 1.3);
@@ -86,7 +86,7 @@ void BM_Repulsion(benchmark::State &state)
         state.PauseTiming();
         auto samples = raw;
         state.ResumeTiming();
-        relaxSamples(p.solid, samples, 2);
+        relaxSamples(p.solid, samples, kRepulsionRounds);
         benchmark::DoNotOptimize(samples.data());
     }
 }
