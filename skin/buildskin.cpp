@@ -122,25 +122,13 @@ Surface meshSurface(SkinSolid &solid,
             c = primitiveSample(solid, prim, p, resolution);
             const double reach = 2 * (c.position - p).norm() + c.spacing;
             SkinSample uncovered;
-            if (sampleNear(solid, p, reach, resolution, &uncovered)) {
+            if (sampleNear(solid, p, reach, resolution, &uncovered))
                 c = uncovered;
-            } else {
-                // Still inside another primitive (p lay deep in the solid, by a corner where no
-                // crease point is clear of a third): onto the surface of the one that covers
-                // it, and so on out, if the point stays as near p.
-                SkinSample out = c;
-                for (int hop = 0; hop < 4; ++hop) {
-                    int cover = -1;
-                    const double d = solid.distance(out.position, &cover);
-                    if (cover < 0 || cover == out.prim
-                        || d >= -1e-6 * solid.primitiveRadius(cover)) {
-                        if ((out.position - p).norm() <= reach)
-                            c = out;
-                        break;
-                    }
-                    out = primitiveSample(solid, cover, out.position, resolution);
-                }
-            }
+            // Still inside another primitive (p lay deep in the solid, by a corner where no
+            // crease point is clear of a third): onto the surface of the one that covers it,
+            // and so on out, if the point stays as near p.
+            else if (const auto out = hopOutOfSolid(solid, c, p, reach, resolution))
+                c = *out;
         }
         centres.push_back(c);
         return c.position;
@@ -277,8 +265,8 @@ SkinMesh buildSkin(const SkinInput &input,
     constexpr std::array<double, 4> kPassResolution{1.0, 1.0, 1.08, 0.93};
     for (std::size_t pass = 0; pass < kPassResolution.size(); ++pass) {
         solid.setAlpha(alpha);
-        surface
-            = meshSurface(solid, options.resolution * kPassResolution[pass], out.timings, cancel);
+        const double passResolution = options.resolution * kPassResolution[pass];
+        surface = meshSurface(solid, passResolution, out.timings, cancel);
         if (isCancelled(cancel)) {
             out.cancelled = true;
             return out;

@@ -70,23 +70,6 @@ void sortUnique(std::vector<int> &v)
     v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
-// The primitive that covers x most deeply, other than `own`, `skip` and `skip2`; -1 if none does.
-int coveringPrimitive(const SkinSolid &solid, const Vec &x, int own, int skip, int skip2 = -1)
-{
-    int cover = -1;
-    double deepest = -1e-12 * solid.primitiveRadius(own);
-    solid.forEachNear(x, [&](int q) {
-        if (q == own || q == skip || q == skip2)
-            return;
-        const double d = solid.primitiveDistance(q, x);
-        if (d < deepest) {
-            deepest = d;
-            cover = q;
-        }
-    });
-    return cover;
-}
-
 class Refiner
 {
 public:
@@ -765,7 +748,7 @@ private:
                     if (!projectToCorner(m_solid, a, b, d, x, reach))
                         continue;
                     nearCorner = true;
-                    if (coveringPrimitive(m_solid, x, a, b, d) < 0)
+                    if (m_solid.coveringPrimitive(x, a, b, d) < 0)
                         consider(cornerSample(m_solid, a, b, d, x, smallestSpacing(t)));
                 }
         for (int i = 0; i < n; ++i)
@@ -776,7 +759,7 @@ private:
                 for (int from = nearCorner ? 0 : 3; from < 4; ++from) {
                     Vec x = from == 3 ? c : Vec(0.5 * (c + m_p[size_t(t[size_t(from)])]));
                     if (projectToCrease(m_solid, a, b, x, reach)
-                        && coveringPrimitive(m_solid, x, a, b) < 0)
+                        && m_solid.coveringPrimitive(x, a, b) < 0)
                         consider(creaseSample(m_solid, a, b, x, smallestSpacing(t)));
                 }
             }
@@ -1189,7 +1172,7 @@ bool sampleNear(const SkinSolid &solid,
     SkinSample s = primitiveSample(solid, prim, p, resolution);
     // Covered by a primitive tangent to this one: the surface there is that one's.
     for (int hop = 0; hop < 3; ++hop) {
-        const int cover = coveringPrimitive(solid, s.position, s.prim, -1);
+        const int cover = solid.coveringPrimitive(s.position, s.prim, -1);
         if (cover < 0)
             break;
         if (solid.isSmoothNeighbour(s.prim, cover)) {
@@ -1199,7 +1182,7 @@ bool sampleNear(const SkinSolid &solid,
         // A crease: the intersection curve of the two surfaces.
         Vec q = p;
         if (!projectToCrease(solid, s.prim, cover, q, maxMove)
-            || coveringPrimitive(solid, q, s.prim, cover) >= 0)
+            || solid.coveringPrimitive(q, s.prim, cover) >= 0)
             return false;
         s = creaseSample(solid, s.prim, cover, q, s.spacing);
         break;
@@ -1220,10 +1203,10 @@ bool sampleNear(const SkinSolid &solid,
         });
         Vec q = s.position;
         if (other >= 0 && projectToCrease(solid, s.prim, other, q, maxMove)
-            && coveringPrimitive(solid, q, s.prim, other) < 0 && (q - p).norm() <= maxMove)
+            && solid.coveringPrimitive(q, s.prim, other) < 0 && (q - p).norm() <= maxMove)
             s = creaseSample(solid, s.prim, other, q, s.spacing);
     }
-    if (coveringPrimitive(solid, s.position, s.prim, s.prim2) >= 0
+    if (solid.coveringPrimitive(s.position, s.prim, s.prim2) >= 0
         || (s.position - p).norm() > maxMove)
         return false;
     *out = s;

@@ -217,6 +217,26 @@ SkinSample primitiveSample(const SkinSolid &solid,
     return s;
 }
 
+std::optional<SkinSample> hopOutOfSolid(const SkinSolid &solid,
+                                        const SkinSample &start,
+                                        const Eigen::Vector3d &p,
+                                        double reach,
+                                        double resolution)
+{
+    SkinSample out = start;
+    for (int hop = 0; hop < 4; ++hop) {
+        int cover = -1;
+        const double d = solid.distance(out.position, &cover);
+        if (cover < 0 || cover == out.prim || d >= -1e-6 * solid.primitiveRadius(cover)) {
+            if ((out.position - p).norm() <= reach)
+                return out;
+            return std::nullopt;
+        }
+        out = primitiveSample(solid, cover, out.position, resolution);
+    }
+    return std::nullopt;
+}
+
 void moveOnPrimitive(const SkinSolid &solid, SkinSample &s, const Eigen::Vector3d &target)
 {
     if (s.kind == SampleKind::Ball) {

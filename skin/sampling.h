@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace nereid {
@@ -82,6 +83,15 @@ SkinSample primitiveSample(const SkinSolid &solid,
                            int prim,
                            const Eigen::Vector3d &target,
                            double resolution);
+
+// Out of the solid from `start`: onto the surface of the primitive covering its point most
+// deeply, and on from there, at most four times. The sample reached if it lies on the surface
+// (start itself if nothing covers it) within `reach` of p; nothing otherwise.
+std::optional<SkinSample> hopOutOfSolid(const SkinSolid &solid,
+                                        const SkinSample &start,
+                                        const Eigen::Vector3d &p,
+                                        double reach,
+                                        double resolution);
 
 // Target spacing on primitive `prim` near point p (world units).
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);

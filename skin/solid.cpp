@@ -234,6 +234,22 @@ double SkinSolid::distance(const Eigen::Vector3d &p, double *localRadius) const
     return best;
 }
 
+int SkinSolid::coveringPrimitive(const Eigen::Vector3d &p, int own, int skip, int skip2) const
+{
+    int cover = -1;
+    double deepest = -1e-12 * primitiveRadius(own);
+    forEachNear(p, [&](int q) {
+        if (q == own || q == skip || q == skip2)
+            return;
+        const double d = primitiveDistance(q, p);
+        if (d < deepest) {
+            deepest = d;
+            cover = q;
+        }
+    });
+    return cover;
+}
+
 Eigen::Vector3d SkinSolid::coneAxis(int prim) const
 {
     return m_frames[size_t(prim - ballCount())].u;

@@ -57,6 +57,9 @@ public:
     double localRadius(const Eigen::Vector3d &p) const;
     // distance(p) and localRadius(p) in one pass over the primitives.
     double distance(const Eigen::Vector3d &p, double *localRadius) const;
+    // The primitive that covers p most deeply, other than `own`, `skip` and `skip2` (-1 for
+    // none); -1 if none does.
+    int coveringPrimitive(const Eigen::Vector3d &p, int own, int skip = -1, int skip2 = -1) const;
     double margin() const { return m_margin; }
 
     // Point of a ball primitive for a fixed outward direction n (unit).
