@@ -8,6 +8,7 @@ find_package(Threads REQUIRED)
 add_library(nereid_skin STATIC
     ballpivoting.cpp ballpivoting.h
     buildskin.cpp buildskin.h
+    coveredvertices.cpp coveredvertices.h
     edgetable.h
     facegrid.cpp facegrid.h
     vertexedgemap.h

@@ -1,6 +1,7 @@
 #include "skin/buildskin.h"
 
 #include "skin/ballpivoting.h"
+#include "skin/coveredvertices.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 #include "skin/meshrefine.h"
@@ -287,6 +288,9 @@ SkinMesh buildSkin(const SkinInput &input,
             return out;
         }
         t0 = Clock::now();
+        // Vertices the search left inside the solid (a crease point a third primitive covers at
+        // the smaller alpha) go out onto its surface.
+        uncoverVertices(solid, surface.samples, points, surface.faces, passResolution);
         std::vector<int> origin;
         splitPinchedVertices(points, surface.faces, &origin);
         for (int o : origin)

@@ -3,6 +3,7 @@ nereid_add_test(NAME tst_skinproperties SOURCES tst_skinproperties.cpp creatures
                 testmeshes.h LIBS nereid_skin)
 nereid_add_test(NAME tst_meshverify SOURCES tst_meshverify.cpp creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_slivercollapse SOURCES tst_slivercollapse.cpp LIBS nereid_skin)
+nereid_add_test(NAME tst_coveredvertices SOURCES tst_coveredvertices.cpp testmeshes.h LIBS nereid_skin)
 nereid_add_test(NAME tst_holeclosing SOURCES tst_holeclosing.cpp testmeshes.h LIBS nereid_skin)
 nereid_add_test(NAME tst_pinchsplit SOURCES tst_pinchsplit.cpp testmeshes.h LIBS nereid_skin)
 nereid_add_test(NAME tst_trimeshbuild SOURCES tst_trimeshbuild.cpp testmeshes.h creatures.h LIBS nereid_skin)

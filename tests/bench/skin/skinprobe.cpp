@@ -117,6 +117,23 @@ int main(int argc, char **argv)
         std::printf("distance solid->mesh %.4f at %s\n",
                     d.solidToMesh,
                     testing::describePoint(solid, in, d.worstSolidPoint).c_str());
+        {
+            double deepest = 0;
+            size_t at = 0;
+            int covered = 0;
+            for (size_t i = 0; i < p.size(); ++i) {
+                const double r = solid.distance(p[i]) / solid.localRadius(p[i]);
+                covered += r < -0.01 ? 1 : 0;
+                if (r < deepest) {
+                    deepest = r;
+                    at = i;
+                }
+            }
+            std::printf("deepest vertex %zu at %.4f local radii; %d vertices deeper than 0.01\n",
+                        at,
+                        deepest,
+                        covered);
+        }
         if (std::getenv("PROBE_NEAR")) {
             std::vector<std::pair<double, size_t>> near;
             for (size_t i = 0; i < p.size(); ++i)

@@ -1,0 +1,26 @@
+#pragma once
+
+#include "skin/ballpivoting.h"
+#include "skin/sampling.h"
+#include "skin/solid.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace nereid {
+
+// Moves the mesh's vertices that lie inside the solid (deeper than 1% of the local radius) out
+// onto its surface. The volume search leaves such vertices where a crease point is covered by a
+// third primitive once alpha shrinks, and a point hole closing put by a corner can start out so.
+// Each goes to the surface point sampleNear() finds within its longest edge, or where there is
+// none, to the corner where its crease meets the primitive covering it, or out across that
+// primitive; as a sample, so it keeps following alpha. A move is taken back if one of the
+// vertex's faces would turn over or cross another face. `samples` and `points` are parallel; returns the number of vertices moved.
+int uncoverVertices(const SkinSolid &solid,
+                    std::vector<SkinSample> &samples,
+                    std::vector<Eigen::Vector3d> &points,
+                    const std::vector<SkinFace> &faces,
+                    double resolution);
+
+} // namespace nereid
