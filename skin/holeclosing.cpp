@@ -340,6 +340,7 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
             Neighbourhood near(points, faces, index);
             for (auto loop : loops) {
                 ++stats.loops;
+                stats.rims.insert(stats.rims.end(), loop.begin(), loop.end());
                 if (!fillLoop(points,
                               loop,
                               faces,
@@ -384,12 +385,24 @@ std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> 
                                              size_t firstFace,
                                              const PointIndex *index)
 {
+    std::vector<int> which;
+    for (size_t f = firstFace; f < faces.size(); ++f)
+        which.push_back(int(f));
+    return crossingsOf(points, faces, which, index);
+}
+
+std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
+                                             const std::vector<SkinFace> &faces,
+                                             const std::vector<int> &which,
+                                             const PointIndex *index)
+{
     std::vector<std::pair<int, int>> out;
-    if (firstFace >= faces.size())
+    if (which.empty())
         return out;
     Neighbourhood near(points, faces, index);
     std::vector<int> seen;
-    for (size_t f = firstFace; f < faces.size(); ++f) {
+    for (const int fi : which) {
+        const size_t f = size_t(fi);
         const SkinFace &t = faces[f];
         const Vec &pa = points[size_t(t[0])], &pb = points[size_t(t[1])],
                   &pc = points[size_t(t[2])];

@@ -19,6 +19,7 @@ struct HoleStats
     int removedPieces = 0; // tiny disconnected pieces dropped (stray seed triangles)
     int unclosed = 0;      // loops it could not close without breaking manifoldness
     int fans = 0;          // stuck loops closed by a fan around a new centre vertex
+    std::vector<int> rims; // the vertices of every loop found, loop after loop
 };
 
 // Drops connected pieces (through shared vertices) with fewer than minFaces faces; returns how
@@ -58,6 +59,11 @@ HoleStats closeHoles(
 std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
                                              const std::vector<SkinFace> &faces,
                                              size_t firstFace,
+                                             const PointIndex *index = nullptr);
+// The same for the faces listed in `which`.
+std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> &points,
+                                             const std::vector<SkinFace> &faces,
+                                             const std::vector<int> &which,
                                              const PointIndex *index = nullptr);
 
 // Splits every vertex whose faces form several fans (a pinch, where two sheets of the surface

@@ -4,9 +4,11 @@
 // with long flat faces; small holes close by ear clipping either way. (A whole hemisphere is
 // beyond it: along a flat boundary every corner's bisector points into the sphere, and the fill
 // is ear clipping's. Turning to the surface's tangent there cost meshes on the property test.)
+// It reports the hole's rim. crossingsOf() over a list of faces finds the crossings of those.
 
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
+#include "skin/meshverify.h"
 
 #include "tests/skin/testmeshes.h"
 
@@ -70,6 +72,7 @@ class TestHoleClosing : public QObject
 private slots:
     void capHole_data();
     void capHole();
+    void crossingsOfListedFaces();
 };
 
 void TestHoleClosing::capHole_data()
@@ -130,6 +133,12 @@ void TestHoleClosing::capHole()
     QCOMPARE(stats.unclosed, 0);
     QCOMPARE(stats.removedPieces, 0);
     QVERIFY(isWatertight(advanced.points, advanced.faces));
+    // The rims it reports are the hole's boundary.
+    std::set<int> boundary;
+    for (const auto &[a, b] : directed)
+        if (!directed.count({b, a}))
+            boundary.insert({a, b});
+    QCOMPARE(std::set<int>(stats.rims.begin(), stats.rims.end()), boundary);
     for (size_t v = cut.points.size(); v < advanced.points.size(); ++v)
         QVERIFY(std::abs(advanced.points[v].norm() - 1) < 1e-12);
 
@@ -158,6 +167,48 @@ void TestHoleClosing::capHole()
         QVERIFY(earLongest <= 2.5 * meanEdge);
         QCOMPARE(advanced.faces, clipped.faces);
     }
+}
+
+// Two spheres through each other: every pair of crossing faces has a face of the second, so
+// listing its faces finds every pair the full search finds, and listing none, or only its faces
+// far from the first sphere, finds none.
+void TestHoleClosing::crossingsOfListedFaces()
+{
+    TestMesh both = testing::uvSphere(12, 24);
+    const TestMesh second = testing::uvSphere(12, 24);
+    const int offset = int(both.points.size());
+    for (const Vec &p : second.points)
+        both.points.push_back(p + Vec(1.2, 0, 0));
+    const size_t firstOfSecond = both.faces.size();
+    for (SkinFace f : second.faces) {
+        for (int &v : f)
+            v += offset;
+        both.faces.push_back(f);
+    }
+    std::vector<int> all, far;
+    for (size_t f = firstOfSecond; f < both.faces.size(); ++f) {
+        all.push_back(int(f));
+        const SkinFace &t = both.faces[f];
+        const double x
+            = (both.points[size_t(t[0])] + both.points[size_t(t[1])] + both.points[size_t(t[2])])
+                  .x()
+              / 3;
+        if (x > 1.6)
+            far.push_back(int(f));
+    }
+    const auto full = findSelfIntersections(both.points, both.faces, 100000);
+    QVERIFY(!full.empty());
+    const auto listed = crossingsOf(both.points, both.faces, all);
+    std::set<std::pair<int, int>> found;
+    for (const auto &[f, g] : listed) {
+        QVERIFY(size_t(f) >= firstOfSecond); // the listed face first
+        found.insert({std::min(f, g), std::max(f, g)});
+    }
+    for (const auto &pair : full)
+        QVERIFY(found.count(pair));
+    QCOMPARE(found.size(), full.size());
+    QVERIFY(crossingsOf(both.points, both.faces, far).empty());
+    QVERIFY(crossingsOf(both.points, both.faces, std::vector<int>{}).empty());
 }
 
 QTEST_APPLESS_MAIN(TestHoleClosing)
