@@ -31,6 +31,8 @@ std::optional<SkinSample> surfaceSampleNear(
     SkinSample found;
     if (sampleNear(solid, p, reach, resolution, &found))
         return found;
+    if (own.prim < 0)
+        return std::nullopt;
     const bool onCrease = own.kind == SampleKind::Crease;
     const int a = own.prim;
     int b = onCrease ? own.prim2 : solid.coveringPrimitive(p, a);

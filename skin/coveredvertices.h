@@ -12,11 +12,12 @@ namespace nereid {
 
 // Moves the mesh's vertices that lie inside the solid (deeper than 1% of the local radius) out
 // onto its surface. The volume search leaves such vertices where a crease point is covered by a
-// third primitive once alpha shrinks, and a point hole closing put by a corner can start out so.
-// Each goes to the surface point sampleNear() finds within its longest edge, or where there is
-// none, to the corner where its crease meets the primitive covering it, or out across that
-// primitive; as a sample, so it keeps following alpha. A move is taken back if one of the
-// vertex's faces would turn over or cross another face. `samples` and `points` are parallel; returns the number of vertices moved.
+// third primitive once alpha shrinks, and a point put in by a corner can start out so. Each goes
+// to the surface point sampleNear() finds within its longest edge, or where there is none, to
+// the crease of its primitive and the one covering it, or the corner where that crease (or its
+// own) meets a third, or out across the covering primitive; as a sample, so it keeps following
+// alpha. A move is taken back if one of the vertex's faces would turn over or cross another
+// face. `samples` and `points` are parallel; returns the number of vertices moved.
 int uncoverVertices(const SkinSolid &solid,
                     std::vector<SkinSample> &samples,
                     std::vector<Eigen::Vector3d> &points,

@@ -464,7 +464,8 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
         creases.insert(creases.end(), p.creases.begin(), p.creases.end());
         p = PrimitiveSamples{};
     }
-    // Sorted as indices (the samples are large), which gives the same order.
+    // Each list in order of spacing, sorted as indices (the samples are large): the same order
+    // as sorting the samples.
     const auto bySpacing = [](const std::vector<SkinSample> &v) {
         std::vector<std::uint32_t> order(v.size());
         std::iota(order.begin(), order.end(), 0u);
