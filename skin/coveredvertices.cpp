@@ -17,6 +17,9 @@ using Vec = Eigen::Vector3d;
 // A vertex deeper inside the solid than this, in local radii, is moved out (the property tests
 // allow 5%).
 constexpr double kCoveredDepth = 0.01;
+// How far along its way out a vertex goes: all the way if its faces allow, else the first of
+// these that they allow.
+constexpr double kMoveFractions[] = {1.0, 0.8, 0.6, 0.4};
 // Vertices per thread when they are looked over.
 constexpr std::size_t kScanChunk = 4096;
 
@@ -103,6 +106,7 @@ int uncoverVertices(const SkinSolid &solid,
     for (size_t k = 0; k < covered.size(); ++k) {
         const int v = covered[k];
         const Vec old = points[size_t(v)];
+        const double oldDistance = solid.distance(old);
         double reach = 0;
         for (int f : star[k])
             for (int u : faces[size_t(f)])
@@ -114,21 +118,32 @@ int uncoverVertices(const SkinSolid &solid,
         before.clear();
         for (int f : star[k])
             before.push_back(faceNormal(points, faces[size_t(f)]));
-        points[size_t(v)] = s->position;
-        bool ok = true;
-        for (size_t i = 0; i < star[k].size() && ok; ++i)
-            ok = faceNormal(points, faces[size_t(star[k][i])]).dot(before[i]) > 0;
-        for (int f : star[k])
-            grid.insert(f);
-        for (size_t i = 0; i < star[k].size() && ok; ++i)
-            ok = !grid.crosses(star[k][i]);
-        if (!ok) {
+        // All the way out if its faces allow, or failing that as far as they do.
+        double taken = 0;
+        for (const double fraction : kMoveFractions) {
+            points[size_t(v)] = old + fraction * (s->position - old);
+            bool ok = fraction == 1 || solid.distance(points[size_t(v)]) > oldDistance;
+            for (size_t i = 0; i < star[k].size() && ok; ++i)
+                ok = faceNormal(points, faces[size_t(star[k][i])]).dot(before[i]) > 0;
+            for (int f : star[k])
+                grid.insert(f);
+            for (size_t i = 0; i < star[k].size() && ok; ++i)
+                ok = !grid.crosses(star[k][i]);
+            if (ok) {
+                taken = fraction;
+                break;
+            }
+        }
+        if (taken == 0) {
             points[size_t(v)] = old;
             for (int f : star[k])
                 grid.insert(f);
             continue;
         }
-        samples[size_t(v)] = *s;
+        if (taken == 1)
+            samples[size_t(v)] = *s;
+        else // short of the surface: the sample keeps its primitive and normal
+            samples[size_t(v)].position = points[size_t(v)];
         ++moved;
     }
     return moved;

@@ -16,8 +16,10 @@ namespace nereid {
 // to the surface point sampleNear() finds within its longest edge, or where there is none, to
 // the crease of its primitive and the one covering it, or the corner where that crease (or its
 // own) meets a third, or out across the covering primitive; as a sample, so it keeps following
-// alpha. A move is taken back if one of the vertex's faces would turn over or cross another
-// face. `samples` and `points` are parallel; returns the number of vertices moved.
+// alpha. Where that would turn one of the vertex's faces over or make it cross another face,
+// the vertex goes 80%, 60% or 40% of the way instead (the first its faces allow, its sample
+// keeping its primitive and normal), or stays. `samples` and `points` are parallel; returns the
+// number of vertices moved.
 int uncoverVertices(const SkinSolid &solid,
                     std::vector<SkinSample> &samples,
                     std::vector<Eigen::Vector3d> &points,

@@ -1,8 +1,8 @@
 // uncoverVertices() on a sphere mesh of one ball: a vertex pushed into the ball comes back onto
 // its surface when deeper than 1% of the radius (and stays when not); a vertex a second ball
 // covers goes onto the crease of the two; and over many seeded second balls, every vertex moved
-// lies on the solid's surface uncovered, every other vertex stays, no face turns over and none
-// crosses another.
+// comes out (onto the surface, or part of the way where its faces would turn over), every other
+// vertex stays, no face turns over and none crosses another.
 
 #include "skin/coveredvertices.h"
 #include "skin/meshverify.h"
@@ -117,7 +117,7 @@ void TestCoveredVertices::coveredGoesOntoCrease()
 
 void TestCoveredVertices::randomCovers()
 {
-    int coveredBefore = 0, coveredAfter = 0, movedTotal = 0;
+    int coveredBefore = 0, coveredAfter = 0, movedTotal = 0, onSurface = 0;
     for (unsigned seed = 1; seed <= 200; ++seed) {
         std::mt19937 rng(seed);
         std::uniform_real_distribution<double> unit(-1, 1);
@@ -145,12 +145,16 @@ void TestCoveredVertices::randomCovers()
             if ((m.points[v] - before[v]).norm() == 0)
                 continue;
             ++changed;
-            // Onto the surface, and out of every primitive.
-            QVERIFY2(std::abs(solid.distance(m.points[v])) < 1e-6,
-                     qPrintable(QStringLiteral("seed %1 vertex %2 at %3 from the surface")
+            // Out, onto the surface where its faces allow, and never deeper.
+            const double depthBefore = -solid.distance(before[v]);
+            const double depthAfter = -solid.distance(m.points[v]);
+            QVERIFY2(depthAfter < depthBefore,
+                     qPrintable(QStringLiteral("seed %1 vertex %2 from %3 to %4 deep")
                                     .arg(seed)
                                     .arg(v)
-                                    .arg(solid.distance(m.points[v]))));
+                                    .arg(depthBefore)
+                                    .arg(depthAfter)));
+            onSurface += std::abs(depthAfter) < 1e-6 ? 1 : 0;
             QVERIFY((m.samples[v].position - m.points[v]).norm() < 1e-12);
         }
         QCOMPARE(changed, moved);
@@ -160,9 +164,13 @@ void TestCoveredVertices::randomCovers()
         QVERIFY2(findSelfIntersections(m.points, m.faces, 1).empty(),
                  qPrintable(QStringLiteral("seed %1: faces cross").arg(seed)));
     }
-    qInfo(
-        "covered vertices %d before, %d after; %d moved", coveredBefore, coveredAfter, movedTotal);
+    qInfo("covered vertices %d before, %d after; %d moved, %d onto the surface",
+          coveredBefore,
+          coveredAfter,
+          movedTotal,
+          onSurface);
     QVERIFY(movedTotal > 0);
+    QVERIFY(onSurface > movedTotal / 2);
     QVERIFY(coveredAfter < coveredBefore / 2);
 }
 
