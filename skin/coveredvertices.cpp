@@ -1,6 +1,7 @@
 #include "skin/coveredvertices.h"
 
 #include "skin/facegrid.h"
+#include "skin/meshchecks.h"
 #include "skin/meshrefine.h"
 #include "skin/parallel.h"
 
@@ -55,11 +56,6 @@ std::optional<SkinSample> surfaceSampleNear(
         && solid.coveringPrimitive(q, a, b, c) < 0 && (q - p).norm() <= reach)
         return cornerSample(solid, a, b, c, q, own.spacing);
     return hopOutOfSolid(solid, own, p, reach, resolution);
-}
-
-Vec faceNormal(const std::vector<Vec> &p, const SkinFace &f)
-{
-    return (p[size_t(f[1])] - p[size_t(f[0])]).cross(p[size_t(f[2])] - p[size_t(f[0])]);
 }
 
 } // namespace

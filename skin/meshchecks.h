@@ -31,6 +31,13 @@ struct TopologyReport
 
 TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &faces);
 
+// Face f's normal by its counter-clockwise corners, not normalised (twice the face's area long).
+inline Eigen::Vector3d faceNormal(const std::vector<Eigen::Vector3d> &points, const SkinFace &f)
+{
+    const Eigen::Vector3d &a = points[size_t(f[0])];
+    return (points[size_t(f[1])] - a).cross(points[size_t(f[2])] - a);
+}
+
 // Enclosed (signed) volume, world units cubed; positive for an outward-oriented closed mesh.
 double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces);

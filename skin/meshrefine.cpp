@@ -553,11 +553,7 @@ private:
         return false;
     }
 
-    Vec faceNormal(const SkinFace &t) const
-    {
-        const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])], &c = m_p[size_t(t[2])];
-        return (b - a).cross(c - a).normalized();
-    }
+    Vec faceNormal(const SkinFace &t) const { return nereid::faceNormal(m_p, t).normalized(); }
 
     // Is face f non-degenerate, turned less than a right angle from `reference` (the normal of
     // the face it replaces) and not folded against the faces across its edges? Together with

@@ -1,6 +1,7 @@
 #include "skin/slivercollapse.h"
 
 #include "skin/facegrid.h"
+#include "skin/meshchecks.h"
 #include "skin/triangleangle.h"
 
 #include <algorithm>
@@ -74,10 +75,7 @@ private:
     {
         return smallestAngle(m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])]);
     }
-    Vec normal(const SkinFace &t) const
-    {
-        return (m_p[size_t(t[1])] - m_p[size_t(t[0])]).cross(m_p[size_t(t[2])] - m_p[size_t(t[0])]);
-    }
+    Vec normal(const SkinFace &t) const { return faceNormal(m_p, t); }
     static bool has(const SkinFace &t, int v)
     {
         return std::find(t.begin(), t.end(), v) != t.end();

@@ -5,6 +5,7 @@
 // vertex stays, no face turns over and none crosses another.
 
 #include "skin/coveredvertices.h"
+#include "skin/meshchecks.h"
 #include "skin/meshverify.h"
 #include "skin/solid.h"
 #include "testmeshes.h"
@@ -50,11 +51,6 @@ SkinInput ballAndOther(const Vec &centre, double radius)
     if (radius > 0)
         in.balls.push_back(SkinBall{centre, radius});
     return in;
-}
-
-Vec normalOf(const std::vector<Vec> &p, const SkinFace &f)
-{
-    return (p[size_t(f[1])] - p[size_t(f[0])]).cross(p[size_t(f[2])] - p[size_t(f[0])]);
 }
 
 } // namespace
@@ -159,7 +155,7 @@ void TestCoveredVertices::randomCovers()
         }
         QCOMPARE(changed, moved);
         for (const SkinFace &f : m.faces)
-            QVERIFY2(normalOf(m.points, f).dot(normalOf(before, f)) > 0,
+            QVERIFY2(faceNormal(m.points, f).dot(faceNormal(before, f)) > 0,
                      qPrintable(QStringLiteral("seed %1: a face turned over").arg(seed)));
         QVERIFY2(findSelfIntersections(m.points, m.faces, 1).empty(),
                  qPrintable(QStringLiteral("seed %1: faces cross").arg(seed)));
