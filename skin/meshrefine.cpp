@@ -42,7 +42,7 @@ constexpr double kMostFolded = -0.8;
 // A point goes into a face (rather than onto its nearest edge) when each barycentric
 // coordinate is above this.
 constexpr double kInsideFraction = 0.15;
-// Faces per thread when every face's deviation is measured up front.
+// Faces per task when every face's deviation is measured up front.
 constexpr std::size_t kDeviationChunk = 4096;
 // A sample pivoting passed over goes into a face around one of its nearest used vertices...
 constexpr std::size_t kMissedNeighbours = 6;
@@ -84,13 +84,31 @@ public:
         , m_f(faces)
         , m_resolution(resolution)
         , m_maxDeviation(kMaxDeviation / std::min(1.0, resolution * resolution))
-        , m_grid(points, faces, FaceGrid::typicalCell(points, faces))
         , m_edges(points.size())
     {
         m_vertexFace.assign(points.size(), -1);
         m_faceCount.assign(points.size(), 0);
-        for (size_t i = 0; i < faces.size(); ++i)
-            link(int(i));
+        // Three independent jobs that only read the mesh, side by side on all cores: the face
+        // grid, the edge and vertex links, and every face's deviation (a pure function of the
+        // geometry; a face changed later has its entry forgotten). One after the other they
+        // took a third of the refinement's time on the octopus.
+        m_faceDeviation.resize(faces.size());
+        m_straddleDeviation.resize(faces.size());
+        const size_t chunks = (faces.size() + kDeviationChunk - 1) / kDeviationChunk;
+        parallelTasks(2 + chunks, [&](size_t task, int) {
+            if (task == 0) {
+                m_grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
+            } else if (task == 1) {
+                for (size_t i = 0; i < faces.size(); ++i)
+                    link(int(i));
+            } else {
+                const size_t begin = (task - 2) * kDeviationChunk;
+                for (size_t f = begin; f < std::min(faces.size(), begin + kDeviationChunk); ++f) {
+                    m_faceDeviation[f] = float(deviation(centre(m_f[f])));
+                    m_straddleDeviation[f] = float(straddleDeviation(m_f[f]));
+                }
+            }
+        });
     }
 
     void run(const std::atomic<bool> *cancel)
@@ -98,15 +116,10 @@ public:
         insertMissedSamples();
         // Bounded: refinement never more than doubles the mesh.
         const size_t budget = m_f.size();
-        // Every face's deviation at once, on all cores (a pure function of the geometry).
-        m_faceDeviation.resize(m_f.size());
-        m_straddleDeviation.resize(m_f.size());
-        parallelChunks(m_f.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
-            for (size_t f = begin; f < end; ++f) {
-                m_faceDeviation[f] = float(deviation(centre(m_f[f])));
-                m_straddleDeviation[f] = float(straddleDeviation(m_f[f]));
-            }
-        });
+        // The faces the inserted samples made or changed (their deviations forgotten).
+        m_faceDeviation.resize(m_f.size(), -1);
+        for (size_t f = 0; f < m_f.size(); ++f)
+            faceDeviation(int(f));
         // The first round looks at every face, later ones at the faces the last one changed.
         std::vector<int> work(m_f.size());
         for (size_t i = 0; i < work.size(); ++i)
@@ -604,9 +617,9 @@ private:
             if (!isSound(used[i], references[i], foldFloor))
                 return false;
         for (int f : used)
-            m_grid.insert(f);
+            m_grid->insert(f);
         for (int f : used)
-            if (m_grid.crosses(f))
+            if (m_grid->crosses(f))
                 return false;
         return true;
     }
@@ -721,7 +734,7 @@ private:
                     return;
             }
             double distance = 0;
-            const int nearest = m_grid.nearestFace(x, sample.normal, &distance);
+            const int nearest = m_grid->nearestFace(x, sample.normal, &distance);
             if (nearest < 0 || distance <= worst * radius)
                 return;
             worst = distance / radius;
@@ -1129,7 +1142,7 @@ private:
     std::vector<SkinFace> &m_f;
     double m_resolution;
     double m_maxDeviation;
-    FaceGrid m_grid;
+    std::optional<FaceGrid> m_grid;         // built in the constructor
     VertexEdgeMap<7> m_edges;               // directed edge -> its face
     std::vector<int> m_vertexFace;          // one face of each vertex (kept up to date by link())
     std::vector<int> m_faceCount;           // faces of each vertex (more than its fan's at a pinch)
