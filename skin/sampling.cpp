@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
 namespace nereid {
 
@@ -456,67 +457,88 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
         return {};
     // The paper's second remedy: redraw (here: drop) a sample that lands too close to one
     // already accepted. Creases go first so the curves stay sampled, then finer samples first
-    // so refined regions replace the coarse lattice there.
-    std::vector<SkinSample> kept, seam, creases;
-    for (PrimitiveSamples &p : perPrimitive) {
-        kept.insert(kept.end(), p.kept.begin(), p.kept.end());
-        seam.insert(seam.end(), p.seam.begin(), p.seam.end());
-        creases.insert(creases.end(), p.creases.begin(), p.creases.end());
-        p = PrimitiveSamples{};
+    // so refined regions replace the coarse lattice there. The samples are large (112 bytes)
+    // and copying them took a third of the sampling's time: the contested ones are handled by
+    // pointer into the per-primitive lists, and only the result is copied.
+    std::vector<const SkinSample *> creases, seam;
+    size_t keptCount = 0;
+    for (const PrimitiveSamples &p : perPrimitive) {
+        keptCount += p.kept.size();
+        for (const SkinSample &c : p.creases)
+            creases.push_back(&c);
+        for (const SkinSample &c : p.seam)
+            seam.push_back(&c);
     }
-    // Each list in order of spacing, sorted as indices (the samples are large): the same order
-    // as sorting the samples.
-    const auto bySpacing = [](const std::vector<SkinSample> &v) {
-        std::vector<std::uint32_t> order(v.size());
+    const size_t creaseCount = creases.size();
+    const size_t contestedCount = creaseCount + seam.size();
+    // The contested samples' positions in primitive order (creases, then seams) for the index,
+    // and their order of precedence: each list by spacing (a sort of pointers, as a sort of the
+    // samples would order them). Three independent jobs, side by side.
+    std::vector<Eigen::Vector3d> points(contestedCount);
+    for (size_t u = 0; u < contestedCount; ++u)
+        points[u] = (u < creaseCount ? creases[u] : seam[u - creaseCount])->position;
+    std::optional<PointIndex> index;
+    std::vector<const SkinSample *> contested(contestedCount);
+    const auto bySpacing
+        = [](const SkinSample *a, const SkinSample *b) { return a->spacing < b->spacing; };
+    // rank[u]: the precedence of the sample at points[u].
+    std::vector<std::uint32_t> rank(contestedCount);
+    parallelTasks(3, [&](size_t task, int) {
+        if (task == 0) {
+            if (contestedCount > 0)
+                index.emplace(points);
+            return;
+        }
+        const bool isCreases = task == 1;
+        const std::vector<const SkinSample *> &list = isCreases ? creases : seam;
+        const size_t offset = isCreases ? 0 : creaseCount;
+        std::vector<std::uint32_t> order(list.size());
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-            return v[a].spacing < v[b].spacing;
+            return bySpacing(list[a], list[b]);
         });
-        return order;
-    };
-    const size_t creaseCount = creases.size();
-    std::vector<SkinSample> contested;
-    contested.reserve(creases.size() + seam.size());
-    for (std::uint32_t i : bySpacing(creases))
-        contested.push_back(creases[i]);
-    for (std::uint32_t i : bySpacing(seam))
-        contested.push_back(seam[i]);
-    creases = {};
-    seam = {};
-    std::vector<Eigen::Vector3d> points;
-    points.reserve(contested.size());
-    for (const auto &s : contested)
-        points.push_back(s.position);
-    std::vector<char> removed(contested.size(), 0);
-    if (!points.empty()) {
+        for (size_t r = 0; r < order.size(); ++r) {
+            contested[offset + r] = list[order[r]];
+            rank[offset + order[r]] = std::uint32_t(offset + r);
+        }
+    });
+    std::vector<std::uint32_t> at(contestedCount); // at[rank[u]] = u
+    for (size_t u = 0; u < contestedCount; ++u)
+        at[rank[u]] = std::uint32_t(u);
+    std::vector<char> removed(contestedCount, 0);
+    if (index) {
         // Which later (coarser) samples j each sample i would drop: within 0.6 * min(s_i, s_j)
         // = 0.6 * s_i, 0.7 between two crease samples. Independent queries, on all cores; the
         // drops themselves go in order below.
-        const PointIndex index(points);
-        std::vector<std::vector<std::uint32_t>> drops(contested.size());
-        parallelChunks(contested.size(), kConflictChunk, [&](size_t begin, size_t end, int) {
+        std::vector<std::vector<std::uint32_t>> drops(contestedCount);
+        parallelChunks(contestedCount, kConflictChunk, [&](size_t begin, size_t end, int) {
             std::vector<std::pair<std::uint32_t, double>> found;
             for (size_t i = begin; i < end; ++i) {
-                index.radius(points[i], 0.7 * contested[i].spacing, found);
-                for (const auto &[j, d2] : found) {
+                index->radius(points[at[i]], 0.7 * contested[i]->spacing, found);
+                for (const auto &[u, d2] : found) {
+                    const std::uint32_t j = rank[u];
                     if (j <= i)
                         continue;
                     const bool bothCrease = i < creaseCount && j < creaseCount;
                     const double limit = (bothCrease ? 0.7 : 0.6)
-                                         * std::min(contested[i].spacing, contested[j].spacing);
+                                         * std::min(contested[i]->spacing, contested[j]->spacing);
                     if (d2 < limit * limit)
                         drops[i].push_back(j);
                 }
             }
         });
-        for (size_t i = 0; i < contested.size(); ++i)
+        for (size_t i = 0; i < contestedCount; ++i)
             if (!removed[i])
                 for (std::uint32_t j : drops[i])
                     removed[j] = 1;
     }
-    for (size_t i = 0; i < contested.size(); ++i)
+    std::vector<SkinSample> kept;
+    kept.reserve(keptCount + contestedCount);
+    for (const PrimitiveSamples &p : perPrimitive)
+        kept.insert(kept.end(), p.kept.begin(), p.kept.end());
+    for (size_t i = 0; i < contestedCount; ++i)
         if (!removed[i])
-            kept.push_back(contested[i]);
+            kept.push_back(*contested[i]);
     return kept;
 }
 
