@@ -153,21 +153,26 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                     members[fill[cellIndex(x, y, z)]++] = std::uint32_t(i);
     }
     // Each cell's list in order of the boxes' low x, so it can be swept along x (the lists are
-    // short: sorted one by one, on all cores).
-    parallelChunks(cellCount, kCellsPerTask, [&](std::size_t begin, std::size_t end, int) {
-        for (std::size_t c = begin; c < end; ++c)
+    // short: sorted one by one, on all cores, handed out in blocks of cells since the faces
+    // crowd into some parts of the grid: by halves of the grid one core sorted ten times as
+    // many as the other). The keys are read from a compact copy.
+    std::vector<double> lowX(n);
+    for (std::size_t i = 0; i < n; ++i)
+        lowX[i] = box[i].lo[0];
+    const std::size_t tasks = (cellCount + kCellsPerTask - 1) / kCellsPerTask;
+    parallelTasks(tasks, [&](std::size_t task, int) {
+        const std::size_t end = std::min(cellCount, (task + 1) * kCellsPerTask);
+        for (std::size_t c = task * kCellsPerTask; c < end; ++c)
             std::sort(members.begin() + long(start[c]),
                       members.begin() + long(start[c + 1]),
                       [&](std::uint32_t i, std::uint32_t j) {
-                          return box[i].lo[0] < box[j].lo[0]
-                                 || (box[i].lo[0] == box[j].lo[0] && i < j);
+                          return lowX[i] < lowX[j] || (lowX[i] == lowX[j] && i < j);
                       });
     });
 
     std::atomic<std::size_t> found{0};
     std::vector<std::vector<std::pair<int, int>>> perWorker(
         static_cast<std::size_t>(skinThreads()));
-    const std::size_t tasks = (cellCount + kCellsPerTask - 1) / kCellsPerTask;
     parallelTasks(tasks, [&](std::size_t task, int worker) {
         auto &out = perWorker[std::size_t(worker)];
         const std::size_t end = std::min(cellCount, (task + 1) * kCellsPerTask);
