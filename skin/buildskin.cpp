@@ -6,6 +6,7 @@
 #include "skin/meshchecks.h"
 #include "skin/meshrefine.h"
 #include "skin/meshverify.h"
+#include "skin/parallel.h"
 #include "skin/pointindex.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
@@ -248,6 +249,19 @@ Surface meshSurface(SkinSolid &solid,
     return s;
 }
 
+// Fills `mesh` (empty) with a surface; returns how many of its faces OpenMesh took.
+// `closedManifold`: the faces are known to form a closed 2-manifold (a faster way in).
+size_t fillOutput(SkinTriMesh &mesh,
+                  const Surface &surface,
+                  const std::vector<Eigen::Vector3d> &points,
+                  bool closedManifold)
+{
+    std::vector<Eigen::Vector3d> normals(points.size());
+    for (size_t i = 0; i < points.size(); ++i)
+        normals[i] = surface.samples[i].normal;
+    return fillTriMesh(mesh, points, normals, surface.faces, closedManifold);
+}
+
 } // namespace
 
 SkinMesh buildSkin(const SkinInput &input,
@@ -289,6 +303,13 @@ SkinMesh buildSkin(const SkinInput &input,
         out.timings.estimate = msSince(start);
     }
     std::optional<Surface> kept;
+    // Set when out.mesh holds the current surface (filled beside its verdict): the faces it took.
+    std::optional<size_t> filled;
+    const auto forgetFilled = [&] {
+        if (filled)
+            out.mesh = SkinTriMesh();
+        filled.reset();
+    };
     std::vector<Eigen::Vector3d> keptPoints;
     double keptAlpha = alpha;
     // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
@@ -333,8 +354,16 @@ SkinMesh buildSkin(const SkinInput &input,
         removeTinyPieces(surface.faces, points.size(), 8);
         // With each sheet on its own vertex, the slivers left in pockets there can go.
         collapseSlivers(points, surface.faces, kCollapseAngle);
-        out.watertight
-            = surface.ok && verifyWatertight(points, surface.faces, options.checkSelfIntersections);
+        // The verdict's topology first. Where it holds, the OpenMesh mesh is filled on a thread
+        // of its own while the self-intersection search runs (the search spends a third of its
+        // time on one core); it is the output if this pass's mesh is the one returned.
+        out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
+        forgetFilled();
+        if (out.watertight && options.checkSelfIntersections) {
+            runSideBySide(
+                [&] { filled = fillOutput(out.mesh, surface, points, true); },
+                [&] { out.watertight = findSelfIntersections(points, surface.faces, 1).empty(); });
+        }
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better; a verified mesh is never
@@ -350,6 +379,7 @@ SkinMesh buildSkin(const SkinInput &input,
                 points = std::move(keptPoints);
                 alpha = keptAlpha;
                 out.watertight = true;
+                forgetFilled();
             }
             break;
         }
@@ -366,11 +396,9 @@ SkinMesh buildSkin(const SkinInput &input,
     out.volume = enclosedVolume(points, surface.faces);
 
     const auto t0 = Clock::now();
-    std::vector<Eigen::Vector3d> normals(points.size());
-    for (size_t i = 0; i < points.size(); ++i)
-        normals[i] = surface.samples[i].normal;
-    if (fillTriMesh(out.mesh, points, normals, surface.faces, out.watertight)
-        != surface.faces.size())
+    if (!filled)
+        filled = fillOutput(out.mesh, surface, points, out.watertight);
+    if (*filled != surface.faces.size())
         out.watertight = false; // OpenMesh refused a non-manifold face
     out.timings.output = msSince(t0);
     out.ms = msSince(start);

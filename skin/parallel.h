@@ -76,4 +76,19 @@ int parallelTasks(std::size_t count, Body &&body)
     return workers;
 }
 
+// Runs `side` on a thread of its own while the calling thread runs `main` (one after the other
+// when the pipeline may use only one thread), and returns when both are done.
+template<typename Side, typename Main>
+void runSideBySide(Side &&side, Main &&main)
+{
+    if (skinThreads() <= 1) {
+        side();
+        main();
+        return;
+    }
+    std::thread worker(side);
+    main();
+    worker.join();
+}
+
 } // namespace nereid
