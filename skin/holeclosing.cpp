@@ -2,6 +2,7 @@
 
 #include "skin/facegrid.h"
 #include "skin/meshchecks.h"
+#include "skin/parallel.h"
 #include "skin/pointindex.h"
 #include "skin/unionfind.h"
 #include "skin/vertexedgemap.h"
@@ -18,6 +19,9 @@ namespace nereid {
 namespace {
 
 using Vec = Eigen::Vector3d;
+
+// Vertices per block handed to a thread when pinched vertices are looked for.
+constexpr size_t kPinchScanBlock = 4096;
 
 // The directed edges of the faces (the values are not used).
 using FaceEdges = VertexEdgeMap<7>;
@@ -445,7 +449,45 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
             for (int k = 0; k < 3; ++k)
                 corners[fill[size_t(faces[f][size_t(k)])]++] = {int(f), k};
     }
+    const size_t original = points.size();
+    const auto cornersOf = [&](size_t v) {
+        return std::span<const Corner>(corners.data() + firstCorner[v],
+                                       firstCorner[v + 1] - firstCorner[v]);
+    };
+    const auto next
+        = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 1) % 3)]; };
+    const auto prev
+        = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 2) % 3)]; };
+    // Groups v's corners into fans (the faces around v that share an edge at v); `roots` gets
+    // one corner of each fan.
+    const auto groupFans
+        = [&](std::span<const Corner> list, UnionFind &group, std::vector<int> &roots) {
+              group.reset(list.size());
+              for (size_t i = 0; i < list.size(); ++i)
+                  for (size_t j = i + 1; j < list.size(); ++j)
+                      if (next(list[i]) == prev(list[j]) || next(list[j]) == prev(list[i]))
+                          group.unite(int(j), int(i));
+              roots.clear();
+              for (size_t i = 0; i < list.size(); ++i)
+                  if (group.find(int(i)) == int(i))
+                      roots.push_back(int(i));
+          };
+    // The pinched vertices, looked for on all cores. Splitting one relabels only its own
+    // corners, and a neighbour's two faces along their shared edge stay on one copy, so the
+    // others keep their fans; but where that edge has more than two faces a neighbour can end
+    // up pinched too, so the neighbours of each vertex split are looked at again in turn.
+    std::vector<char> pinched(original, 0);
+    parallelBlocks(original, kPinchScanBlock, [&](size_t begin, size_t end, size_t) {
+        UnionFind group;
+        std::vector<int> roots;
+        for (size_t v = begin; v < end; ++v)
+            if (cornersOf(v).size() >= 2) {
+                groupFans(cornersOf(v), group, roots);
+                pinched[v] = roots.size() >= 2 ? 1 : 0;
+            }
+    });
     UnionFind group;
+    std::vector<int> roots;
     int added = 0;
     struct Pull
     {
@@ -453,28 +495,17 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
         Vec from, to;
     };
     std::vector<Pull> pulled;
-    const size_t original = points.size();
     for (size_t v = 0; v < original; ++v) {
-        const std::span<const Corner> list(corners.data() + firstCorner[v],
-                                           firstCorner[v + 1] - firstCorner[v]);
-        if (list.size() < 2)
+        if (!pinched[v])
             continue;
-        // Union the faces around v that share an edge at v.
-        group.reset(list.size());
-        const auto next
-            = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 1) % 3)]; };
-        const auto prev
-            = [&](const Corner &c) { return faces[size_t(c.face)][size_t((c.slot + 2) % 3)]; };
-        for (size_t i = 0; i < list.size(); ++i)
-            for (size_t j = i + 1; j < list.size(); ++j)
-                if (next(list[i]) == prev(list[j]) || next(list[j]) == prev(list[i]))
-                    group.unite(int(j), int(i));
-        std::vector<int> roots;
-        for (size_t i = 0; i < list.size(); ++i)
-            if (group.find(int(i)) == int(i))
-                roots.push_back(int(i));
+        const std::span<const Corner> list = cornersOf(v);
+        groupFans(list, group, roots);
         if (roots.size() < 2)
             continue;
+        for (const Corner &c : list)
+            for (int w : {next(c), prev(c)})
+                if (size_t(w) > v && size_t(w) < original)
+                    pinched[size_t(w)] = 1;
         const Vec p = points[v];
         for (size_t g = 0; g < roots.size(); ++g) {
             Vec centre = Vec::Zero();

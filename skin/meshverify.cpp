@@ -14,6 +14,8 @@ namespace {
 
 using Vec = Eigen::Vector3d;
 
+// Vertices handed to a worker at a time by the manifold check.
+constexpr std::size_t kVerticesPerBlock = 4096;
 // Cells handed to a worker at a time by the pair search.
 constexpr std::size_t kCellsPerTask = 512;
 // Most cells the dense grid may have, per face (it is coarsened beyond).
@@ -254,10 +256,11 @@ bool isClosedManifold(std::size_t vertexCount, const std::vector<SkinFace> &face
                 return s;
         return -1;
     };
-    for (std::size_t v = 0; v < vertexCount; ++v) {
+    // Each vertex's corners on their own: on all cores.
+    const auto soundVertex = [&](std::size_t v) {
         const std::uint32_t b = start[v], e = start[v + 1];
         if (b == e)
-            continue;
+            return true;
         if (e - b < 3)
             return false; // two faces on the same three vertices: a doubled, flat piece
         for (std::uint32_t s = b; s < e; ++s) {
@@ -277,10 +280,16 @@ bool isClosedManifold(std::size_t vertexCount, const std::vector<SkinFace> &face
                 return false;
             cur = prev[size_t(s)];
         }
-        if (steps != e - b)
-            return false;
-    }
-    return true;
+        return steps == e - b;
+    };
+    std::atomic<bool> sound{true};
+    parallelBlocks(
+        vertexCount, kVerticesPerBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t v = begin; v < end && sound.load(std::memory_order_relaxed); ++v)
+                if (!soundVertex(v))
+                    sound.store(false, std::memory_order_relaxed);
+        });
+    return sound.load();
 }
 
 bool verifyWatertight(const std::vector<Vec> &points,

@@ -76,6 +76,20 @@ int parallelTasks(std::size_t count, Body &&body)
     return workers;
 }
 
+// Runs body(begin, end, block) over [0, n) cut into contiguous blocks of blockSize items (the
+// last one shorter), handed out one by one to the workers. Blocks never overlap and are numbered
+// in order. Returns the number of blocks.
+template<typename Body>
+std::size_t parallelBlocks(std::size_t n, std::size_t blockSize, Body &&body)
+{
+    blockSize = std::max<std::size_t>(1, blockSize);
+    const std::size_t blocks = (n + blockSize - 1) / blockSize;
+    parallelTasks(blocks, [&](std::size_t block, int) {
+        body(block * blockSize, std::min(n, (block + 1) * blockSize), block);
+    });
+    return blocks;
+}
+
 // Runs `side` on a thread of its own while the calling thread runs `main` (one after the other
 // when the pipeline may use only one thread), and returns when both are done.
 template<typename Side, typename Main>
