@@ -21,6 +21,7 @@ add_library(nereid_skin STATIC
     trimeshbuild.cpp trimeshbuild.h
     trianglepoint.h
     meshverify.cpp meshverify.h
+    neighbourlists.cpp neighbourlists.h
     parallel.h
     pointindex.h
     poseinput.cpp poseinput.h

@@ -1,7 +1,6 @@
 #include "skin/ballpivoting.h"
 
 #include "skin/parallel.h"
-#include "skin/pointindex.h"
 #include "skin/vertexedgemap.h"
 
 #include <QtGlobal>
@@ -43,8 +42,6 @@ constexpr double kFaceTolerance = 0.025;
 
 // Nearest neighbours of a seed's first corner among which its other two are looked for.
 constexpr std::size_t kSeedNeighbours = 12;
-// Samples per thread when the neighbour lists are built in parallel.
-constexpr std::size_t kNeighbourChunk = 4096;
 
 // Samples per region, at least, for the first pivoting pass to run on regions side by side
 // (below it the joining costs more than it saves); NEREID_SKIN_PIVOT_REGION overrides it, so
@@ -98,46 +95,6 @@ struct FrontEdge
     bool alive = true; // still on the front (not glued or pivoted)
 };
 
-// Each sample's neighbours within two first-pass ball radii, in no particular order: those of
-// sample i are list[start[i]] .. list[start[i + 1] - 1].
-struct Neighbours
-{
-    std::vector<size_t> start;
-    std::vector<int> list;
-};
-
-// The queries are independent, so chunks of samples run on their own threads and are joined in
-// order.
-Neighbours findNeighbours(const std::vector<Vec> &points,
-                          const PointIndex &index,
-                          const std::vector<SkinSample> &samples,
-                          double factor)
-{
-    Neighbours out;
-    const size_t n = samples.size();
-    std::vector<std::vector<int>> lists(static_cast<size_t>(skinThreads()));
-    std::vector<size_t> counts(n, 0);
-    parallelChunks(n, kNeighbourChunk, [&](size_t begin, size_t end, int chunk) {
-        std::vector<std::pair<std::uint32_t, double>> found;
-        std::vector<int> &list = lists[size_t(chunk)];
-        for (size_t i = begin; i < end; ++i) {
-            index.radius(points[i], 2 * factor * samples[i].spacing, found);
-            const size_t before = list.size();
-            for (const auto &[j, d2] : found)
-                if (j != i)
-                    list.push_back(int(j));
-            counts[i] = list.size() - before;
-        }
-    });
-    out.start.assign(n + 1, 0);
-    for (size_t i = 0; i < n; ++i)
-        out.start[i + 1] = out.start[i] + counts[i];
-    out.list.reserve(out.start[n]);
-    for (const auto &list : lists) // chunks cover [0, n) in order
-        out.list.insert(out.list.end(), list.begin(), list.end());
-    return out;
-}
-
 // Cuts the samples into `count` slabs of about equal size across the longest side of their
 // bounding box: the region of each sample.
 std::vector<int> slabRegions(const std::vector<Vec> &points, int count)
@@ -169,7 +126,7 @@ public:
     // further run() join the regions' pieces there).
     Pivoter(const std::vector<SkinSample> &samples,
             const std::vector<Vec> &points,
-            const Neighbours &neighbours,
+            const NeighbourLists &neighbours,
             const SkinSolid &solid,
             double factor,
             const std::vector<int> *region = nullptr,
@@ -521,17 +478,26 @@ private:
 
 } // namespace
 
+NeighbourLists pivotNeighbours(const std::vector<SkinSample> &samples,
+                               const std::vector<Vec> &points,
+                               double radiusFactor)
+{
+    std::vector<double> reach(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i)
+        reach[i] = 2 * radiusFactor * samples[i].spacing;
+    return neighboursWithin(points, reach);
+}
+
 std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
                                 const std::vector<Vec> &points,
-                                const PointIndex &index,
+                                const NeighbourLists &neighbours,
                                 const SkinSolid &solid,
                                 double radiusFactor,
                                 PivotStats *stats,
                                 const std::atomic<bool> *cancel)
 {
-    if (samples.size() < 3)
+    if (samples.size() < 3 || neighbours.start.size() != samples.size() + 1)
         return {};
-    const Neighbours neighbours = findNeighbours(points, index, samples, radiusFactor);
     const int regions = slabCount(samples.size());
     if (regions <= 1) {
         Pivoter pivoter(samples, points, neighbours, solid, radiusFactor);

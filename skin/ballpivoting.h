@@ -1,5 +1,6 @@
 #pragma once
 
+#include "skin/neighbourlists.h"
 #include "skin/sampling.h"
 
 #include <array>
@@ -7,8 +8,6 @@
 #include <vector>
 
 namespace nereid {
-
-class PointIndex;
 
 using SkinFace = std::array<int, 3>; // vertex indices, counter-clockwise seen from outside
 
@@ -20,6 +19,11 @@ struct PivotStats
     int boundaryEdges = 0; // front edges where the ball found no admissible sample
 };
 
+// The samples each sample's pivots look among: those within two first-pass ball radii.
+NeighbourLists pivotNeighbours(const std::vector<SkinSample> &samples,
+                               const std::vector<Eigen::Vector3d> &points,
+                               double radiusFactor);
+
 // Ball pivoting (Bernardini et al. 1999; the paper's "ball rolling") over the samples.
 // The ball radius for a front edge (a, b) is radiusFactor * max(spacing_a, spacing_b) (world
 // units). Seeds start at the unused sample of largest z; a seed ball must be empty and its centre
@@ -27,12 +31,11 @@ struct PivotStats
 // by more than two faces and orientation is consistent; the result may still have holes and
 // pinched vertices, which closeHoles() repairs. Large sample sets are cut into slabs whose first
 // pass runs on all cores before one pivoter joins them (the same faces up to the order of ties).
-// `points` are the samples' positions and `index` an index of them (which the caller may search
-// again afterwards, as hole closing does). Returns faces over sample indices, or nothing if
-// cancelled.
+// `points` are the samples' positions and `neighbours` their pivotNeighbours(). Returns faces
+// over sample indices, or nothing if cancelled.
 std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
                                 const std::vector<Eigen::Vector3d> &points,
-                                const PointIndex &index,
+                                const NeighbourLists &neighbours,
                                 const SkinSolid &solid,
                                 double radiusFactor,
                                 PivotStats *stats = nullptr,

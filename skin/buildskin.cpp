@@ -98,11 +98,15 @@ Surface meshSurface(SkinSolid &solid,
     std::vector<Eigen::Vector3d> points(s.samples.size());
     for (size_t i = 0; i < s.samples.size(); ++i)
         points[i] = s.samples[i].position;
-    // One index of the samples for pivoting and hole closing (which only appends points; it
-    // goes before refinement moves them).
-    std::optional<PointIndex> sampleIndex(std::in_place, points);
+    // An index of the samples for hole closing (which only appends points; it goes before
+    // refinement moves them), built while pivoting's neighbour lists are found.
+    std::optional<PointIndex> sampleIndex;
+    NeighbourLists neighbours;
+    runSideBySide([&] { sampleIndex.emplace(points); },
+                  [&] { neighbours = pivotNeighbours(s.samples, points, kPivotFactor); });
     PivotStats pivotStats;
-    s.faces = pivotBall(s.samples, points, *sampleIndex, solid, kPivotFactor, &pivotStats, cancel);
+    s.faces = pivotBall(s.samples, points, neighbours, solid, kPivotFactor, &pivotStats, cancel);
+    neighbours = {};
     t.pivoting += msSince(t0);
     if (isCancelled(cancel))
         return s;

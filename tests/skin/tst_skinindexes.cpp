@@ -2,9 +2,10 @@
 // EdgeTable and VertexEdgeMap (directed edge -> int, with erasure, vertices with more edges than
 // a block holds, and vertices added after construction) against std::map, and PointIndex's
 // radius and k-nearest queries, also over points appended after the index was built, against a
-// search over every point.
+// search over every point; neighboursWithin() (each point's own radius) against the same.
 
 #include "skin/edgetable.h"
+#include "skin/neighbourlists.h"
 #include "skin/pointindex.h"
 #include "skin/vertexedgemap.h"
 
@@ -26,6 +27,8 @@ private slots:
     void edgeMaps();
     void pointQueries_data();
     void pointQueries();
+    void neighbourLists_data();
+    void neighbourLists();
 };
 
 void TestSkinIndexes::edgeMaps_data()
@@ -152,6 +155,60 @@ void TestSkinIndexes::pointQueries()
             }
         }
     }
+}
+
+void TestSkinIndexes::neighbourLists_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<int>("count");
+    QTest::addColumn<double>("radiusSpread"); // largest radius over smallest
+    QTest::addColumn<bool>("repeated");       // the second half repeats the first
+    QTest::newRow("even radii") << 21 << 2000 << 1.0 << false;
+    QTest::newRow("radii over twenty times") << 22 << 3000 << 20.0 << false;
+    QTest::newRow("radii over a thousand times") << 23 << 1500 << 1000.0 << false;
+    QTest::newRow("duplicates") << 24 << 600 << 5.0 << true;
+    QTest::newRow("two points") << 25 << 2 << 3.0 << false;
+    QTest::newRow("one point") << 26 << 1 << 1.0 << false;
+}
+
+void TestSkinIndexes::neighbourLists()
+{
+    QFETCH(int, seed);
+    QFETCH(int, count);
+    QFETCH(double, radiusSpread);
+    QFETCH(bool, repeated);
+    std::mt19937 rng{std::uint32_t(seed)};
+    std::uniform_real_distribution<double> unit(0, 1);
+    // Points near a sphere, as the skin's samples are, with radii that grow along x.
+    std::vector<Vec> points;
+    std::vector<double> radius;
+    for (int i = 0; i < count; ++i) {
+        Vec p = repeated && i >= count / 2
+                    ? points[size_t(i - count / 2)]
+                    : Vec(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized()
+                          * (1 + 0.02 * unit(rng));
+        points.push_back(p);
+        // About ten neighbours at x = -1 (the points' spacing is sqrt(4 pi / count)).
+        radius.push_back(2 * std::sqrt(12.6 / count) * std::pow(radiusSpread, 0.5 * (p.x() + 1)));
+    }
+    const NeighbourLists lists = neighboursWithin(points, radius);
+    QCOMPARE(lists.start.size(), points.size() + 1);
+    QCOMPARE(lists.list.size(), lists.start.back());
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        std::vector<int> got(lists.list.begin() + long(lists.start[i]),
+                             lists.list.begin() + long(lists.start[i + 1]));
+        std::sort(got.begin(), got.end());
+        std::vector<int> expected;
+        for (std::size_t j = 0; j < points.size(); ++j)
+            if (j != i && (points[j] - points[i]).squaredNorm() < radius[i] * radius[i])
+                expected.push_back(int(j));
+        QCOMPARE(got, expected);
+        total += got.size();
+    }
+    // The workload has neighbours to find (the comparison above is not between empty lists).
+    if (count > 100)
+        QVERIFY(total > std::size_t(count));
 }
 
 QTEST_GUILESS_MAIN(TestSkinIndexes)

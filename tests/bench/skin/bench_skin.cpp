@@ -55,7 +55,7 @@ struct Prepared
         relaxSamples(solid, samples, kRepulsionRounds);
         for (const auto &s : samples)
             points.push_back(s.position);
-        faces = pivotBall(samples, points, PointIndex(points), solid, 1.3);
+        faces = pivotBall(samples, points, pivotNeighbours(samples, points, 1.3), solid, 1.3);
         closed = faces;
         std::vector<Eigen::Vector3d> closedPoints = points;
         closeHoles(closedPoints, closed);
@@ -94,8 +94,9 @@ void BM_Repulsion(benchmark::State &state)
 void BM_Pivoting(benchmark::State &state)
 {
     const Prepared &p = prepared();
-    for (auto _ : state) { // the index as the pipeline builds it for pivoting
-        auto faces = pivotBall(p.samples, p.points, PointIndex(p.points), p.solid, 1.3);
+    for (auto _ : state) { // with the neighbour lists, as the pipeline builds them for pivoting
+        auto faces = pivotBall(
+            p.samples, p.points, pivotNeighbours(p.samples, p.points, 1.3), p.solid, 1.3);
         benchmark::DoNotOptimize(faces.data());
     }
     state.counters["faces"] = double(p.faces.size());

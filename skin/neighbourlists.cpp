@@ -1,0 +1,120 @@
+#include "skin/neighbourlists.h"
+
+#include "skin/parallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace nereid {
+
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+// Points per block handed to a thread.
+constexpr std::size_t kQueryBlock = 1024;
+// Most cells the dense grid may have, per point (it is coarsened beyond).
+constexpr std::int64_t kCellsPerPoint = 8;
+
+} // namespace
+
+NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vector<double> &radius)
+{
+    const std::size_t n = points.size();
+    NeighbourLists out;
+    out.start.assign(n + 1, 0);
+    if (n < 2 || radius.size() != n)
+        return out;
+    Vec lo = Vec::Constant(1e300), hi = Vec::Constant(-1e300);
+    for (const Vec &p : points)
+        if (p.allFinite()) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+    std::vector<double> sorted(radius);
+    std::nth_element(sorted.begin(), sorted.begin() + long(n / 2), sorted.end());
+    double cell = sorted[n / 2];
+    if (!(lo.array() <= hi.array()).all() || !(cell > 0) || !std::isfinite(cell))
+        return out;
+    // Any cell size finds every neighbour; the median radius keeps most queries to a few
+    // cells. The grid is dense, so it is coarsened until it has a few cells per point.
+    std::int64_t dim[3];
+    const auto sizeGrid = [&] {
+        std::int64_t total = 1;
+        for (int k = 0; k < 3; ++k) {
+            dim[k] = std::int64_t(std::min((hi[k] - lo[k]) / cell, 1e12)) + 1;
+            total = std::min<std::int64_t>(total * dim[k], std::int64_t(1) << 40);
+        }
+        return total;
+    };
+    while (sizeGrid() > kCellsPerPoint * std::int64_t(n) + 64)
+        cell *= 1.5;
+    // The cell coordinate of x along axis k, clamped to the grid (a point off it, or not
+    // finite, lands on the border and is found by no query it is not within reach of).
+    const auto coord = [&](double x, int k) {
+        const double t = (x - lo[k]) / cell;
+        return t > 0 ? (t < double(dim[k] - 1) ? std::int64_t(t) : dim[k] - 1) : std::int64_t(0);
+    };
+    const std::size_t cellCount = std::size_t(dim[0] * dim[1] * dim[2]);
+    std::vector<std::uint32_t> cellStart(cellCount + 1, 0);
+    std::vector<std::uint32_t> cellOf(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec &p = points[i];
+        cellOf[i] = std::uint32_t((coord(p.z(), 2) * dim[1] + coord(p.y(), 1)) * dim[0]
+                                  + coord(p.x(), 0));
+        ++cellStart[cellOf[i] + 1];
+    }
+    for (std::size_t c = 0; c < cellCount; ++c)
+        cellStart[c + 1] += cellStart[c];
+    // The points in cell order (by index within a cell), with their positions beside them so
+    // the queries read memory in order.
+    std::vector<std::uint32_t> member(n);
+    std::vector<Vec> memberPoint(n);
+    {
+        std::vector<std::uint32_t> fill(cellStart.begin(), cellStart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t slot = fill[cellOf[i]]++;
+            member[slot] = std::uint32_t(i);
+            memberPoint[slot] = points[i];
+        }
+    }
+    std::vector<std::vector<int>> blockLists((n + kQueryBlock - 1) / kQueryBlock);
+    parallelBlocks(n, kQueryBlock, [&](std::size_t begin, std::size_t end, std::size_t block) {
+        std::vector<int> &list = blockLists[block];
+        for (std::size_t i = begin; i < end; ++i) {
+            const Vec &q = points[i];
+            const double r = radius[i];
+            if (!q.allFinite() || !(r > 0))
+                continue;
+            const double r2 = r * r;
+            std::int64_t from[3], to[3];
+            for (int k = 0; k < 3; ++k) {
+                from[k] = coord(q[k] - r, k);
+                to[k] = coord(q[k] + r, k);
+            }
+            const std::size_t before = list.size();
+            for (std::int64_t z = from[2]; z <= to[2]; ++z)
+                for (std::int64_t y = from[1]; y <= to[1]; ++y) {
+                    // A run of cells along x is one run of members.
+                    const std::size_t row = std::size_t((z * dim[1] + y) * dim[0]);
+                    const std::uint32_t last = cellStart[row + std::size_t(to[0]) + 1];
+                    for (std::uint32_t s = cellStart[row + std::size_t(from[0])]; s < last; ++s) {
+                        const Vec &x = memberPoint[s];
+                        const double dx = q.x() - x.x(), dy = q.y() - x.y(), dz = q.z() - x.z();
+                        if (dx * dx + dy * dy + dz * dz < r2 && member[s] != i)
+                            list.push_back(int(member[s]));
+                    }
+                }
+            out.start[i + 1] = list.size() - before;
+        }
+    });
+    for (std::size_t i = 0; i < n; ++i)
+        out.start[i + 1] += out.start[i];
+    out.list.reserve(out.start[n]);
+    for (const auto &list : blockLists) // blocks cover [0, n) in order
+        out.list.insert(out.list.end(), list.begin(), list.end());
+    return out;
+}
+
+} // namespace nereid

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <vector>
+
+namespace nereid {
+
+// Each point's neighbours within its own radius: those of point i (never i itself) are
+// list[start[i]] .. list[start[i + 1] - 1], ordered by the grid below (the same for any number of
+// threads).
+struct NeighbourLists
+{
+    std::vector<std::size_t> start;
+    std::vector<int> list;
+};
+
+// The points within radius[i] of each point i (strictly: squared distance below radius[i]^2).
+// A uniform grid of cells the size of the median radius, filled by a counting sort, answers
+// these queries about four times as fast as a kd-tree on the skin's samples: the neighbour lists
+// of ball pivoting, with radii that vary twentyfold over the octopus. On all cores.
+NeighbourLists neighboursWithin(const std::vector<Eigen::Vector3d> &points,
+                                const std::vector<double> &radius);
+
+} // namespace nereid
