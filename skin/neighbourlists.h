@@ -17,9 +17,10 @@ struct NeighbourLists
 };
 
 // The points within radius[i] of each point i (strictly: squared distance below radius[i]^2).
-// A uniform grid of cells the size of the median radius, filled by a counting sort, answers
-// these queries about four times as fast as a kd-tree on the skin's samples: the neighbour lists
-// of ball pivoting, with radii that vary twentyfold over the octopus. On all cores.
+// A uniform grid of cells the size of the median radius, filled by a counting sort, is built in
+// a fraction of a kd-tree's time and answers these queries about twice as fast on the skin's
+// samples (ball pivoting's neighbour lists, with radii that vary twentyfold over the octopus:
+// 8.7 against 17 ms on one core). On all cores.
 NeighbourLists neighboursWithin(const std::vector<Eigen::Vector3d> &points,
                                 const std::vector<double> &radius);
 
