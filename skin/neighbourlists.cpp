@@ -32,11 +32,16 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
             lo = lo.cwiseMin(p);
             hi = hi.cwiseMax(p);
         }
-    std::vector<double> sorted(radius);
-    std::nth_element(sorted.begin(), sorted.begin() + long(n / 2), sorted.end());
-    double cell = sorted[n / 2];
-    if (!(lo.array() <= hi.array()).all() || !(cell > 0) || !std::isfinite(cell))
+    // The median of the radii of the points that look (a radius of 0 asks for nothing).
+    std::vector<double> asked;
+    asked.reserve(n);
+    for (const double r : radius)
+        if (r > 0 && std::isfinite(r))
+            asked.push_back(r);
+    if (asked.empty() || !(lo.array() <= hi.array()).all())
         return out;
+    std::nth_element(asked.begin(), asked.begin() + long(asked.size() / 2), asked.end());
+    double cell = asked[asked.size() / 2];
     // Any cell size finds every neighbour; the median radius keeps most queries to a few
     // cells. The grid is dense, so it is coarsened until it has a few cells per point.
     std::int64_t dim[3];
@@ -85,7 +90,7 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
         for (std::size_t i = begin; i < end; ++i) {
             const Vec &q = points[i];
             const double r = radius[i];
-            if (!q.allFinite() || !(r > 0))
+            if (!q.allFinite() || !(r > 0) || !std::isfinite(r))
                 continue;
             const double r2 = r * r;
             std::int64_t from[3], to[3];

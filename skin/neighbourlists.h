@@ -16,7 +16,8 @@ struct NeighbourLists
     std::vector<int> list;
 };
 
-// The points within radius[i] of each point i (strictly: squared distance below radius[i]^2).
+// The points within radius[i] of each point i (strictly: squared distance below radius[i]^2); a
+// point whose radius is 0 (or not finite) gets an empty list but is found by the others.
 // A uniform grid of cells the size of the median radius, filled by a counting sort, is built in
 // a fraction of a kd-tree's time and answers these queries about twice as fast on the skin's
 // samples (ball pivoting's neighbour lists, with radii that vary twentyfold over the octopus:

@@ -1,7 +1,7 @@
 #include "skin/repulsion.h"
 
+#include "skin/neighbourlists.h"
 #include "skin/parallel.h"
-#include "skin/pointindex.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,22 +19,28 @@ void relaxSamples(const SkinSolid &solid, std::vector<SkinSample> &samples, int 
     std::vector<double> spacing(samples.size());
     for (size_t i = 0; i < samples.size(); ++i)
         spacing[i] = samples[i].spacing;
+    std::vector<double> reach(samples.size());
     for (int it = 0; it < iterations; ++it) {
-        for (size_t i = 0; i < samples.size(); ++i)
+        // Only the samples near a seam move (creases stay on their curves): their neighbours
+        // within a spacing.
+        for (size_t i = 0; i < samples.size(); ++i) {
             points[i] = samples[i].position;
-        const PointIndex index(points);
+            const SkinSample &s = samples[i];
+            reach[i] = s.nearSeam && s.kind != SampleKind::Crease ? s.spacing : 0;
+        }
+        const NeighbourLists neighbours = neighboursWithin(points, reach);
         // Each round reads only the positions it started from (`points`) and writes each
         // sample once, so the samples are shared out among threads with the same result.
         parallelChunks(samples.size(), kRelaxChunk, [&](size_t begin, size_t end, int) {
-            std::vector<std::pair<std::uint32_t, double>> found;
             for (size_t i = begin; i < end; ++i) {
                 SkinSample &s = samples[i];
-                if (!s.nearSeam || s.kind == SampleKind::Crease)
+                if (reach[i] <= 0)
                     continue;
-                index.radius(points[i], s.spacing, found);
                 Eigen::Vector3d push = Eigen::Vector3d::Zero();
-                for (const auto &[j, d2] : found) {
-                    if (j == i || d2 <= 0)
+                for (size_t k = neighbours.start[i]; k < neighbours.start[i + 1]; ++k) {
+                    const size_t j = size_t(neighbours.list[k]);
+                    const double d2 = (points[i] - points[j]).squaredNorm();
+                    if (d2 <= 0)
                         continue;
                     const double d = std::sqrt(d2);
                     const double reach = std::min(s.spacing, spacing[j]);

@@ -1,7 +1,7 @@
 #include "skin/sampling.h"
 
+#include "skin/neighbourlists.h"
 #include "skin/parallel.h"
-#include "skin/pointindex.h"
 
 #include <Eigen/LU>
 
@@ -471,67 +471,69 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
     }
     const size_t creaseCount = creases.size();
     const size_t contestedCount = creaseCount + seam.size();
-    // The contested samples' positions in primitive order (creases, then seams) for the index,
-    // and their order of precedence: each list by spacing (a sort of pointers, as a sort of the
-    // samples would order them). Three independent jobs, side by side.
+    // The contested samples' positions in primitive order (creases, then seams), each one's
+    // neighbours within 0.7 of its spacing (the most a drop below reaches), and the samples'
+    // order of precedence: each list by spacing (a sort of pointers, as a sort of the samples
+    // would order them). The neighbours are found while the lists are sorted.
     std::vector<Eigen::Vector3d> points(contestedCount);
-    for (size_t u = 0; u < contestedCount; ++u)
-        points[u] = (u < creaseCount ? creases[u] : seam[u - creaseCount])->position;
-    std::optional<PointIndex> index;
+    std::vector<double> reach(contestedCount);
+    for (size_t u = 0; u < contestedCount; ++u) {
+        const SkinSample *c = u < creaseCount ? creases[u] : seam[u - creaseCount];
+        points[u] = c->position;
+        reach[u] = 0.7 * c->spacing;
+    }
     std::vector<const SkinSample *> contested(contestedCount);
-    const auto bySpacing
-        = [](const SkinSample *a, const SkinSample *b) { return a->spacing < b->spacing; };
     // rank[u]: the precedence of the sample at points[u].
     std::vector<std::uint32_t> rank(contestedCount);
-    parallelTasks(3, [&](size_t task, int) {
-        if (task == 0) {
-            if (contestedCount > 0)
-                index.emplace(points);
-            return;
-        }
-        const bool isCreases = task == 1;
-        const std::vector<const SkinSample *> &list = isCreases ? creases : seam;
-        const size_t offset = isCreases ? 0 : creaseCount;
+    const auto sortByPrecedence = [&](const std::vector<const SkinSample *> &list, size_t offset) {
         std::vector<std::uint32_t> order(list.size());
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-            return bySpacing(list[a], list[b]);
+            return list[a]->spacing < list[b]->spacing;
         });
         for (size_t r = 0; r < order.size(); ++r) {
             contested[offset + r] = list[order[r]];
             rank[offset + order[r]] = std::uint32_t(offset + r);
         }
-    });
+    };
+    NeighbourLists neighbours;
+    runSideBySide(
+        [&] {
+            sortByPrecedence(creases, 0);
+            sortByPrecedence(seam, creaseCount);
+        },
+        [&] { neighbours = neighboursWithin(points, reach); });
     std::vector<std::uint32_t> at(contestedCount); // at[rank[u]] = u
     for (size_t u = 0; u < contestedCount; ++u)
         at[rank[u]] = std::uint32_t(u);
-    std::vector<char> removed(contestedCount, 0);
-    if (index) {
-        // Which later (coarser) samples j each sample i would drop: within 0.6 * min(s_i, s_j)
-        // = 0.6 * s_i, 0.7 between two crease samples. Independent queries, on all cores; the
-        // drops themselves go in order below.
-        std::vector<std::vector<std::uint32_t>> drops(contestedCount);
-        parallelChunks(contestedCount, kConflictChunk, [&](size_t begin, size_t end, int) {
-            std::vector<std::pair<std::uint32_t, double>> found;
-            for (size_t i = begin; i < end; ++i) {
-                index->radius(points[at[i]], 0.7 * contested[i]->spacing, found);
-                for (const auto &[u, d2] : found) {
-                    const std::uint32_t j = rank[u];
-                    if (j <= i)
-                        continue;
-                    const bool bothCrease = i < creaseCount && j < creaseCount;
-                    const double limit = (bothCrease ? 0.7 : 0.6)
-                                         * std::min(contested[i]->spacing, contested[j]->spacing);
-                    if (d2 < limit * limit)
-                        drops[i].push_back(j);
-                }
+    // Which later (coarser) samples j each sample i would drop: within 0.6 * min(s_i, s_j)
+    // = 0.6 * s_i, 0.7 between two crease samples. Independent, on all cores; the drops
+    // themselves go in order below.
+    std::vector<std::vector<std::uint32_t>> drops(contestedCount);
+    parallelChunks(contestedCount, kConflictChunk, [&](size_t begin, size_t end, int) {
+        for (size_t i = begin; i < end; ++i) {
+            const std::uint32_t u = at[i];
+            const Eigen::Vector3d &p = points[u];
+            for (size_t k = neighbours.start[u]; k < neighbours.start[u + 1]; ++k) {
+                const std::uint32_t v = std::uint32_t(neighbours.list[k]);
+                const std::uint32_t j = rank[v];
+                if (j <= i)
+                    continue;
+                const bool bothCrease = i < creaseCount && j < creaseCount;
+                const double limit = (bothCrease ? 0.7 : 0.6)
+                                     * std::min(contested[i]->spacing, contested[j]->spacing);
+                const double dx = p.x() - points[v].x(), dy = p.y() - points[v].y(),
+                             dz = p.z() - points[v].z();
+                if (dx * dx + dy * dy + dz * dz < limit * limit)
+                    drops[i].push_back(j);
             }
-        });
-        for (size_t i = 0; i < contestedCount; ++i)
-            if (!removed[i])
-                for (std::uint32_t j : drops[i])
-                    removed[j] = 1;
-    }
+        }
+    });
+    std::vector<char> removed(contestedCount, 0);
+    for (size_t i = 0; i < contestedCount; ++i)
+        if (!removed[i])
+            for (std::uint32_t j : drops[i])
+                removed[j] = 1;
     std::vector<SkinSample> kept;
     kept.reserve(keptCount + contestedCount);
     for (const PrimitiveSamples &p : perPrimitive)

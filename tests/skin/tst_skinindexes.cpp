@@ -163,12 +163,14 @@ void TestSkinIndexes::neighbourLists_data()
     QTest::addColumn<int>("count");
     QTest::addColumn<double>("radiusSpread"); // largest radius over smallest
     QTest::addColumn<bool>("repeated");       // the second half repeats the first
-    QTest::newRow("even radii") << 21 << 2000 << 1.0 << false;
-    QTest::newRow("radii over twenty times") << 22 << 3000 << 20.0 << false;
-    QTest::newRow("radii over a thousand times") << 23 << 1500 << 1000.0 << false;
-    QTest::newRow("duplicates") << 24 << 600 << 5.0 << true;
-    QTest::newRow("two points") << 25 << 2 << 3.0 << false;
-    QTest::newRow("one point") << 26 << 1 << 1.0 << false;
+    QTest::addColumn<int>("silentEvery");     // every n-th point asks nothing (radius 0); 0: none
+    QTest::newRow("even radii") << 21 << 2000 << 1.0 << false << 0;
+    QTest::newRow("radii over twenty times") << 22 << 3000 << 20.0 << false << 0;
+    QTest::newRow("radii over a thousand times") << 23 << 1500 << 1000.0 << false << 0;
+    QTest::newRow("duplicates") << 24 << 600 << 5.0 << true << 0;
+    QTest::newRow("most ask nothing") << 27 << 2000 << 20.0 << false << 3;
+    QTest::newRow("two points") << 25 << 2 << 3.0 << false << 0;
+    QTest::newRow("one point") << 26 << 1 << 1.0 << false << 0;
 }
 
 void TestSkinIndexes::neighbourLists()
@@ -177,6 +179,7 @@ void TestSkinIndexes::neighbourLists()
     QFETCH(int, count);
     QFETCH(double, radiusSpread);
     QFETCH(bool, repeated);
+    QFETCH(int, silentEvery);
     std::mt19937 rng{std::uint32_t(seed)};
     std::uniform_real_distribution<double> unit(0, 1);
     // Points near a sphere, as the skin's samples are, with radii that grow along x.
@@ -189,7 +192,9 @@ void TestSkinIndexes::neighbourLists()
                           * (1 + 0.02 * unit(rng));
         points.push_back(p);
         // About ten neighbours at x = -1 (the points' spacing is sqrt(4 pi / count)).
-        radius.push_back(2 * std::sqrt(12.6 / count) * std::pow(radiusSpread, 0.5 * (p.x() + 1)));
+        const bool silent = silentEvery > 0 && i % silentEvery != 0;
+        radius.push_back(
+            silent ? 0 : 2 * std::sqrt(12.6 / count) * std::pow(radiusSpread, 0.5 * (p.x() + 1)));
     }
     const NeighbourLists lists = neighboursWithin(points, radius);
     QCOMPARE(lists.start.size(), points.size() + 1);
@@ -208,7 +213,7 @@ void TestSkinIndexes::neighbourLists()
     }
     // The workload has neighbours to find (the comparison above is not between empty lists).
     if (count > 100)
-        QVERIFY(total > std::size_t(count));
+        QVERIFY(total > std::size_t(count) / std::size_t(std::max(1, silentEvery)));
 }
 
 QTEST_GUILESS_MAIN(TestSkinIndexes)
