@@ -11,12 +11,43 @@ namespace nereid {
 
 using Vec = Eigen::Vector3d;
 
+namespace {
+// Most cells the dense grid may have, per face, beyond which the cells are made larger. A skin
+// fills few of the cells of its box (the octopus at the typical cell: 38 k faces, 870 k cells,
+// as much memory as the hash table of heads took), and cells half as large again made the
+// crossing tests of the refinement 60% slower.
+constexpr double kCellsPerFace = 24;
+// How much larger, at a time.
+constexpr double kCellGrowth = 1.2;
+} // namespace
+
 FaceGrid::FaceGrid(const std::vector<Vec> &points, const std::vector<SkinFace> &faces, double cell)
     : m_p(points)
     , m_f(faces)
-    , m_cell(cell)
-    , m_heads(faces.size() * 2)
+    , m_cell(std::isfinite(cell) && cell > 0 ? cell : 1)
 {
+    Vec lo = Vec::Constant(std::numeric_limits<double>::max());
+    Vec hi = Vec::Constant(std::numeric_limits<double>::lowest());
+    for (const Vec &p : points)
+        if (p.allFinite()) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+    if (!(lo.array() <= hi.array()).all())
+        lo = hi = Vec::Zero();
+    m_lo = lo;
+    const double most = kCellsPerFace * double(faces.size()) + 64;
+    for (;;) {
+        double total = 1;
+        for (int k = 0; k < 3; ++k) {
+            m_dim[k] = std::int64_t(std::min((hi[k] - lo[k]) / m_cell, 1e6)) + 1;
+            total *= double(m_dim[k]);
+        }
+        if (total <= most)
+            break;
+        m_cell *= kCellGrowth;
+    }
+    m_heads.assign(std::size_t(m_dim[0] * m_dim[1] * m_dim[2]), -1);
     m_entries.reserve(faces.size() * 3);
     for (size_t i = 0; i < faces.size(); ++i)
         if (isLive(int(i)))
@@ -38,15 +69,9 @@ double FaceGrid::typicalCell(const std::vector<Vec> &points, const std::vector<S
 
 void FaceGrid::insert(int face)
 {
-    forCells(face, [&](std::uint64_t key) {
-        const int entry = int(m_entries.size());
-        if (int *head = m_heads.find(key)) {
-            m_entries.push_back({face, *head});
-            *head = entry;
-        } else {
-            m_entries.push_back({face, -1});
-            m_heads.insert(key, entry);
-        }
+    forCells(face, [&](std::size_t cell) {
+        m_entries.push_back({face, m_heads[cell]});
+        m_heads[cell] = int(m_entries.size()) - 1;
     });
 }
 
@@ -70,13 +95,16 @@ int FaceGrid::nearestFace(const Vec &x, const Vec &normal, double *distance)
     startVisit();
     int nearest = -1;
     double best = std::numeric_limits<double>::max();
-    const auto cell = [&](double v) { return std::int64_t(std::floor(v / m_cell)); };
-    const std::int64_t cx = cell(x.x()), cy = cell(x.y()), cz = cell(x.z());
+    const std::int64_t cx = coordinate(x.x(), 0), cy = coordinate(x.y(), 1),
+                       cz = coordinate(x.z(), 2);
     for (std::int64_t dx = -1; dx <= 1; ++dx)
         for (std::int64_t dy = -1; dy <= 1; ++dy)
             for (std::int64_t dz = -1; dz <= 1; ++dz) {
-                const int *head = m_heads.find(packCell(cx + dx, cy + dy, cz + dz));
-                for (int entry = head ? *head : -1; entry >= 0;
+                const std::int64_t gx = cx + dx, gy = cy + dy, gz = cz + dz;
+                if (gx < 0 || gy < 0 || gz < 0 || gx >= m_dim[0] || gy >= m_dim[1]
+                    || gz >= m_dim[2])
+                    continue;
+                for (int entry = m_heads[cellIndex(gx, gy, gz)]; entry >= 0;
                      entry = m_entries[size_t(entry)].next) {
                     const int face = m_entries[size_t(entry)].face;
                     if (!isLive(face) || !firstVisit(face))
@@ -97,10 +125,15 @@ int FaceGrid::nearestFace(const Vec &x, const Vec &normal, double *distance)
     return nearest;
 }
 
-std::uint64_t FaceGrid::packCell(std::int64_t x, std::int64_t y, std::int64_t z)
+std::int64_t FaceGrid::coordinate(double x, int k) const
 {
-    constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
-    return std::uint64_t(((x & mask) << 42) | ((y & mask) << 21) | (z & mask));
+    const double t = (x - m_lo[k]) / m_cell;
+    return t > 0 ? (t < double(m_dim[k] - 1) ? std::int64_t(t) : m_dim[k] - 1) : 0;
+}
+
+std::size_t FaceGrid::cellIndex(std::int64_t x, std::int64_t y, std::int64_t z) const
+{
+    return std::size_t((z * m_dim[1] + y) * m_dim[0] + x);
 }
 
 void FaceGrid::startVisit()
@@ -129,11 +162,13 @@ void FaceGrid::forCells(int face, F &&f) const
     const SkinFace &t = m_f[size_t(face)];
     const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
     const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
-    const auto cell = [&](double x) { return std::int64_t(std::floor(x / m_cell)); };
-    for (auto x = cell(lo.x()); x <= cell(hi.x()); ++x)
-        for (auto y = cell(lo.y()); y <= cell(hi.y()); ++y)
-            for (auto z = cell(lo.z()); z <= cell(hi.z()); ++z)
-                f(packCell(x, y, z));
+    const std::int64_t x0 = coordinate(lo.x(), 0), x1 = coordinate(hi.x(), 0);
+    const std::int64_t y0 = coordinate(lo.y(), 1), y1 = coordinate(hi.y(), 1);
+    const std::int64_t z0 = coordinate(lo.z(), 2), z1 = coordinate(hi.z(), 2);
+    for (auto x = x0; x <= x1; ++x)
+        for (auto y = y0; y <= y1; ++y)
+            for (auto z = z0; z <= z1; ++z)
+                f(cellIndex(x, y, z));
 }
 
 template<typename Hit>
@@ -141,9 +176,8 @@ void FaceGrid::forCrossings(int face, Hit &&hit)
 {
     startVisit();
     bool done = false;
-    forCells(face, [&](std::uint64_t key) {
-        const int *head = m_heads.find(key);
-        for (int entry = head ? *head : -1; entry >= 0 && !done;
+    forCells(face, [&](std::size_t cell) {
+        for (int entry = m_heads[cell]; entry >= 0 && !done;
              entry = m_entries[size_t(entry)].next) {
             const int other = m_entries[size_t(entry)].face;
             if (other == face || !isLive(other) || !firstVisit(other))

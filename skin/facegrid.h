@@ -1,7 +1,6 @@
 #pragma once
 
 #include "skin/ballpivoting.h"
-#include "skin/edgetable.h"
 
 #include <Eigen/Core>
 
@@ -16,13 +15,15 @@ namespace nereid {
 // and every hit is tested against the face's current corners, so stale entries cost a test and
 // nothing else. Faces whose first corner is negative count as removed; indices past the end (of
 // faces taken back) are skipped. Each cell is a list threaded through one flat array, headed
-// from a flat hash table (a vector per cell made building the grid a third of the refinement's
-// time).
+// from a dense array over the points' bounding box at construction (a vector per cell made
+// building the grid a third of the refinement's time, a hash table of heads still half of its
+// set-up); points that move off that box count in its border cells.
 class FaceGrid
 {
 public:
     // The grid references `points` and `faces` and indexes every face; `cell` is the cells'
-    // side (typicalCell() suits the meshes of the skin).
+    // side (typicalCell() suits the meshes of the skin), made larger where the box would
+    // otherwise need more than a few cells per face.
     FaceGrid(const std::vector<Eigen::Vector3d> &points,
              const std::vector<SkinFace> &faces,
              double cell);
@@ -44,12 +45,14 @@ public:
     int nearestFace(const Eigen::Vector3d &x, const Eigen::Vector3d &normal, double *distance);
 
 private:
-    static std::uint64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z);
+    // The cell coordinate of x along axis k, clamped to the grid.
+    std::int64_t coordinate(double x, int k) const;
+    std::size_t cellIndex(std::int64_t x, std::int64_t y, std::int64_t z) const;
     // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
     void startVisit();
     bool firstVisit(int face);
     bool isLive(int face) const;
-    // Calls f(key) for each cell of the face's current box.
+    // Calls f(cell) for each cell of the face's current box.
     template<typename F>
     void forCells(int face, F &&f) const;
     // Calls hit(other) for each other face `face` crosses, until it returns true.
@@ -64,7 +67,9 @@ private:
         int face;
         int next; ///< the cell's next entry, or -1
     };
-    EdgeTable m_heads; ///< cell key -> its first entry
+    Eigen::Vector3d m_lo;     ///< the grid's low corner
+    std::int64_t m_dim[3];    ///< cells along each axis
+    std::vector<int> m_heads; ///< per cell: its first entry, or -1
     std::vector<Entry> m_entries;
     std::vector<int> m_seen;
     int m_stamp = 0;

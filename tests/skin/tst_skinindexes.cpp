@@ -2,11 +2,16 @@
 // EdgeTable and VertexEdgeMap (directed edge -> int, with erasure, vertices with more edges than
 // a block holds, and vertices added after construction) against std::map, and PointIndex's
 // radius and k-nearest queries, also over points appended after the index was built, against a
-// search over every point; neighboursWithin() (each point's own radius) against the same.
+// search over every point; neighboursWithin() (each point's own radius) against the same; and
+// FaceGrid's crossing and nearest-face queries against a search over every face, also after
+// corners have moved off the box the grid was laid over.
 
 #include "skin/edgetable.h"
+#include "skin/facegrid.h"
+#include "skin/meshchecks.h"
 #include "skin/neighbourlists.h"
 #include "skin/pointindex.h"
+#include "skin/trianglepoint.h"
 #include "skin/vertexedgemap.h"
 
 #include <QtTest>
@@ -29,6 +34,8 @@ private slots:
     void pointQueries();
     void neighbourLists_data();
     void neighbourLists();
+    void faceGrid_data();
+    void faceGrid();
 };
 
 void TestSkinIndexes::edgeMaps_data()
@@ -214,6 +221,87 @@ void TestSkinIndexes::neighbourLists()
     // The workload has neighbours to find (the comparison above is not between empty lists).
     if (count > 100)
         QVERIFY(total > std::size_t(count) / std::size_t(std::max(1, silentEvery)));
+}
+
+void TestSkinIndexes::faceGrid_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<int>("faces");
+    QTest::addColumn<double>("moveOff"); // how far moved corners go off the box (box sizes)
+    QTest::newRow("in place") << 31 << 400 << 0.0;
+    QTest::newRow("corners moved inside") << 32 << 400 << 0.0;
+    QTest::newRow("corners moved off the box") << 33 << 400 << 0.5;
+    QTest::newRow("corners moved far off") << 34 << 300 << 20.0;
+}
+
+void TestSkinIndexes::faceGrid()
+{
+    QFETCH(int, seed);
+    QFETCH(int, faces);
+    QFETCH(double, moveOff);
+    std::mt19937 rng{std::uint32_t(seed)};
+    std::uniform_real_distribution<double> unit(0, 1);
+    // A soup of small triangles in the unit box: many of them cross.
+    std::vector<Vec> points;
+    std::vector<SkinFace> soup;
+    for (int f = 0; f < faces; ++f) {
+        const Vec c(unit(rng), unit(rng), unit(rng));
+        const int first = int(points.size());
+        for (int k = 0; k < 3; ++k)
+            points.push_back(c + 0.08 * Vec(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5));
+        soup.push_back({first, first + 1, first + 2});
+    }
+    const double cell = FaceGrid::typicalCell(points, soup);
+    FaceGrid grid(points, soup, cell);
+    // Move the corners of every tenth face (inside the box, or off it by moveOff), and list
+    // those faces again, as the editing passes do.
+    if (QByteArray(QTest::currentDataTag()) != "in place") {
+        for (size_t f = 0; f < soup.size(); f += 10) {
+            const Vec shift = Vec(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5) * 0.3
+                              + Vec::Constant(moveOff) * (unit(rng) < 0.5 ? -1 : 1);
+            for (int v : soup[f])
+                points[size_t(v)] += shift;
+            grid.insert(int(f));
+        }
+    }
+    int crossings = 0;
+    for (size_t f = 0; f < soup.size(); ++f) {
+        std::vector<int> got;
+        grid.crossingFaces(int(f), got);
+        std::sort(got.begin(), got.end());
+        std::vector<int> expected;
+        for (size_t g = 0; g < soup.size(); ++g)
+            if (g != f && trianglesIntersect(points, soup[f], soup[g]))
+                expected.push_back(int(g));
+        QCOMPARE(got, expected);
+        QCOMPARE(grid.crosses(int(f)), !expected.empty());
+        crossings += int(expected.size());
+    }
+    QVERIFY(crossings > 0); // the soup has crossings to find
+
+    // A face within a cell of x (facing the same way) is among those nearestFace() looks at.
+    int nearFound = 0;
+    for (int query = 0; query < 300; ++query) {
+        const size_t f = size_t(query) % soup.size();
+        const Vec x = points[size_t(soup[f][0])]
+                      + 0.5 * cell * Vec(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+        const Vec normal = faceNormal(points, soup[f]);
+        double best = std::numeric_limits<double>::max();
+        for (const SkinFace &t : soup) {
+            const Vec &a = points[size_t(t[0])], &b = points[size_t(t[1])],
+                      &c = points[size_t(t[2])];
+            if ((b - a).cross(c - a).dot(normal) > 0)
+                best = std::min(best, (nearestOnTriangle(x, a, b, c) - x).norm());
+        }
+        double distance = 0;
+        const int nearest = grid.nearestFace(x, normal, &distance);
+        if (best < 0.9 * cell) {
+            QVERIFY(nearest >= 0);
+            QCOMPARE(distance, best);
+            ++nearFound;
+        }
+    }
+    QVERIFY(nearFound > 100);
 }
 
 QTEST_GUILESS_MAIN(TestSkinIndexes)
