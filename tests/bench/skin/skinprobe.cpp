@@ -3,7 +3,7 @@
 // creature at its second pose of the property tests with PROBE_POSE=1). A
 // diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
 // for compare_open3d.py; PROBE_NEAR=1 lists the mesh vertices nearest the worst point of the
-// solid, with the primitives they lie on.
+// solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh).
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -134,10 +134,12 @@ int main(int argc, char **argv)
                         deepest,
                         covered);
         }
-        if (std::getenv("PROBE_NEAR")) {
+        if (const char *probeNear = std::getenv("PROBE_NEAR")) {
+            const Eigen::Vector3d at
+                = std::atoi(probeNear) == 2 ? d.worstMeshPoint : d.worstSolidPoint;
             std::vector<std::pair<double, size_t>> near;
             for (size_t i = 0; i < p.size(); ++i)
-                near.emplace_back((p[i] - d.worstSolidPoint).norm(), i);
+                near.emplace_back((p[i] - at).norm(), i);
             std::sort(near.begin(), near.end());
             for (size_t k = 0; k < std::min<size_t>(near.size(), 12); ++k)
                 std::printf("  vertex %zu at %.3f: %s\n",
