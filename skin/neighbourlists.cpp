@@ -87,6 +87,7 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
     std::vector<std::vector<int>> blockLists((n + kQueryBlock - 1) / kQueryBlock);
     parallelBlocks(n, kQueryBlock, [&](std::size_t begin, std::size_t end, std::size_t block) {
         std::vector<int> &list = blockLists[block];
+        std::size_t used = 0; // list's entries in use (it is grown ahead of the writes)
         for (std::size_t i = begin; i < end; ++i) {
             const Vec &q = points[i];
             const double r = radius[i];
@@ -98,21 +99,28 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
                 from[k] = coord(q[k] - r, k);
                 to[k] = coord(q[k] + r, k);
             }
-            const std::size_t before = list.size();
+            const std::size_t before = used;
             for (std::int64_t z = from[2]; z <= to[2]; ++z)
                 for (std::int64_t y = from[1]; y <= to[1]; ++y) {
-                    // A run of cells along x is one run of members.
+                    // A run of cells along x is one run of members. Each is written and kept
+                    // if near enough, without a branch: which candidates pass is unpredictable,
+                    // and the mispredictions took a third of the time.
                     const std::size_t row = std::size_t((z * dim[1] + y) * dim[0]);
+                    const std::uint32_t first = cellStart[row + std::size_t(from[0])];
                     const std::uint32_t last = cellStart[row + std::size_t(to[0]) + 1];
-                    for (std::uint32_t s = cellStart[row + std::size_t(from[0])]; s < last; ++s) {
+                    if (list.size() < used + (last - first))
+                        list.resize(std::max(2 * list.size(), used + (last - first) + 1024));
+                    int *slot = list.data();
+                    for (std::uint32_t s = first; s < last; ++s) {
                         const Vec &x = memberPoint[s];
                         const double dx = q.x() - x.x(), dy = q.y() - x.y(), dz = q.z() - x.z();
-                        if (dx * dx + dy * dy + dz * dz < r2 && member[s] != i)
-                            list.push_back(int(member[s]));
+                        slot[used] = int(member[s]);
+                        used += std::size_t((dx * dx + dy * dy + dz * dz < r2) & (member[s] != i));
                     }
                 }
-            out.start[i + 1] = list.size() - before;
+            out.start[i + 1] = used - before;
         }
+        list.resize(used);
     });
     for (std::size_t i = 0; i < n; ++i)
         out.start[i + 1] += out.start[i];
