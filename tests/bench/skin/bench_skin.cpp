@@ -1,5 +1,6 @@
 // Benchmarks of the skin on the octopus (about 100 balls) at the default resolution: each stage
-// separately and buildSkin end to end. Peak resident memory is reported as a counter.
+// separately and buildSkin end to end; and each built-in creature (resources/creatures, at frame
+// 0) end to end, with its stages' times as counters. Peak resident memory is a counter too.
 // Run: build/<dir>/tests/bench/skin/bench_skin --benchmark_min_time=2
 
 #include "skin/ballpivoting.h"
@@ -13,6 +14,9 @@
 #include "skin/solid.h"
 #include "skin/volumesearch.h"
 
+#include "model/documentio.h"
+#include "model/kinematics.h"
+#include "skin/poseinput.h"
 #include "tests/skin/creatures.h"
 #include "views/heapreuse.h"
 
@@ -21,6 +25,9 @@
 #include <QtGlobal>
 
 #include <sys/resource.h>
+
+#include <map>
+#include <string>
 
 using namespace nereid;
 
@@ -33,6 +40,19 @@ double peakMegabytes()
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return double(usage.ru_maxrss) / 1024.0;
+}
+
+// The stages of a build, in milliseconds, as counters.
+void stageCounters(benchmark::State &state, const SkinMesh &last)
+{
+    state.counters["sampling_ms"] = last.timings.sampling;
+    state.counters["repulsion_ms"] = last.timings.repulsion;
+    state.counters["pivoting_ms"] = last.timings.pivoting;
+    state.counters["closing_ms"] = last.timings.closing;
+    state.counters["refinement_ms"] = last.timings.refinement;
+    state.counters["volume_ms"] = last.timings.volume;
+    state.counters["checks_ms"] = last.timings.checks;
+    state.counters["output_ms"] = last.timings.output;
 }
 
 struct Prepared
@@ -171,15 +191,48 @@ void BM_BuildSkinOctopus(benchmark::State &state)
     state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
     state.counters["alpha"] = last.alpha;
     state.counters["peak_MB"] = peakMegabytes();
-    // The stages of the last build, in milliseconds.
-    state.counters["sampling_ms"] = last.timings.sampling;
-    state.counters["repulsion_ms"] = last.timings.repulsion;
-    state.counters["pivoting_ms"] = last.timings.pivoting;
-    state.counters["closing_ms"] = last.timings.closing;
-    state.counters["refinement_ms"] = last.timings.refinement;
-    state.counters["volume_ms"] = last.timings.volume;
-    state.counters["checks_ms"] = last.timings.checks;
-    state.counters["output_ms"] = last.timings.output;
+    stageCounters(state, last); // the stages of the last build
+}
+
+// A built-in creature at frame 0 (loaded once per name).
+const SkinInput &creaturePose(const std::string &name)
+{
+    static std::map<std::string, SkinInput> poses;
+    auto it = poses.find(name);
+    if (it == poses.end()) {
+        const LoadResult loaded = loadDocument(
+            QStringLiteral(":/creatures/%1.nereid").arg(QString::fromStdString(name)));
+        SkinInput in;
+        if (loaded.document) {
+            const BallGraph &graph = loaded.document->graph;
+            in = skinInputFromPose(graph, evaluatePose(graph, 0));
+        }
+        it = poses.emplace(name, std::move(in)).first;
+    }
+    return it->second;
+}
+
+// A built-in creature end to end, hinted with the alpha its first build (from scratch) finds,
+// as the editor rebuilds it while a ball is dragged.
+void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
+{
+    const SkinInput &in = creaturePose(name);
+    if (in.balls.empty()) {
+        state.SkipWithError("creature not found among the built-in resources");
+        return;
+    }
+    SkinOptions options;
+    options.alphaHint = buildSkin(in, {}).alpha;
+    SkinMesh last;
+    for (auto _ : state) {
+        last = buildSkin(in, options);
+        benchmark::DoNotOptimize(&last);
+    }
+    state.counters["faces"] = double(last.mesh.n_faces());
+    state.counters["watertight"] = last.watertight ? 1 : 0;
+    state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
+    state.counters["peak_MB"] = peakMegabytes();
+    stageCounters(state, last);
 }
 
 // End to end from scratch (no hint: a coarse pre-pass guesses alpha first).
@@ -208,6 +261,13 @@ BENCHMARK(BM_ChecksReference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersections)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopus)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopusCold)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinCreature, octopus, std::string("octopus"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinCreature, fish, std::string("fish"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinCreature, eel, std::string("eel"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinCreature, jellyfish, std::string("jellyfish"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinCreature, manta, std::string("manta"))->Unit(benchmark::kMillisecond);
 int main(int argc, char **argv)
 {
     benchmark::Initialize(&argc, argv);
