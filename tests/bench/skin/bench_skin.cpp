@@ -7,6 +7,7 @@
 #include "skin/buildskin.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
+#include "skin/meshrefine.h"
 #include "skin/meshverify.h"
 #include "skin/pointindex.h"
 #include "skin/repulsion.h"
@@ -63,6 +64,7 @@ struct Prepared
     std::vector<Eigen::Vector3d> points; // the samples' positions
     std::vector<SkinFace> faces;
     std::vector<SkinFace> closed;
+    std::vector<Eigen::Vector3d> closedPoints; // the samples' positions, after closing
     // The finished skin (what the final checks see).
     std::vector<Eigen::Vector3d> finalPoints;
     std::vector<SkinFace> finalFaces;
@@ -77,7 +79,7 @@ struct Prepared
             points.push_back(s.position);
         faces = pivotBall(samples, points, pivotNeighbours(samples, points, 1.3), solid, 1.3);
         closed = faces;
-        std::vector<Eigen::Vector3d> closedPoints = points;
+        closedPoints = points;
         closeHoles(closedPoints, closed);
     }
 };
@@ -131,6 +133,20 @@ void BM_HoleClosing(benchmark::State &state)
         auto points = p.points;
         state.ResumeTiming();
         closeHoles(points, faces);
+        benchmark::DoNotOptimize(faces.data());
+    }
+}
+
+void BM_Refinement(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto samples = p.samples;
+        auto points = p.closedPoints;
+        auto faces = p.closed;
+        state.ResumeTiming();
+        refineMesh(p.solid, samples, points, faces, 1.0);
         benchmark::DoNotOptimize(faces.data());
     }
 }
@@ -255,6 +271,7 @@ BENCHMARK(BM_Sampling)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Repulsion)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Pivoting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HoleClosing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Refinement)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VolumeSearch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Checks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChecksReference)->Unit(benchmark::kMillisecond);
