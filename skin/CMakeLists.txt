@@ -9,6 +9,7 @@ add_library(nereid_skin STATIC
     ballpivoting.cpp ballpivoting.h
     buildskin.cpp buildskin.h
     coveredvertices.cpp coveredvertices.h
+    densegrid.cpp densegrid.h
     edgetable.h
     facegrid.cpp facegrid.h
     vertexedgemap.h

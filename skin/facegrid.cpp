@@ -24,7 +24,6 @@ constexpr double kCellGrowth = 1.2;
 FaceGrid::FaceGrid(const std::vector<Vec> &points, const std::vector<SkinFace> &faces, double cell)
     : m_p(points)
     , m_f(faces)
-    , m_cell(std::isfinite(cell) && cell > 0 ? cell : 1)
 {
     Vec lo = Vec::Constant(std::numeric_limits<double>::max());
     Vec hi = Vec::Constant(std::numeric_limits<double>::lowest());
@@ -35,19 +34,8 @@ FaceGrid::FaceGrid(const std::vector<Vec> &points, const std::vector<SkinFace> &
         }
     if (!(lo.array() <= hi.array()).all())
         lo = hi = Vec::Zero();
-    m_lo = lo;
-    const double most = kCellsPerFace * double(faces.size()) + 64;
-    for (;;) {
-        double total = 1;
-        for (int k = 0; k < 3; ++k) {
-            m_dim[k] = std::int64_t(std::min((hi[k] - lo[k]) / m_cell, 1e6)) + 1;
-            total *= double(m_dim[k]);
-        }
-        if (total <= most)
-            break;
-        m_cell *= kCellGrowth;
-    }
-    m_heads.assign(std::size_t(m_dim[0] * m_dim[1] * m_dim[2]), -1);
+    m_grid = DenseGrid::over(lo, hi, cell, kCellsPerFace * double(faces.size()) + 64, kCellGrowth);
+    m_heads.assign(m_grid.cellCount(), -1);
     m_entries.reserve(faces.size() * 3);
     for (size_t i = 0; i < faces.size(); ++i)
         if (isLive(int(i)))
@@ -95,16 +83,16 @@ int FaceGrid::nearestFace(const Vec &x, const Vec &normal, double *distance)
     startVisit();
     int nearest = -1;
     double best = std::numeric_limits<double>::max();
-    const std::int64_t cx = coordinate(x.x(), 0), cy = coordinate(x.y(), 1),
-                       cz = coordinate(x.z(), 2);
+    const std::int64_t cx = m_grid.coordinate(x.x(), 0), cy = m_grid.coordinate(x.y(), 1),
+                       cz = m_grid.coordinate(x.z(), 2);
     for (std::int64_t dx = -1; dx <= 1; ++dx)
         for (std::int64_t dy = -1; dy <= 1; ++dy)
             for (std::int64_t dz = -1; dz <= 1; ++dz) {
                 const std::int64_t gx = cx + dx, gy = cy + dy, gz = cz + dz;
-                if (gx < 0 || gy < 0 || gz < 0 || gx >= m_dim[0] || gy >= m_dim[1]
-                    || gz >= m_dim[2])
+                if (gx < 0 || gy < 0 || gz < 0 || gx >= m_grid.dim[0] || gy >= m_grid.dim[1]
+                    || gz >= m_grid.dim[2])
                     continue;
-                for (int entry = m_heads[cellIndex(gx, gy, gz)]; entry >= 0;
+                for (int entry = m_heads[m_grid.index(gx, gy, gz)]; entry >= 0;
                      entry = m_entries[size_t(entry)].next) {
                     const int face = m_entries[size_t(entry)].face;
                     if (!isLive(face) || !firstVisit(face))
@@ -123,17 +111,6 @@ int FaceGrid::nearestFace(const Vec &x, const Vec &normal, double *distance)
             }
     *distance = std::sqrt(best);
     return nearest;
-}
-
-std::int64_t FaceGrid::coordinate(double x, int k) const
-{
-    const double t = (x - m_lo[k]) / m_cell;
-    return t > 0 ? (t < double(m_dim[k] - 1) ? std::int64_t(t) : m_dim[k] - 1) : 0;
-}
-
-std::size_t FaceGrid::cellIndex(std::int64_t x, std::int64_t y, std::int64_t z) const
-{
-    return std::size_t((z * m_dim[1] + y) * m_dim[0] + x);
 }
 
 void FaceGrid::startVisit()
@@ -162,13 +139,13 @@ void FaceGrid::forCells(int face, F &&f) const
     const SkinFace &t = m_f[size_t(face)];
     const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
     const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
-    const std::int64_t x0 = coordinate(lo.x(), 0), x1 = coordinate(hi.x(), 0);
-    const std::int64_t y0 = coordinate(lo.y(), 1), y1 = coordinate(hi.y(), 1);
-    const std::int64_t z0 = coordinate(lo.z(), 2), z1 = coordinate(hi.z(), 2);
+    const std::int64_t x0 = m_grid.coordinate(lo.x(), 0), x1 = m_grid.coordinate(hi.x(), 0);
+    const std::int64_t y0 = m_grid.coordinate(lo.y(), 1), y1 = m_grid.coordinate(hi.y(), 1);
+    const std::int64_t z0 = m_grid.coordinate(lo.z(), 2), z1 = m_grid.coordinate(hi.z(), 2);
     for (auto x = x0; x <= x1; ++x)
         for (auto y = y0; y <= y1; ++y)
             for (auto z = z0; z <= z1; ++z)
-                f(cellIndex(x, y, z));
+                f(m_grid.index(x, y, z));
 }
 
 template<typename Hit>

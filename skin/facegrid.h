@@ -1,6 +1,7 @@
 #pragma once
 
 #include "skin/ballpivoting.h"
+#include "skin/densegrid.h"
 
 #include <Eigen/Core>
 
@@ -45,9 +46,6 @@ public:
     int nearestFace(const Eigen::Vector3d &x, const Eigen::Vector3d &normal, double *distance);
 
 private:
-    // The cell coordinate of x along axis k, clamped to the grid.
-    std::int64_t coordinate(double x, int k) const;
-    std::size_t cellIndex(std::int64_t x, std::int64_t y, std::int64_t z) const;
     // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
     void startVisit();
     bool firstVisit(int face);
@@ -61,14 +59,12 @@ private:
 
     const std::vector<Eigen::Vector3d> &m_p;
     const std::vector<SkinFace> &m_f;
-    double m_cell;
     struct Entry
     {
         int face;
         int next; ///< the cell's next entry, or -1
     };
-    Eigen::Vector3d m_lo;     ///< the grid's low corner
-    std::int64_t m_dim[3];    ///< cells along each axis
+    DenseGrid m_grid;         ///< the cells' layout
     std::vector<int> m_heads; ///< per cell: its first entry, or -1
     std::vector<Entry> m_entries;
     std::vector<int> m_seen;

@@ -1,5 +1,6 @@
 #include "skin/meshverify.h"
 
+#include "skin/densegrid.h"
 #include "skin/meshchecks.h"
 #include "skin/parallel.h"
 
@@ -18,8 +19,10 @@ using Vec = Eigen::Vector3d;
 constexpr std::size_t kVerticesPerBlock = 4096;
 // Cells handed to a worker at a time by the pair search.
 constexpr std::size_t kCellsPerTask = 512;
-// Most cells the dense grid may have, per face (it is coarsened beyond).
-constexpr std::int64_t kCellsPerFace = 8;
+// Most cells the dense grid may have, per face, beyond which its cells are made larger...
+constexpr double kCellsPerFace = 8;
+// ...this many times at a time.
+constexpr double kCellGrowth = 1.5;
 // The separating-plane test is only trusted where the exact predicate is itself well
 // conditioned: both faces no thinner than kMinSine (sine of their smallest angle, roughly) and
 // not tiny against their distance from the origin (kMaxCoordinateRatio), so its rounding stays
@@ -111,28 +114,15 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     std::nth_element(extents.begin(), extents.begin() + long(n / 2), extents.end());
     // Any cell size finds every pair of overlapping boxes; about two face sizes keeps the lists
     // short. The grid is dense, so it is coarsened until it has a few cells per face.
-    double cell = std::max(2 * extents[n / 2], 1e-12);
-    std::int64_t dim[3];
-    const auto sizeGrid = [&] {
-        std::int64_t total = 1;
-        for (int k = 0; k < 3; ++k) {
-            dim[k] = std::int64_t(std::min((boxHi[k] - boxLo[k]) / cell, 1e12)) + 1;
-            total = std::min<std::int64_t>(total * dim[k], std::int64_t(1) << 40);
-        }
-        return total;
-    };
-    const std::int64_t maxCells = kCellsPerFace * std::int64_t(n) + 64;
-    while (sizeGrid() > maxCells)
-        cell *= 1.5;
-    const auto coord = [&](double x, int k) {
-        return std::int32_t(
-            std::clamp(std::int64_t((x - boxLo[k]) / cell), std::int64_t(0), dim[k] - 1));
-    };
-    const std::size_t cellCount = std::size_t(dim[0] * dim[1] * dim[2]);
+    const DenseGrid grid = DenseGrid::over(boxLo,
+                                           boxHi,
+                                           std::max(2 * extents[n / 2], 1e-12),
+                                           kCellsPerFace * double(n) + 64,
+                                           kCellGrowth);
+    const std::int64_t *dim = grid.dim;
+    const auto coord = [&](double x, int k) { return std::int32_t(grid.coordinate(x, k)); };
+    const std::size_t cellCount = grid.cellCount();
     std::vector<std::uint32_t> start(cellCount + 1, 0);
-    const auto cellIndex = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-        return std::size_t((z * dim[1] + y) * dim[0] + x);
-    };
     for (Box &b : box) {
         for (int k = 0; k < 3; ++k) {
             b.cellLo[k] = coord(b.lo[k], k);
@@ -141,7 +131,7 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
         for (auto z = b.cellLo[2]; z <= b.cellHi[2]; ++z)
             for (auto y = b.cellLo[1]; y <= b.cellHi[1]; ++y)
                 for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
-                    ++start[cellIndex(x, y, z) + 1];
+                    ++start[grid.index(x, y, z) + 1];
     }
     for (std::size_t c = 0; c < cellCount; ++c)
         start[c + 1] += start[c];
@@ -152,7 +142,7 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
         for (auto z = b.cellLo[2]; z <= b.cellHi[2]; ++z)
             for (auto y = b.cellLo[1]; y <= b.cellHi[1]; ++y)
                 for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
-                    members[fill[cellIndex(x, y, z)]++] = std::uint32_t(i);
+                    members[fill[grid.index(x, y, z)]++] = std::uint32_t(i);
     }
     // Each cell's list in order of the boxes' low x, so it can be swept along x (the lists are
     // short: sorted one by one, on all cores, handed out in blocks of cells since the faces

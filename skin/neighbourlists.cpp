@@ -1,5 +1,6 @@
 #include "skin/neighbourlists.h"
 
+#include "skin/densegrid.h"
 #include "skin/parallel.h"
 
 #include <algorithm>
@@ -14,8 +15,10 @@ using Vec = Eigen::Vector3d;
 
 // Points per block handed to a thread.
 constexpr std::size_t kQueryBlock = 1024;
-// Most cells the dense grid may have, per point (it is coarsened beyond).
-constexpr std::int64_t kCellsPerPoint = 8;
+// Most cells the dense grid may have, per point, beyond which its cells are made larger...
+constexpr double kCellsPerPoint = 8;
+// ...this many times at a time.
+constexpr double kCellGrowth = 1.5;
 
 } // namespace
 
@@ -41,33 +44,16 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
     if (asked.empty() || !(lo.array() <= hi.array()).all())
         return out;
     std::nth_element(asked.begin(), asked.begin() + long(asked.size() / 2), asked.end());
-    double cell = asked[asked.size() / 2];
     // Any cell size finds every neighbour; the median radius keeps most queries to a few
     // cells. The grid is dense, so it is coarsened until it has a few cells per point.
-    std::int64_t dim[3];
-    const auto sizeGrid = [&] {
-        std::int64_t total = 1;
-        for (int k = 0; k < 3; ++k) {
-            dim[k] = std::int64_t(std::min((hi[k] - lo[k]) / cell, 1e12)) + 1;
-            total = std::min<std::int64_t>(total * dim[k], std::int64_t(1) << 40);
-        }
-        return total;
-    };
-    while (sizeGrid() > kCellsPerPoint * std::int64_t(n) + 64)
-        cell *= 1.5;
-    // The cell coordinate of x along axis k, clamped to the grid (a point off it, or not
-    // finite, lands on the border and is found by no query it is not within reach of).
-    const auto coord = [&](double x, int k) {
-        const double t = (x - lo[k]) / cell;
-        return t > 0 ? (t < double(dim[k] - 1) ? std::int64_t(t) : dim[k] - 1) : std::int64_t(0);
-    };
-    const std::size_t cellCount = std::size_t(dim[0] * dim[1] * dim[2]);
+    const DenseGrid grid = DenseGrid::over(
+        lo, hi, asked[asked.size() / 2], kCellsPerPoint * double(n) + 64, kCellGrowth);
+    const std::size_t cellCount = grid.cellCount();
     std::vector<std::uint32_t> cellStart(cellCount + 1, 0);
     std::vector<std::uint32_t> cellOf(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Vec &p = points[i];
-        cellOf[i] = std::uint32_t((coord(p.z(), 2) * dim[1] + coord(p.y(), 1)) * dim[0]
-                                  + coord(p.x(), 0));
+        cellOf[i] = std::uint32_t(grid.cellOf(p));
         ++cellStart[cellOf[i] + 1];
     }
     for (std::size_t c = 0; c < cellCount; ++c)
@@ -96,8 +82,8 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
             const double r2 = r * r;
             std::int64_t from[3], to[3];
             for (int k = 0; k < 3; ++k) {
-                from[k] = coord(q[k] - r, k);
-                to[k] = coord(q[k] + r, k);
+                from[k] = grid.coordinate(q[k] - r, k);
+                to[k] = grid.coordinate(q[k] + r, k);
             }
             const std::size_t before = used;
             for (std::int64_t z = from[2]; z <= to[2]; ++z)
@@ -105,7 +91,7 @@ NeighbourLists neighboursWithin(const std::vector<Vec> &points, const std::vecto
                     // A run of cells along x is one run of members. Each is written and kept
                     // if near enough, without a branch: which candidates pass is unpredictable,
                     // and the mispredictions took a third of the time.
-                    const std::size_t row = std::size_t((z * dim[1] + y) * dim[0]);
+                    const std::size_t row = grid.index(0, y, z);
                     const std::uint32_t first = cellStart[row + std::size_t(from[0])];
                     const std::uint32_t last = cellStart[row + std::size_t(to[0]) + 1];
                     if (list.size() < used + (last - first))
