@@ -43,9 +43,14 @@ double peakMegabytes()
     return double(usage.ru_maxrss) / 1024.0;
 }
 
-// The stages of a build, in milliseconds, as counters.
-void stageCounters(benchmark::State &state, const SkinMesh &last)
+// What a build made (faces, watertight, volume error), the peak memory so far and the stages'
+// times in milliseconds, as counters.
+void buildCounters(benchmark::State &state, const SkinMesh &last)
 {
+    state.counters["faces"] = double(last.mesh.n_faces());
+    state.counters["watertight"] = last.watertight ? 1 : 0;
+    state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
+    state.counters["peak_MB"] = peakMegabytes();
     state.counters["sampling_ms"] = last.timings.sampling;
     state.counters["repulsion_ms"] = last.timings.repulsion;
     state.counters["pivoting_ms"] = last.timings.pivoting;
@@ -202,12 +207,8 @@ void BM_BuildSkinOctopus(benchmark::State &state)
         last = buildSkin(in, options);
         benchmark::DoNotOptimize(&last);
     }
-    state.counters["faces"] = double(last.mesh.n_faces());
-    state.counters["watertight"] = last.watertight ? 1 : 0;
-    state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
+    buildCounters(state, last);
     state.counters["alpha"] = last.alpha;
-    state.counters["peak_MB"] = peakMegabytes();
-    stageCounters(state, last); // the stages of the last build
 }
 
 // A built-in creature at frame 0 (loaded once per name).
@@ -244,11 +245,7 @@ void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
         last = buildSkin(in, options);
         benchmark::DoNotOptimize(&last);
     }
-    state.counters["faces"] = double(last.mesh.n_faces());
-    state.counters["watertight"] = last.watertight ? 1 : 0;
-    state.counters["volume_error_ppm"] = 1e6 * (last.volume / last.targetVolume - 1);
-    state.counters["peak_MB"] = peakMegabytes();
-    stageCounters(state, last);
+    buildCounters(state, last);
 }
 
 // End to end from scratch (no hint: a coarse pre-pass guesses alpha first).
