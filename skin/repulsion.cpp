@@ -19,22 +19,22 @@ void relaxSamples(const SkinSolid &solid, std::vector<SkinSample> &samples, int 
     std::vector<double> spacing(samples.size());
     for (size_t i = 0; i < samples.size(); ++i)
         spacing[i] = samples[i].spacing;
-    std::vector<double> reach(samples.size());
+    std::vector<double> searchRadius(samples.size());
     for (int it = 0; it < iterations; ++it) {
         // Only the samples near a seam move (creases stay on their curves): their neighbours
         // within a spacing.
         for (size_t i = 0; i < samples.size(); ++i) {
             points[i] = samples[i].position;
             const SkinSample &s = samples[i];
-            reach[i] = s.nearSeam && s.kind != SampleKind::Crease ? s.spacing : 0;
+            searchRadius[i] = s.nearSeam && s.kind != SampleKind::Crease ? s.spacing : 0;
         }
-        const NeighbourLists neighbours = neighboursWithin(points, reach);
+        const NeighbourLists neighbours = neighboursWithin(points, searchRadius);
         // Each round reads only the positions it started from (`points`) and writes each
         // sample once, so the samples are shared out among threads with the same result.
         parallelChunks(samples.size(), kRelaxChunk, [&](size_t begin, size_t end, int) {
             for (size_t i = begin; i < end; ++i) {
                 SkinSample &s = samples[i];
-                if (reach[i] <= 0)
+                if (searchRadius[i] <= 0)
                     continue;
                 Eigen::Vector3d push = Eigen::Vector3d::Zero();
                 for (size_t k = neighbours.start[i]; k < neighbours.start[i + 1]; ++k) {
