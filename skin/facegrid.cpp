@@ -100,6 +100,14 @@ int FaceGrid::nearestFace(const Vec &x, const Vec &normal, double *distance)
                     const SkinFace &t = m_f[size_t(face)];
                     const Vec &a = m_p[size_t(t[0])], &b = m_p[size_t(t[1])],
                               &c = m_p[size_t(t[2])];
+                    // The distance to the face's box bounds the distance to the face: a face
+                    // whose box lies further than the nearest so far cannot be nearer (with a
+                    // margin far above rounding, so no near tie is decided by the bound).
+                    const Vec off = (a.cwiseMin(b).cwiseMin(c) - x)
+                                        .cwiseMax(x - a.cwiseMax(b).cwiseMax(c))
+                                        .cwiseMax(Vec::Zero());
+                    if (off.squaredNorm() > best * (1 + 1e-9))
+                        continue;
                     if ((b - a).cross(c - a).dot(normal) <= 0)
                         continue;
                     const double d = (nearestOnTriangle(x, a, b, c) - x).squaredNorm();
