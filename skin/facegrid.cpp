@@ -144,9 +144,8 @@ bool FaceGrid::isLive(int face) const
 template<typename F>
 void FaceGrid::forCells(int face, F &&f) const
 {
-    const SkinFace &t = m_f[size_t(face)];
-    const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
-    const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
+    const FaceBox box(m_p, m_f[size_t(face)]);
+    const Vec &lo = box.lo, &hi = box.hi;
     const std::int64_t x0 = m_grid.coordinate(lo.x(), 0), x1 = m_grid.coordinate(hi.x(), 0);
     const std::int64_t y0 = m_grid.coordinate(lo.y(), 1), y1 = m_grid.coordinate(hi.y(), 1);
     const std::int64_t z0 = m_grid.coordinate(lo.z(), 2), z1 = m_grid.coordinate(hi.z(), 2);
@@ -162,22 +161,15 @@ void FaceGrid::forCrossings(int face, Hit &&hit)
     startVisit();
     bool done = false;
     const SkinFace &t = m_f[size_t(face)];
-    const Vec lo = m_p[size_t(t[0])].cwiseMin(m_p[size_t(t[1])]).cwiseMin(m_p[size_t(t[2])]);
-    const Vec hi = m_p[size_t(t[0])].cwiseMax(m_p[size_t(t[1])]).cwiseMax(m_p[size_t(t[2])]);
+    const FaceBox box(m_p, t);
     forCells(face, [&](std::size_t cell) {
         for (int entry = m_heads[cell]; entry >= 0 && !done;
              entry = m_entries[size_t(entry)].next) {
             const int other = m_entries[size_t(entry)].face;
             if (other == face || !isLive(other) || !firstVisit(other))
                 continue;
-            // Faces whose boxes do not overlap cannot cross: most of a cell's faces, and the
-            // exact test costs up to six segment-triangle tests.
             const SkinFace &u = m_f[size_t(other)];
-            const Vec &a = m_p[size_t(u[0])], &b = m_p[size_t(u[1])], &c = m_p[size_t(u[2])];
-            if ((a.cwiseMax(b).cwiseMax(c).array() < lo.array()).any()
-                || (a.cwiseMin(b).cwiseMin(c).array() > hi.array()).any())
-                continue;
-            if (trianglesIntersect(m_p, t, u))
+            if (box.mayMeet(m_p, u) && trianglesIntersect(m_p, t, u))
                 done = hit(other);
         }
     });

@@ -38,6 +38,23 @@ inline Eigen::Vector3d faceNormal(const std::vector<Eigen::Vector3d> &points, co
     return (points[size_t(f[1])] - a).cross(points[size_t(f[2])] - a);
 }
 
+// Face f's bounding box.
+struct FaceBox
+{
+    Eigen::Vector3d lo, hi;
+    FaceBox(const std::vector<Eigen::Vector3d> &points, const SkinFace &f)
+        : lo(points[size_t(f[0])].cwiseMin(points[size_t(f[1])]).cwiseMin(points[size_t(f[2])]))
+        , hi(points[size_t(f[0])].cwiseMax(points[size_t(f[1])]).cwiseMax(points[size_t(f[2])]))
+    {}
+    // Could face g cross the face of this box? Not if their boxes are apart: a test that spares
+    // trianglesIntersect() (up to six segment-triangle tests) most of the faces near a face.
+    bool mayMeet(const std::vector<Eigen::Vector3d> &points, const SkinFace &g) const
+    {
+        const FaceBox other(points, g);
+        return !((other.hi.array() < lo.array()).any() || (other.lo.array() > hi.array()).any());
+    }
+};
+
 // Enclosed (signed) volume, world units cubed; positive for an outward-oriented closed mesh.
 double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces);
