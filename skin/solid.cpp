@@ -150,11 +150,6 @@ bool SkinSolid::isSmoothNeighbour(int a, int b) const
     return ball == c0 || ball == c1;
 }
 
-double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) const
-{
-    return primitiveDistance(prim, p, nullptr);
-}
-
 double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::Vector3d *grad) const
 {
     const auto sphere = [&](const SkinBall &b) {

@@ -106,4 +106,26 @@ private:
     std::vector<int> m_cellPrims;
 };
 
+// Inline: the skin asks it millions of times, mostly from loops over the primitives near a point
+// in other files. The same as the gradient's version below without the gradient.
+inline double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) const
+{
+    const auto sphere
+        = [&](const SkinBall &b) { return (p - b.center).norm() - m_alpha * b.radius; };
+    if (!isCone(prim))
+        return sphere(m_balls[size_t(prim)]);
+    const ConeFrame &f = m_frames[size_t(prim - ballCount())];
+    const Eigen::Vector3d v = p - f.a;
+    const double x = v.dot(f.u);
+    const Eigen::Vector3d radial = v - x * f.u;
+    const double y = radial.norm();
+    // Coordinate along the side's generatrix, 0 at A's tangent circle, d*cb at B's.
+    const double q = x * f.cb - y * f.sb;
+    if (q < 0)
+        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].first)]);
+    if (q > f.d * f.cb)
+        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].second)]);
+    return x * f.sb + y * f.cb - f.ra;
+}
+
 } // namespace nereid
