@@ -126,30 +126,6 @@ std::int64_t SkinSolid::cellKey(const Eigen::Vector3d &p) const
                     std::int64_t(std::floor(p.z() / m_cell)));
 }
 
-std::pair<int, int> SkinSolid::coneBalls(int prim) const
-{
-    if (prim < ballCount())
-        return {prim, prim};
-    return m_links[size_t(prim - ballCount())];
-}
-
-double SkinSolid::primitiveRadius(int prim) const
-{
-    const auto [a, b] = coneBalls(prim);
-    return m_alpha * std::min(m_balls[size_t(a)].radius, m_balls[size_t(b)].radius);
-}
-
-bool SkinSolid::isSmoothNeighbour(int a, int b) const
-{
-    if (a == b)
-        return true;
-    if (isCone(a) == isCone(b))
-        return false;
-    const int ball = isCone(a) ? b : a;
-    const auto [c0, c1] = coneBalls(isCone(a) ? a : b);
-    return ball == c0 || ball == c1;
-}
-
 double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::Vector3d *grad) const
 {
     const auto sphere = [&](const SkinBall &b) {

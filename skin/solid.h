@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
 #include <cstdint>
 #include <vector>
 
@@ -105,6 +107,31 @@ private:
     std::vector<std::uint32_t> m_cellStart;
     std::vector<int> m_cellPrims;
 };
+
+// Inline, as the next: asked per primitive in loops all over the skin.
+inline std::pair<int, int> SkinSolid::coneBalls(int prim) const
+{
+    if (prim < ballCount())
+        return {prim, prim};
+    return m_links[size_t(prim - ballCount())];
+}
+
+inline double SkinSolid::primitiveRadius(int prim) const
+{
+    const auto [a, b] = coneBalls(prim);
+    return m_alpha * std::min(m_balls[size_t(a)].radius, m_balls[size_t(b)].radius);
+}
+
+inline bool SkinSolid::isSmoothNeighbour(int a, int b) const
+{
+    if (a == b)
+        return true;
+    if (isCone(a) == isCone(b))
+        return false;
+    const int ball = isCone(a) ? b : a;
+    const auto [c0, c1] = coneBalls(isCone(a) ? a : b);
+    return ball == c0 || ball == c1;
+}
 
 // Inline: the skin asks it millions of times, mostly from loops over the primitives near a point
 // in other files. The same as the gradient's version below without the gradient.
