@@ -15,14 +15,6 @@ std::int64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z)
     return ((x & mask) << 42) | ((y & mask) << 21) | (z & mask);
 }
 
-// Any unit vector perpendicular to unit u.
-Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d &u)
-{
-    const Eigen::Vector3d a
-        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    return (a - a.dot(u) * u).normalized();
-}
-
 } // namespace
 
 SkinSolid::SkinSolid(const SkinInput &input, double alpha)
@@ -124,38 +116,6 @@ std::int64_t SkinSolid::cellKey(const Eigen::Vector3d &p) const
     return packCell(std::int64_t(std::floor(p.x() / m_cell)),
                     std::int64_t(std::floor(p.y() / m_cell)),
                     std::int64_t(std::floor(p.z() / m_cell)));
-}
-
-double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p, Eigen::Vector3d *grad) const
-{
-    const auto sphere = [&](const SkinBall &b) {
-        const Eigen::Vector3d v = p - b.center;
-        const double len = v.norm();
-        if (grad)
-            *grad = len > 0 ? Eigen::Vector3d(v / len) : Eigen::Vector3d::UnitZ();
-        return len - m_alpha * b.radius;
-    };
-    if (!isCone(prim))
-        return sphere(m_balls[size_t(prim)]);
-
-    const ConeFrame &f = m_frames[size_t(prim - ballCount())];
-    const Eigen::Vector3d &u = f.u;
-    const double ra = f.ra, sb = f.sb, cb = f.cb;
-    const Eigen::Vector3d v = p - f.a;
-    const double x = v.dot(u);
-    const Eigen::Vector3d radial = v - x * u;
-    const double y = radial.norm();
-    // Coordinate along the side's generatrix, 0 at A's tangent circle, d*cb at B's.
-    const double q = x * cb - y * sb;
-    if (q < 0)
-        return sphere(m_balls[size_t(coneBalls(prim).first)]);
-    if (q > f.d * cb)
-        return sphere(m_balls[size_t(coneBalls(prim).second)]);
-    if (grad) {
-        const Eigen::Vector3d w = y > 1e-300 ? Eigen::Vector3d(radial / y) : anyPerpendicular(u);
-        *grad = sb * u + cb * w;
-    }
-    return x * sb + y * cb - ra;
 }
 
 double SkinSolid::distance(const Eigen::Vector3d &p, int *nearestPrim) const

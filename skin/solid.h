@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
-
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -134,11 +134,18 @@ inline bool SkinSolid::isSmoothNeighbour(int a, int b) const
 }
 
 // Inline: the skin asks it millions of times, mostly from loops over the primitives near a point
-// in other files. The same as the gradient's version below without the gradient.
-inline double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) const
+// in other files (without the gradient, whose branches then fold away).
+inline double SkinSolid::primitiveDistance(int prim,
+                                           const Eigen::Vector3d &p,
+                                           Eigen::Vector3d *grad) const
 {
-    const auto sphere
-        = [&](const SkinBall &b) { return (p - b.center).norm() - m_alpha * b.radius; };
+    const auto sphere = [&](const SkinBall &b) {
+        const Eigen::Vector3d v = p - b.center;
+        const double len = v.norm();
+        if (grad)
+            *grad = len > 0 ? Eigen::Vector3d(v / len) : Eigen::Vector3d::UnitZ();
+        return len - m_alpha * b.radius;
+    };
     if (!isCone(prim))
         return sphere(m_balls[size_t(prim)]);
     const ConeFrame &f = m_frames[size_t(prim - ballCount())];
@@ -149,10 +156,23 @@ inline double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) c
     // Coordinate along the side's generatrix, 0 at A's tangent circle, d*cb at B's.
     const double q = x * f.cb - y * f.sb;
     if (q < 0)
-        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].first)]);
+        return sphere(m_balls[size_t(coneBalls(prim).first)]);
     if (q > f.d * f.cb)
-        return sphere(m_balls[size_t(m_links[size_t(prim - ballCount())].second)]);
+        return sphere(m_balls[size_t(coneBalls(prim).second)]);
+    if (grad) {
+        // On the axis any direction across it will do.
+        const Eigen::Vector3d a
+            = std::abs(f.u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+        const Eigen::Vector3d w
+            = y > 1e-300 ? Eigen::Vector3d(radial / y) : (a - a.dot(f.u) * f.u).normalized();
+        *grad = f.sb * f.u + f.cb * w;
+    }
     return x * f.sb + y * f.cb - f.ra;
+}
+
+inline double SkinSolid::primitiveDistance(int prim, const Eigen::Vector3d &p) const
+{
+    return primitiveDistance(prim, p, nullptr);
 }
 
 } // namespace nereid
