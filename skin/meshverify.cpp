@@ -151,10 +151,8 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     std::vector<double> lowX(n);
     for (std::size_t i = 0; i < n; ++i)
         lowX[i] = box[i].lo[0];
-    const std::size_t tasks = (cellCount + kCellsPerTask - 1) / kCellsPerTask;
-    parallelTasks(tasks, [&](std::size_t task, int) {
-        const std::size_t end = std::min(cellCount, (task + 1) * kCellsPerTask);
-        for (std::size_t c = task * kCellsPerTask; c < end; ++c)
+    parallelBlocks(cellCount, kCellsPerTask, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for (std::size_t c = begin; c < end; ++c)
             std::sort(members.begin() + long(start[c]),
                       members.begin() + long(start[c + 1]),
                       [&](std::uint32_t i, std::uint32_t j) {
@@ -165,6 +163,7 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     std::atomic<std::size_t> found{0};
     std::vector<std::vector<std::pair<int, int>>> perWorker(
         static_cast<std::size_t>(skinThreads()));
+    const std::size_t tasks = (cellCount + kCellsPerTask - 1) / kCellsPerTask;
     parallelTasks(tasks, [&](std::size_t task, int worker) {
         auto &out = perWorker[std::size_t(worker)];
         const std::size_t end = std::min(cellCount, (task + 1) * kCellsPerTask);
