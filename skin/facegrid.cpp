@@ -57,7 +57,7 @@ double FaceGrid::typicalCell(const std::vector<Vec> &points, const std::vector<S
 
 void FaceGrid::insert(int face)
 {
-    forCells(face, [&](std::size_t cell) {
+    forCells(FaceBox(m_p, m_f[size_t(face)]), [&](std::size_t cell) {
         m_entries.push_back({face, m_heads[cell]});
         m_heads[cell] = int(m_entries.size()) - 1;
     });
@@ -142,9 +142,8 @@ bool FaceGrid::isLive(int face) const
 }
 
 template<typename F>
-void FaceGrid::forCells(int face, F &&f) const
+void FaceGrid::forCells(const FaceBox &box, F &&f) const
 {
-    const FaceBox box(m_p, m_f[size_t(face)]);
     const Vec &lo = box.lo, &hi = box.hi;
     const std::int64_t x0 = m_grid.coordinate(lo.x(), 0), x1 = m_grid.coordinate(hi.x(), 0);
     const std::int64_t y0 = m_grid.coordinate(lo.y(), 1), y1 = m_grid.coordinate(hi.y(), 1);
@@ -162,7 +161,7 @@ void FaceGrid::forCrossings(int face, Hit &&hit)
     bool done = false;
     const SkinFace &t = m_f[size_t(face)];
     const FaceBox box(m_p, t);
-    forCells(face, [&](std::size_t cell) {
+    forCells(box, [&](std::size_t cell) {
         for (int entry = m_heads[cell]; entry >= 0 && !done;
              entry = m_entries[size_t(entry)].next) {
             const int other = m_entries[size_t(entry)].face;

@@ -2,6 +2,7 @@
 
 #include "skin/ballpivoting.h"
 #include "skin/densegrid.h"
+#include "skin/meshchecks.h"
 
 #include <Eigen/Core>
 
@@ -50,9 +51,9 @@ private:
     void startVisit();
     bool firstVisit(int face);
     bool isLive(int face) const;
-    // Calls f(cell) for each cell of the face's current box.
+    // Calls f(cell) for each cell of a face's box.
     template<typename F>
-    void forCells(int face, F &&f) const;
+    void forCells(const FaceBox &box, F &&f) const;
     // Calls hit(other) for each other face `face` crosses, until it returns true.
     template<typename Hit>
     void forCrossings(int face, Hit &&hit);
