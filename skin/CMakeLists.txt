@@ -32,6 +32,7 @@ add_library(nereid_skin STATIC
     skinmesh.h
     skinscheduler.cpp skinscheduler.h
     solid.cpp solid.h
+    solidvolume.cpp solidvolume.h
     unionfind.h
     volumesearch.cpp volumesearch.h
 )

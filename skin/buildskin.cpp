@@ -12,6 +12,7 @@
 #include "skin/sampling.h"
 #include "skin/slivercollapse.h"
 #include "skin/solid.h"
+#include "skin/solidvolume.h"
 #include "skin/trimeshbuild.h"
 #include "skin/volumesearch.h"
 
@@ -42,11 +43,26 @@ bool isCancelled(const std::atomic<bool> *cancel)
 
 // Remesh a verified mesh when the alpha search moved alpha by more than this (relative).
 constexpr double kRemeshAlphaChange = 0.03;
+// The first guess of alpha: the spacing of SolidVolume's rays relative to the balls' median
+// radius (the volume is then within about 0.2%; alpha within 0.05%), and the share of the
+// solid's volume the mesh encloses (its samples' lift makes it a little more: 1.001 to 1.006 on
+// the built-in creatures).
+constexpr double kVolumeRaySpacing = 0.25;
+constexpr double kMeshVolumeShare = 1.006;
 // Ball radius of the pivoting, relative to the local sample spacing.
 constexpr double kPivotFactor = 1.3;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
+
+double medianRadius(const SkinInput &input)
+{
+    std::vector<double> radii;
+    for (const SkinBall &b : input.balls)
+        radii.push_back(b.radius);
+    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
+    return radii[radii.size() / 2];
+}
 
 // Samples, faces over the used samples only, and pass statistics.
 struct Surface
@@ -82,7 +98,6 @@ Surface meshSurface(SkinSolid &solid,
                     double resolution,
                     SkinTimings &t,
                     const std::atomic<bool> *cancel,
-                    bool refine = true,
                     bool searchEverywhere = false)
 {
     Surface s;
@@ -220,7 +235,7 @@ Surface meshSurface(SkinSolid &solid,
     // Where pivoting or hole closing left the mesh coarse or off the solid, refine it there.
     t.closing += msSince(t0);
     t0 = Clock::now();
-    if (refine && holes.unclosed == 0) {
+    if (holes.unclosed == 0) {
         const RefineStats refined
             = refineMesh(solid, s.samples, points, s.faces, resolution, cancel);
         if (debug)
@@ -289,21 +304,10 @@ SkinMesh buildSkin(const SkinInput &input,
     Surface surface;
     std::vector<Eigen::Vector3d> points;
     if (options.preserveVolume && options.alphaHint <= 0 && !input.links.empty()) {
-        // First guess of alpha from a coarse mesh (a quarter of the samples), so the real mesh
-        // is sampled close to the alpha it will end at.
-        solid.setAlpha(alpha);
-        SkinTimings coarseTimings;
-        Surface coarse = meshSurface(solid, 0.5 * options.resolution, coarseTimings, cancel, false);
-        if (isCancelled(cancel)) {
-            out.cancelled = true;
-            return out;
-        }
-        if (!coarse.faces.empty()) {
-            const AlphaSearch guess = searchAlpha(
-                solid, coarse.samples, coarse.faces, out.targetVolume, points, 1e-3, 1.1, cancel);
-            if (guess.converged && std::isfinite(guess.alpha))
-                alpha = guess.alpha;
-        }
+        // First guess of alpha from the solid's own volume (no mesh yet), so the mesh is
+        // sampled close to the alpha it will end at.
+        alpha = estimateAlpha(
+            SolidVolume(solid, kVolumeRaySpacing * medianRadius(input)), out.targetVolume, 1.0);
         out.timings.estimate = msSince(start);
     }
     std::optional<Surface> kept;
@@ -325,7 +329,7 @@ SkinMesh buildSkin(const SkinInput &input,
         const double passResolution = options.resolution * kPassResolution[pass];
         // After a mesh that failed the checks, crossings are looked for over the whole mesh.
         const bool searchEverywhere = pass > 0 && !out.watertight;
-        surface = meshSurface(solid, passResolution, out.timings, cancel, true, searchEverywhere);
+        surface = meshSurface(solid, passResolution, out.timings, cancel, searchEverywhere);
         if (isCancelled(cancel)) {
             out.cancelled = true;
             return out;

@@ -18,7 +18,7 @@ using SkinTriMesh = OpenMesh::TriMesh_ArrayKernelT<SkinMeshTraits>;
 // Wall-clock time of each stage of buildSkin, in milliseconds.
 struct SkinTimings
 {
-    double estimate = 0;   // the coarse pre-pass that guesses alpha (no alphaHint given)
+    double estimate = 0;   // the first guess of alpha from the solid's volume (no alphaHint)
     double sampling = 0;   // candidates, coverage, crease points, thinning
     double repulsion = 0;  // relaxation of the samples near seams
     double pivoting = 0;   // ball pivoting

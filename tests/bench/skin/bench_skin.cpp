@@ -248,7 +248,7 @@ void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
     buildCounters(state, last);
 }
 
-// End to end from scratch (no hint: a coarse pre-pass guesses alpha first).
+// End to end from scratch (no hint: alpha is first guessed from the solid's volume).
 void BM_BuildSkinOctopusCold(benchmark::State &state)
 {
     const SkinInput in = testing::octopus();
