@@ -55,15 +55,6 @@ constexpr double kPivotFactor = 1.3;
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
 
-double medianRadius(const SkinInput &input)
-{
-    std::vector<double> radii;
-    for (const SkinBall &b : input.balls)
-        radii.push_back(b.radius);
-    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
-    return radii[radii.size() / 2];
-}
-
 // Samples, faces over the used samples only, and pass statistics.
 struct Surface
 {
@@ -305,9 +296,10 @@ SkinMesh buildSkin(const SkinInput &input,
     std::vector<Eigen::Vector3d> points;
     if (options.preserveVolume && options.alphaHint <= 0 && !input.links.empty()) {
         // First guess of alpha from the solid's own volume (no mesh yet), so the mesh is
-        // sampled close to the alpha it will end at.
-        alpha = estimateAlpha(
-            SolidVolume(solid, kVolumeRaySpacing * medianRadius(input)), out.targetVolume, 1.0);
+        // sampled close to the alpha it will end at. The mesh encloses 0.1 to 0.6% more than
+        // the solid (its samples' lift), so the guess is 0.05 to 0.2% high on the built-in
+        // creatures: far inside kRemeshAlphaChange.
+        alpha = guessAlpha(solid, out.targetVolume);
         out.timings.estimate = msSince(start);
     }
     std::optional<Surface> kept;

@@ -294,4 +294,15 @@ double estimateAlpha(const SolidVolume &volume, double target, double maxAlpha, 
     return alpha;
 }
 
+double guessAlpha(const SkinSolid &solid, double target, double maxAlpha)
+{
+    if (solid.ballCount() == 0)
+        return maxAlpha;
+    std::vector<double> radii;
+    for (int i = 0; i < solid.ballCount(); ++i)
+        radii.push_back(solid.ball(i).radius);
+    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
+    return estimateAlpha(SolidVolume(solid, 0.25 * radii[radii.size() / 2]), target, maxAlpha);
+}
+
 } // namespace nereid

@@ -63,4 +63,9 @@ double estimateAlpha(const SolidVolume &volume,
                      double maxAlpha,
                      double tolerance = 1e-3);
 
+// The guess buildSkin makes without a hint: estimateAlpha() with rays a quarter of the balls'
+// median radius apart (the volume is then within about 0.2% on the built-in creatures, and the
+// octopus takes about 2.5 ms).
+double guessAlpha(const SkinSolid &solid, double target, double maxAlpha = 1.0);
+
 } // namespace nereid

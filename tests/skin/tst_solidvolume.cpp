@@ -1,8 +1,10 @@
 // SolidVolume (the solid's volume without a mesh, for the first guess of alpha) against exact
 // volumes: a ball, and round cones whose hull is two spherical caps and a frustum, at several
 // alphas and axis directions; and against a stratified sampling of the solid's own signed
-// distance for seeded random creatures of every shape. estimateAlpha() lands on the target.
+// distance for seeded random creatures of every shape. estimateAlpha() lands on the target, and
+// buildSkin's guess near the alpha its mesh ends at.
 
+#include "skin/buildskin.h"
 #include "skin/solid.h"
 #include "skin/solidvolume.h"
 
@@ -178,6 +180,13 @@ void TestSolidVolume::randomCreatures()
     QVERIFY(std::abs(volume.at(alpha) / target - 1) <= 1e-4);
     // Beyond what alpha 1 holds: alpha 1.
     QCOMPARE(estimateAlpha(volume, 1.5 * volume.at(1.0), 1.0), 1.0);
+    // buildSkin's guess lands within 1% of the alpha its mesh ends at (it samples the solid
+    // there, and re-meshes if the search moves alpha 3%).
+    const SkinMesh skin = buildSkin(*input, {});
+    QVERIFY(skin.watertight);
+    const double guess = guessAlpha(solid, solid.targetVolume());
+    QVERIFY2(std::abs(guess / skin.alpha - 1) < 0.01,
+             qPrintable(QStringLiteral("guess %1, final %2").arg(guess).arg(skin.alpha)));
 }
 
 QTEST_APPLESS_MAIN(TestSolidVolume)

@@ -13,6 +13,7 @@
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
+#include "skin/solidvolume.h"
 #include "skin/volumesearch.h"
 
 #include "model/documentio.h"
@@ -171,6 +172,20 @@ void BM_VolumeSearch(benchmark::State &state)
     }
 }
 
+// The first guess of alpha a build without a hint makes: the solid's volume by rays, and the
+// secant steps on it.
+void BM_AlphaEstimate(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    const SkinSolid solid(p.input, 1.0);
+    double alpha = 0;
+    for (auto _ : state) {
+        alpha = guessAlpha(solid, solid.targetVolume());
+        benchmark::DoNotOptimize(alpha);
+    }
+    state.counters["alpha"] = alpha;
+}
+
 void BM_Checks(benchmark::State &state)
 {
     const Prepared &p = prepared();
@@ -270,6 +285,7 @@ BENCHMARK(BM_Pivoting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HoleClosing)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Refinement)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VolumeSearch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AlphaEstimate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Checks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChecksReference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersections)->Unit(benchmark::kMillisecond);
