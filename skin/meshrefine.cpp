@@ -299,7 +299,89 @@ private:
             return true;
         // The edge opposite the smallest barycentric coordinate is the nearest.
         const int k = b0 <= b1 && b0 <= b2 ? 1 : (b1 <= b2 ? 2 : 0);
-        return refineEdge(t[size_t(k)], t[size_t((k + 1) % 3)], touched, &s);
+        if (refineEdge(t[size_t(k)], t[size_t((k + 1) % 3)], touched, &s))
+            return true;
+        // Where a split leaves a sliver or folds (s lies deep under a face that spans a pit,
+        // say), s becomes the centre of a star over the face and its neighbours, or over the
+        // nearest edge's two faces and theirs: the neighbours' far corners join it directly.
+        const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+        const int across = faceOf(b, a);
+        return (across >= 0 && insertStar(withNeighbours({f, across}), s, touched))
+               || insertStar(withNeighbours({f}), s, touched);
+    }
+
+    // Faces `faces` and every face across one of their edges, each once.
+    std::vector<int> withNeighbours(const std::vector<int> &faces) const
+    {
+        std::vector<int> region = faces;
+        for (int f : faces)
+            for (int k = 0; k < 3; ++k) {
+                const SkinFace &t = m_f[size_t(f)];
+                const int across = faceOf(t[size_t((k + 1) % 3)], t[size_t(k)]);
+                if (across >= 0)
+                    region.push_back(across);
+            }
+        sortUnique(region);
+        return region;
+    }
+
+    // Replaces the faces of `region` by a fan from the new vertex s to their boundary, if that
+    // is a single loop through distinct vertices that holds all of theirs (the region is a
+    // disk without inner vertices) and the fan is acceptable (replace()).
+    bool insertStar(const std::vector<int> &region, const SkinSample &s, std::vector<int> &touched)
+    {
+        // The boundary: the directed edges of the region whose reverse it does not hold, each
+        // found from its start vertex.
+        std::vector<std::pair<int, int>> boundary;
+        Vec reference = Vec::Zero();
+        for (int f : region) {
+            const SkinFace &t = m_f[size_t(f)];
+            reference += nereid::faceNormal(m_p, t);
+            for (int k = 0; k < 3; ++k) {
+                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                const int back = faceOf(b, a);
+                if (std::find(region.begin(), region.end(), back) == region.end())
+                    boundary.emplace_back(a, b);
+            }
+        }
+        if (boundary.size() < 3 || reference.squaredNorm() <= 0)
+            return false;
+        std::sort(boundary.begin(), boundary.end());
+        for (size_t i = 1; i < boundary.size(); ++i)
+            if (boundary[i].first == boundary[i - 1].first)
+                return false; // a vertex twice on the boundary: not a disk
+        std::vector<int> loop{boundary.front().first};
+        while (loop.size() <= boundary.size()) {
+            const auto next
+                = std::lower_bound(boundary.begin(),
+                                   boundary.end(),
+                                   std::pair{loop.back(), std::numeric_limits<int>::min()});
+            if (next == boundary.end() || next->first != loop.back())
+                return false;
+            if (next->second == loop.front())
+                break;
+            loop.push_back(next->second);
+        }
+        if (loop.size() != boundary.size())
+            return false; // more than one loop
+        // A vertex inside the region would be left without faces: not a star over it.
+        for (int f : region)
+            for (int v : m_f[size_t(f)])
+                if (std::find(loop.begin(), loop.end(), v) == loop.end())
+                    return false;
+        const int m = int(m_p.size());
+        m_p.push_back(s.position);
+        m_s.push_back(s);
+        std::vector<SkinFace> fan;
+        for (size_t i = 0; i < loop.size(); ++i)
+            fan.push_back({loop[i], loop[(i + 1) % loop.size()], m});
+        if (!replace(region, fan, std::vector<Vec>(fan.size(), reference.normalized()), &touched)) {
+            m_p.pop_back();
+            m_s.pop_back();
+            return false;
+        }
+        ++stats.splits;
+        return true;
     }
 
     bool splitFace(int f, const SkinSample &s, std::vector<int> &touched)
