@@ -3,7 +3,9 @@
 // creature at its second pose of the property tests with PROBE_POSE=1). A
 // diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
 // for compare_open3d.py; PROBE_NEAR=1 lists the mesh vertices nearest the worst point of the
-// solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh).
+// solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh);
+// PROBE_BALLS=1 prints the balls and links, and the primitives near each worst point by their
+// balls (two that share no ball there: a gap or tunnel between parts of the creature).
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -59,6 +61,17 @@ int main(int argc, char **argv)
             const char *frame = std::getenv("PROBE_FRAME");
             in = skinInputFromPose(graph, evaluatePose(graph, frame ? std::atof(frame) : 0));
         }
+    }
+    if (std::getenv("PROBE_BALLS")) {
+        for (size_t i = 0; i < in.balls.size(); ++i)
+            std::printf("ball %zu (%.4f %.4f %.4f) r %.4f\n",
+                        i,
+                        in.balls[i].center.x(),
+                        in.balls[i].center.y(),
+                        in.balls[i].center.z(),
+                        in.balls[i].radius);
+        for (const auto &[a, b] : in.links)
+            std::printf("link %d %d\n", a, b);
     }
     SkinOptions options;
     if (argc > arg)
@@ -117,6 +130,22 @@ int main(int argc, char **argv)
         std::printf("distance solid->mesh %.4f at %s\n",
                     d.solidToMesh,
                     testing::describePoint(solid, in, d.worstSolidPoint).c_str());
+        if (std::getenv("PROBE_BALLS")) {
+            // The primitives near each worst point, by their balls: where two of them share no
+            // ball, the point lies in a gap or tunnel between parts of the creature.
+            for (const Eigen::Vector3d &q : {d.worstMeshPoint, d.worstSolidPoint}) {
+                std::printf("  near (%.3f %.3f %.3f):", q.x(), q.y(), q.z());
+                const double r = solid.localRadius(q);
+                for (int prim = 0; prim < solid.primitiveCount(); ++prim) {
+                    const double dist = solid.primitiveDistance(prim, q);
+                    if (std::abs(dist) < 0.4 * r) {
+                        const auto [a, b] = solid.coneBalls(prim);
+                        std::printf(" %d-%d (%.2f)", a, b, dist / r);
+                    }
+                }
+                std::printf("\n");
+            }
+        }
         {
             double deepest = 0;
             size_t at = 0;
