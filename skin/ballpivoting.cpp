@@ -388,7 +388,6 @@ private:
             markBoundary(e);
             return;
         }
-        const double orbit = std::sqrt(orbit2);
         // The ball of face (a, b, opposite) for this edge's radius, where it fits.
         Vec start = e.center;
         ballCenter(pa, pb, m_points[size_t(e.opposite)], r, &start);
@@ -408,10 +407,14 @@ private:
             // A ball of radius r through a and b has its centre on a circle of radius
             // `orbit` round the edge; it can touch k only if k is within r of that circle (the
             // cheap half of what ballCenter() decides).
+            // Without a root: (across - orbit)^2 + along^2 <= r^2 is
+            // |v|^2 + orbit^2 - r^2 <= 2 orbit across, with across^2 = |v|^2 - along^2.
             const Vec v = pk - m;
             const double along = v.dot(axis);
-            const double across = std::sqrt(std::max(0.0, v.squaredNorm() - along * along));
-            if ((across - orbit) * (across - orbit) + along * along > r * r * (1 + 1e-9))
+            const double v2 = v.squaredNorm();
+            const double lhs = v2 + orbit2 - r * r * (1 + 1e-9);
+            // (r^2 (1 + 1e-9): the old test's margin, so that ties fall as they did.)
+            if (lhs > 0 && lhs * lhs > 4 * orbit2 * std::max(0.0, v2 - along * along))
                 continue;
             // The new face is (b, a, k).
             const Vec bk = pk - pb;
