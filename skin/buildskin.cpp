@@ -43,12 +43,6 @@ bool isCancelled(const std::atomic<bool> *cancel)
 
 // Remesh a verified mesh when the alpha search moved alpha by more than this (relative).
 constexpr double kRemeshAlphaChange = 0.03;
-// The first guess of alpha: the spacing of SolidVolume's rays relative to the balls' median
-// radius (the volume is then within about 0.2%; alpha within 0.05%), and the share of the
-// solid's volume the mesh encloses (its samples' lift makes it a little more: 1.001 to 1.006 on
-// the built-in creatures).
-constexpr double kVolumeRaySpacing = 0.25;
-constexpr double kMeshVolumeShare = 1.006;
 // Ball radius of the pivoting, relative to the local sample spacing.
 constexpr double kPivotFactor = 1.3;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away

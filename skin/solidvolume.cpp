@@ -13,6 +13,8 @@ namespace {
 
 // The axes of the rays' frame: rays along z, laid out over x and y.
 constexpr int kU = 0, kV = 1, kAlong = 2;
+// The primitives' boxes may cover this many rays per ray the lattice may have, in all.
+constexpr double kMaxPairsPerRay = 20;
 
 struct Chord
 {
@@ -72,12 +74,35 @@ SolidVolume::SolidVolume(const SkinSolid &solid, double spacing, std::size_t max
     ballsBox(m_balls, &lo, &hi);
     const Eigen::Vector3d extent = hi - lo;
     m_spacing = std::max(spacing, 1e-9 * std::max(1.0, extent.maxCoeff()));
-    const auto lattice = [&](int k) { return std::max(1, int(std::ceil(extent[k] / m_spacing))); };
-    const double wanted = double(lattice(kU)) * double(lattice(kV));
-    if (wanted > double(std::max<std::size_t>(1, maxRays)))
-        m_spacing *= std::sqrt(wanted / double(maxRays)) * 1.0001;
-    m_columns = lattice(kU);
-    const int rows = lattice(kV);
+    // Widened until the lattice has at most maxRays rays and the primitives' boxes cover at most
+    // kMaxPairsPerRay times maxRays (many big balls stacked along the rays among small ones
+    // would otherwise ask for each a large patch of a fine lattice).
+    const auto lattice = [&](int k) { return std::max(1.0, std::ceil(extent[k] / m_spacing)); };
+    const auto boxRays = [&] {
+        double pairs = 0;
+        for (const Primitive &p : m_prims) {
+            const SkinBall &ba = m_balls[size_t(p.a)];
+            const SkinBall &bb = m_balls[size_t(p.b)];
+            double cells = 1;
+            for (int k : {kU, kV})
+                cells *= 1
+                         + (std::max(ba.center[k] + ba.radius, bb.center[k] + bb.radius)
+                            - std::min(ba.center[k] - ba.radius, bb.center[k] - bb.radius))
+                               / m_spacing;
+            pairs += cells;
+        }
+        return pairs;
+    };
+    const double rayLimit = double(std::max<std::size_t>(1, maxRays));
+    for (int widen = 0; widen < 64; ++widen) {
+        const double excess = std::max(lattice(kU) * lattice(kV) / rayLimit,
+                                       boxRays() / (kMaxPairsPerRay * rayLimit));
+        if (excess <= 1)
+            break;
+        m_spacing *= std::sqrt(excess) * 1.01;
+    }
+    m_columns = int(lattice(kU));
+    const int rows = int(lattice(kV));
     m_origin = Eigen::Vector2d(lo[kU] + 0.5 * m_spacing, lo[kV] + 0.5 * m_spacing);
 
     // Which rays each primitive's box (at alpha 1) spans: counted, then filled in primitive order.

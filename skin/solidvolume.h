@@ -25,6 +25,8 @@ public:
     double at(double alpha) const;
     double spacing() const { return m_spacing; }
     std::size_t rayCount() const { return m_rayStart.empty() ? 0 : m_rayStart.size() - 1; }
+    // The (ray, primitive) pairs at() looks at: its cost, and the lists' size.
+    std::size_t pairCount() const { return m_rayPrims.size(); }
 
 private:
     struct Primitive

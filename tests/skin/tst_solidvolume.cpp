@@ -89,6 +89,8 @@ private slots:
     void exactShapes();
     void randomCreatures_data();
     void randomCreatures();
+    void tinySpacing();
+    void stackedBigBalls();
 };
 
 void TestSolidVolume::exactShapes_data()
@@ -187,6 +189,45 @@ void TestSolidVolume::randomCreatures()
     const double guess = guessAlpha(solid, solid.targetVolume());
     QVERIFY2(std::abs(guess / skin.alpha - 1) < 0.01,
              qPrintable(QStringLiteral("guess %1, final %2").arg(guess).arg(skin.alpha)));
+}
+
+// A spacing far below the balls' size (ten million times under the extent: 10^15 rays asked)
+// is widened to the ray budget, and the volume stays right.
+void TestSolidVolume::tinySpacing()
+{
+    const SkinInput input = pair(1.0, 0.6, 1.5, Vec(1, 0.2, 0.1));
+    const SkinSolid solid(input, 1.0);
+    const SolidVolume volume(solid, 1e-7, 50000);
+    QVERIFY(volume.rayCount() <= 50000);
+    QVERIFY(volume.rayCount() > 40000);
+    const double exact = roundConeVolume(1.0, 0.6, 1.5);
+    QVERIFY2(std::abs(volume.at(1.0) / exact - 1) < 2e-3,
+             qPrintable(QStringLiteral("%1 against %2").arg(volume.at(1.0)).arg(exact)));
+}
+
+// Thirty balls in a row along the rays (SolidVolume tilts them off the longest axis by (0.29,
+// 0.17)), asked for at a spacing of a four-hundredth of their radius (as many small balls
+// elsewhere would make it): every ray meets every ball and cone, 11.5 million pairs, and the
+// spacing is widened until they fit the budget (20 per ray of the 200 000 allowed), the volume
+// still right (the row is one capsule).
+void TestSolidVolume::stackedBigBalls()
+{
+    const Vec along = Vec(1, 0.29, 0.17).normalized();
+    SkinInput input;
+    for (int i = 0; i < 30; ++i) {
+        input.balls.push_back({2.0 * i * along, 1.0});
+        if (i > 0)
+            input.links.push_back({i - 1, i});
+    }
+    const SkinSolid solid(input, 1.0);
+    const SolidVolume volume(solid, 0.0025);
+    QVERIFY2(
+        volume.pairCount() <= 20 * 200000,
+        qPrintable(
+            QStringLiteral("%1 pairs on %2 rays").arg(volume.pairCount()).arg(volume.rayCount())));
+    const double exact = kPi * 58 + 4.0 / 3 * kPi;
+    QVERIFY2(std::abs(volume.at(1.0) / exact - 1) < 2e-3,
+             qPrintable(QStringLiteral("%1 against %2").arg(volume.at(1.0)).arg(exact)));
 }
 
 QTEST_APPLESS_MAIN(TestSolidVolume)
