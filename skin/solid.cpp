@@ -9,6 +9,9 @@ namespace nereid {
 
 namespace {
 
+// See the constructor: the grid's cells per primitive, on average, at most.
+constexpr double kMaxCellsPerPrimitive = 2000;
+
 std::int64_t packCell(std::int64_t x, std::int64_t y, std::int64_t z)
 {
     constexpr std::int64_t mask = (std::int64_t(1) << 21) - 1;
@@ -50,15 +53,36 @@ SkinSolid::SkinSolid(const SkinInput &input, double alpha)
     m_cell = std::max(2.0 * radii[radii.size() / 2], 1e-9);
     m_margin = 0.5 * maxRadius;
 
-    // Hash every primitive's box at alpha = 1, grown by half its largest radius: count the
-    // primitives of each cell, then fill the cells in primitive order.
-    const auto forCellsOf = [&](int prim, auto &&visit) {
+    // Every primitive's box at alpha = 1, grown by half its largest radius, and the cells it
+    // covers.
+    const auto boxOf = [&](int prim) {
         const auto [a, b] = coneBalls(prim);
         const SkinBall &ba = m_balls[size_t(a)];
         const SkinBall &bb = m_balls[size_t(b)];
         const double grow = 1.5 * std::max(ba.radius, bb.radius);
-        const Eigen::Vector3d lo = ba.center.cwiseMin(bb.center).array() - grow;
-        const Eigen::Vector3d hi = ba.center.cwiseMax(bb.center).array() + grow;
+        return std::pair<Eigen::Vector3d, Eigen::Vector3d>{
+            ba.center.cwiseMin(bb.center).array() - grow,
+            ba.center.cwiseMax(bb.center).array() + grow};
+    };
+    const auto cellsOf = [&](int prim) {
+        const auto [lo, hi] = boxOf(prim);
+        return ((hi / m_cell).array().floor() - (lo / m_cell).array().floor() + 1).prod();
+    };
+    // Big balls among many small ones (whose median sets the cell) would cover millions of
+    // cells each: the cell doubles until they cover at most kMaxCellsPerPrimitive on average
+    // (the built-in creatures' cover 20 to 150).
+    for (int widen = 0; widen < 64; ++widen) {
+        double cells = 0;
+        for (int prim = 0; prim < primitiveCount(); ++prim)
+            cells += cellsOf(prim);
+        if (cells <= kMaxCellsPerPrimitive * primitiveCount())
+            break;
+        m_cell *= 2;
+    }
+
+    // Hash the boxes: count the primitives of each cell, then fill the cells in primitive order.
+    const auto forCellsOf = [&](int prim, auto &&visit) {
+        const auto [lo, hi] = boxOf(prim);
         const Eigen::Vector3d cl = (lo / m_cell).array().floor();
         const Eigen::Vector3d ch = (hi / m_cell).array().floor();
         for (auto x = std::int64_t(cl.x()); x <= std::int64_t(ch.x()); ++x)

@@ -33,6 +33,7 @@ private slots:
     void pairOfBalls_data();
     void pairOfBalls();
     void noPreserveVolume();
+    void bigBallsAmongTinyOnes();
     void cancelled();
     void exportFormats_data();
     void exportFormats();
@@ -230,6 +231,28 @@ void TestSkinChecks::pairOfBalls()
              qPrintable(QString::number(m.volume / m.targetVolume)));
     // Alpha shrinks the balls to pay for the hulls' volume (spec: 0 < alpha <= 1).
     QVERIFY(m.alpha > 0.5 && m.alpha < 1.0);
+}
+
+// Ten big balls in a chain and eleven tiny ones apart: the tiny ones' median set the solid's
+// grid cell, and each big ball covered over a hundred million cells of it (a build ran for
+// minutes and took 10 GB before the cell was widened). The skin is made and sound.
+void TestSkinChecks::bigBallsAmongTinyOnes()
+{
+    SkinInput in;
+    for (int i = 0; i < 10; ++i) {
+        in.balls.push_back({Eigen::Vector3d(4.0 * i, 0, 0), 2.0});
+        if (i > 0)
+            in.links.push_back({i - 1, i});
+    }
+    for (int k = 0; k < 11; ++k)
+        in.balls.push_back({Eigen::Vector3d(10.0 + 0.1 * k, 30, 0), 0.01});
+    const SkinSolid solid(in, 1.0);
+    QVERIFY(solid.distance(Eigen::Vector3d(0, 0, 0)) < -1.9);
+    QVERIFY(std::abs(solid.distance(Eigen::Vector3d(10.3, 30, 0.01))) < 1e-12);
+    const SkinMesh m = buildSkin(in, {});
+    QVERIFY(m.watertight);
+    QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3,
+             qPrintable(QString::number(m.volume / m.targetVolume)));
 }
 
 void TestSkinChecks::noPreserveVolume()
