@@ -19,27 +19,41 @@ namespace {
 constexpr double kCellsPerFace = 24;
 // How much larger, at a time.
 constexpr double kCellGrowth = 1.2;
+// The grid is built again, for the faces as they are then, once its entries have grown this many
+// times over (plus the floor) since it was built: a refinement that grades a mesh from large
+// faces down to small ones (a big ball beside small ones) crowded thousands of new faces into
+// the few cells chosen for the first ones. The skins of the examples stay far below it.
+constexpr std::size_t kRebuildGrowth = 4;
+constexpr std::size_t kRebuildFloor = 4096;
 } // namespace
 
 FaceGrid::FaceGrid(const std::vector<Vec> &points, const std::vector<SkinFace> &faces, double cell)
     : m_p(points)
     , m_f(faces)
 {
+    build(cell);
+}
+
+void FaceGrid::build(double cell)
+{
     Vec lo = Vec::Constant(std::numeric_limits<double>::max());
     Vec hi = Vec::Constant(std::numeric_limits<double>::lowest());
-    for (const Vec &p : points)
+    for (const Vec &p : m_p)
         if (p.allFinite()) {
             lo = lo.cwiseMin(p);
             hi = hi.cwiseMax(p);
         }
     if (!(lo.array() <= hi.array()).all())
         lo = hi = Vec::Zero();
-    m_grid = DenseGrid::over(lo, hi, cell, kCellsPerFace * double(faces.size()) + 64, kCellGrowth);
+    m_grid = DenseGrid::over(lo, hi, cell, kCellsPerFace * double(m_f.size()) + 64, kCellGrowth);
     m_heads.assign(m_grid.cellCount(), -1);
-    m_entries.reserve(faces.size() * 3);
-    for (size_t i = 0; i < faces.size(); ++i)
+    m_entries.clear();
+    m_entries.reserve(m_f.size() * 3);
+    m_rebuildAt = std::numeric_limits<std::size_t>::max(); // not while the faces go in
+    for (size_t i = 0; i < m_f.size(); ++i)
         if (isLive(int(i)))
             insert(int(i));
+    m_rebuildAt = kRebuildGrowth * m_entries.size() + kRebuildFloor;
 }
 
 double FaceGrid::typicalCell(const std::vector<Vec> &points, const std::vector<SkinFace> &faces)
@@ -57,6 +71,13 @@ double FaceGrid::typicalCell(const std::vector<Vec> &points, const std::vector<S
 
 void FaceGrid::insert(int face)
 {
+    if (m_entries.size() > m_rebuildAt) {
+        // The faces have changed so much (many new, small ones crowding the cells chosen for
+        // the first ones, and stale entries of every edit): start again from the faces as they
+        // are, with the cell that suits them now. This also lists `face`.
+        build(typicalCell(m_p, m_f));
+        return;
+    }
     forCells(FaceBox(m_p, m_f[size_t(face)]), [&](std::size_t cell) {
         m_entries.push_back({face, m_heads[cell]});
         m_heads[cell] = int(m_entries.size()) - 1;

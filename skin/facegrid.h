@@ -19,7 +19,8 @@ namespace nereid {
 // faces taken back) are skipped. Each cell is a list threaded through one flat array, headed
 // from a dense array over the points' bounding box at construction (a vector per cell made
 // building the grid a third of the refinement's time, a hash table of heads still half of its
-// set-up); points that move off that box count in its border cells.
+// set-up); points that move off that box count in its border cells. Once the entries have grown
+// several times over, the grid is built again for the faces as they are.
 class FaceGrid
 {
 public:
@@ -36,6 +37,8 @@ public:
 
     // Lists `face` in the cells of its current box.
     void insert(int face);
+    // The cells' side now.
+    double cell() const { return m_grid.cell; }
 
     // Does `face` cross some other face (trianglesIntersect())?
     bool crosses(int face);
@@ -47,6 +50,8 @@ public:
     int nearestFace(const Eigen::Vector3d &x, const Eigen::Vector3d &normal, double *distance);
 
 private:
+    // Lists every live face anew in cells of side `cell` (made larger as the constructor says).
+    void build(double cell);
     // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
     void startVisit();
     bool firstVisit(int face);
@@ -70,6 +75,7 @@ private:
     std::vector<Entry> m_entries;
     std::vector<int> m_seen;
     int m_stamp = 0;
+    std::size_t m_rebuildAt = 0; ///< insert() builds the grid again past this many entries
 };
 
 } // namespace nereid

@@ -36,6 +36,7 @@ private slots:
     void neighbourLists();
     void faceGrid_data();
     void faceGrid();
+    void faceGridRebuilt();
 };
 
 void TestSkinIndexes::edgeMaps_data()
@@ -223,6 +224,40 @@ void TestSkinIndexes::neighbourLists()
         QVERIFY(total > std::size_t(count) / std::size_t(std::max(1, silentEvery)));
 }
 
+namespace {
+
+// Every face's crossings (or every stride-th face's) through the grid against a test of every
+// pair; returns how many there are (0 and a failure recorded if they differ).
+int crossingsMatch(FaceGrid &grid,
+                   const std::vector<Vec> &points,
+                   const std::vector<SkinFace> &soup,
+                   size_t stride = 1)
+{
+    int crossings = 0;
+    for (size_t f = 0; f < soup.size(); f += stride) {
+        std::vector<int> got;
+        grid.crossingFaces(int(f), got);
+        std::sort(got.begin(), got.end());
+        std::vector<int> expected;
+        for (size_t g = 0; g < soup.size(); ++g)
+            if (g != f && trianglesIntersect(points, soup[f], soup[g]))
+                expected.push_back(int(g));
+        if (got != expected || grid.crosses(int(f)) != !expected.empty()) {
+            QTest::qFail(qPrintable(QStringLiteral("face %1: %2 crossings found, %3 expected")
+                                        .arg(f)
+                                        .arg(got.size())
+                                        .arg(expected.size())),
+                         __FILE__,
+                         __LINE__);
+            return 0;
+        }
+        crossings += int(expected.size());
+    }
+    return crossings;
+}
+
+} // namespace
+
 void TestSkinIndexes::faceGrid_data()
 {
     QTest::addColumn<int>("seed");
@@ -264,20 +299,7 @@ void TestSkinIndexes::faceGrid()
             grid.insert(int(f));
         }
     }
-    int crossings = 0;
-    for (size_t f = 0; f < soup.size(); ++f) {
-        std::vector<int> got;
-        grid.crossingFaces(int(f), got);
-        std::sort(got.begin(), got.end());
-        std::vector<int> expected;
-        for (size_t g = 0; g < soup.size(); ++g)
-            if (g != f && trianglesIntersect(points, soup[f], soup[g]))
-                expected.push_back(int(g));
-        QCOMPARE(got, expected);
-        QCOMPARE(grid.crosses(int(f)), !expected.empty());
-        crossings += int(expected.size());
-    }
-    QVERIFY(crossings > 0); // the soup has crossings to find
+    QVERIFY(crossingsMatch(grid, points, soup) > 0); // the soup has crossings to find
 
     // A face within a cell of x (facing the same way) is among those nearestFace() looks at.
     int nearFound = 0;
@@ -302,6 +324,40 @@ void TestSkinIndexes::faceGrid()
         }
     }
     QVERIFY(nearFound > 100);
+}
+
+// A grid listed for large faces, then given thousands of small ones in one corner (as a
+// refinement grading a mesh towards small balls does) and edits of the large ones: it builds
+// itself again with a cell for the small faces, and still finds every crossing.
+void TestSkinIndexes::faceGridRebuilt()
+{
+    std::mt19937 rng{41};
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<Vec> points;
+    std::vector<SkinFace> soup;
+    const auto addFace = [&](const Vec &c, double size) {
+        const int first = int(points.size());
+        for (int k = 0; k < 3; ++k)
+            points.push_back(c + size * Vec(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5));
+        soup.push_back({first, first + 1, first + 2});
+    };
+    constexpr int large = 40;
+    for (int f = 0; f < large; ++f)
+        addFace(Vec(unit(rng), unit(rng), unit(rng)), 0.3);
+    FaceGrid grid(points, soup, FaceGrid::typicalCell(points, soup));
+    const double first = grid.cell();
+    for (int f = 0; f < 6000; ++f) {
+        addFace(Vec(0.05, 0.05, 0.05) + 0.1 * Vec(unit(rng), unit(rng), unit(rng)), 0.01);
+        grid.insert(int(soup.size()) - 1);
+    }
+    for (size_t f = 0; f < large; f += 3) {
+        for (int v : soup[f])
+            points[size_t(v)] += 0.05 * Vec(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+        grid.insert(int(f));
+    }
+    QVERIFY2(grid.cell() < 0.5 * first,
+             qPrintable(QStringLiteral("cell %1, first %2").arg(grid.cell()).arg(first)));
+    QVERIFY(crossingsMatch(grid, points, soup, 13) > 0);
 }
 
 QTEST_GUILESS_MAIN(TestSkinIndexes)
