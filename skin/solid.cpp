@@ -50,7 +50,8 @@ SkinSolid::SkinSolid(const SkinInput &input, double alpha)
     if (radii.empty())
         return;
     std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
-    m_cell = std::max(2.0 * radii[radii.size() / 2], 1e-9);
+    m_medianRadius = radii[radii.size() / 2];
+    m_cell = std::max(2.0 * m_medianRadius, 1e-9);
     m_margin = 0.5 * maxRadius;
 
     // Every primitive's box at alpha = 1, grown by half its largest radius, and the cells it

@@ -63,6 +63,8 @@ public:
     // none); -1 if none does.
     int coveringPrimitive(const Eigen::Vector3d &p, int own, int skip = -1, int skip2 = -1) const;
     double margin() const { return m_margin; }
+    // The balls' median radius at alpha 1 (0 without balls).
+    double medianRadius() const { return m_medianRadius; }
 
     // Point of a ball primitive for a fixed outward direction n (unit).
     Eigen::Vector3d ballPoint(int ball, const Eigen::Vector3d &n) const
@@ -99,6 +101,7 @@ private:
     std::vector<std::vector<int>> m_ballLinks; // cone primitives touching each ball
     double m_alpha = 1;
     double m_margin = 0;
+    double m_medianRadius = 0;
     double m_cell = 1;
     // The primitives near each cell of a grid, in primitive order: cell key -> cell id, and
     // cell id c's primitives m_cellPrims[m_cellStart[c] .. m_cellStart[c + 1] - 1] (flat, as a

@@ -78,17 +78,21 @@ SolidVolume::SolidVolume(const SkinSolid &solid, double spacing, std::size_t max
     // kMaxPairsPerRay times maxRays (many big balls stacked along the rays among small ones
     // would otherwise ask for each a large patch of a fine lattice).
     const auto lattice = [&](int k) { return std::max(1.0, std::ceil(extent[k] / m_spacing)); };
+    // A primitive's box (at alpha 1) along axis k.
+    const auto span = [&](const Primitive &p, int k) {
+        const SkinBall &ba = m_balls[size_t(p.a)];
+        const SkinBall &bb = m_balls[size_t(p.b)];
+        return std::pair{std::min(ba.center[k] - ba.radius, bb.center[k] - bb.radius),
+                         std::max(ba.center[k] + ba.radius, bb.center[k] + bb.radius)};
+    };
     const auto boxRays = [&] {
         double pairs = 0;
         for (const Primitive &p : m_prims) {
-            const SkinBall &ba = m_balls[size_t(p.a)];
-            const SkinBall &bb = m_balls[size_t(p.b)];
             double cells = 1;
-            for (int k : {kU, kV})
-                cells *= 1
-                         + (std::max(ba.center[k] + ba.radius, bb.center[k] + bb.radius)
-                            - std::min(ba.center[k] - ba.radius, bb.center[k] - bb.radius))
-                               / m_spacing;
+            for (int k : {kU, kV}) {
+                const auto [l, h] = span(p, k);
+                cells *= 1 + (h - l) / m_spacing;
+            }
             pairs += cells;
         }
         return pairs;
@@ -107,11 +111,8 @@ SolidVolume::SolidVolume(const SkinSolid &solid, double spacing, std::size_t max
 
     // Which rays each primitive's box (at alpha 1) spans: counted, then filled in primitive order.
     const auto forRaysOf = [&](const Primitive &p, auto &&visit) {
-        const SkinBall &ba = m_balls[size_t(p.a)];
-        const SkinBall &bb = m_balls[size_t(p.b)];
         const auto range = [&](int k, double origin, int count) {
-            const double l = std::min(ba.center[k] - ba.radius, bb.center[k] - bb.radius);
-            const double h = std::max(ba.center[k] + ba.radius, bb.center[k] + bb.radius);
+            const auto [l, h] = span(p, k);
             return std::pair{std::max(0, int(std::ceil((l - origin) / m_spacing))),
                              std::min(count - 1, int(std::floor((h - origin) / m_spacing)))};
         };
@@ -323,11 +324,7 @@ double guessAlpha(const SkinSolid &solid, double target, double maxAlpha)
 {
     if (solid.ballCount() == 0)
         return maxAlpha;
-    std::vector<double> radii;
-    for (int i = 0; i < solid.ballCount(); ++i)
-        radii.push_back(solid.ball(i).radius);
-    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
-    return estimateAlpha(SolidVolume(solid, 0.25 * radii[radii.size() / 2]), target, maxAlpha);
+    return estimateAlpha(SolidVolume(solid, 0.25 * solid.medianRadius()), target, maxAlpha);
 }
 
 } // namespace nereid
