@@ -224,8 +224,9 @@ Surface meshSurface(SkinSolid &solid,
         const RefineStats refined
             = refineMesh(solid, s.samples, points, s.faces, resolution, cancel);
         if (debug)
-            qInfo("refine: inserted %d splits %d moves %d flips %d rejected %d",
+            qInfo("refine: inserted %d left off %d splits %d moves %d flips %d rejected %d",
                   refined.inserted,
+                  refined.leftOff,
                   refined.splits,
                   refined.moves,
                   refined.flips,

@@ -32,6 +32,11 @@ constexpr double kMaxDeviation = 0.02;
 constexpr double kMinEdge = 0.25;
 // A split may not make a triangle thinner than this (the property tests want at least 5 degrees).
 constexpr double kMinAngle = 8 * std::numbers::pi / 180;
+// A star (insertStar()) may go down to this: it is the last way in for a point that no split
+// took, and at 8 degrees it was refused where three or more surfaces meet in a pit (the frames
+// of the built-in creatures built from scratch that meet the bounds: 152 at 8 degrees, 154 at 7,
+// 157 at 6).
+constexpr double kStarAngle = 6 * std::numbers::pi / 180;
 // Triangles with a smallest angle under this are offered a flip of their longest edge.
 constexpr double kFlipAngle = 25 * std::numbers::pi / 180;
 // A split point this close to an end of its edge (as a fraction of the edge) moves that end
@@ -375,7 +380,11 @@ private:
         std::vector<SkinFace> fan;
         for (size_t i = 0; i < loop.size(); ++i)
             fan.push_back({loop[i], loop[(i + 1) % loop.size()], m});
-        if (!replace(region, fan, std::vector<Vec>(fan.size(), reference.normalized()), &touched)) {
+        if (!replace(region,
+                     fan,
+                     std::vector<Vec>(fan.size(), reference.normalized()),
+                     &touched,
+                     kStarAngle)) {
             m_p.pop_back();
             m_s.pop_back();
             return false;
@@ -473,6 +482,8 @@ private:
             touched.clear();
             if (insertPoint(bestFace, sample, touched))
                 ++stats.inserted;
+            else
+                ++stats.leftOff;
         }
     }
 
@@ -707,19 +718,20 @@ private:
     }
 
     // Replaces faces `ids` by `next` (reusing the indices, then appending) if no new triangle is
-    // thinner than kMinAngle (unless the old ones were) and the result is acceptable; otherwise
+    // thinner than minAngle (unless the old ones were) and the result is acceptable; otherwise
     // leaves the mesh as it was. The faces now in place are appended to `touched`.
     bool replace(const std::vector<int> &ids,
                  const std::vector<SkinFace> &next,
                  const std::vector<Vec> &references,
-                 std::vector<int> *touched)
+                 std::vector<int> *touched,
+                 double minAngle = kMinAngle)
     {
         double before = std::numbers::pi, after = std::numbers::pi;
         for (int f : ids)
             before = std::min(before, thinnest(m_f[size_t(f)]));
         for (const SkinFace &t : next)
             after = std::min(after, thinnest(t));
-        if (after < std::min(before, kMinAngle)) {
+        if (after < std::min(before, minAngle)) {
             ++stats.rejected;
             return false;
         }

@@ -15,6 +15,7 @@ struct RefineStats
 {
     int splits = 0;   // edges split (each adds one vertex on the solid)
     int inserted = 0; // samples pivoting passed over, put into the mesh
+    int leftOff = 0;  // samples pivoting passed over, off the mesh, that no insertion took
     int moves = 0;    // vertices moved onto the solid (or a crease) near an edge that stood off
     int flips = 0;    // edges flipped
     int relaxed = 0;  // corners of slivers or coarse patches moved towards their neighbours' middle
