@@ -5,7 +5,8 @@
 // for compare_open3d.py; PROBE_NEAR=1 lists the mesh vertices nearest the worst point of the
 // solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh);
 // PROBE_BALLS=1 prints the balls and links, and the primitives near each worst point by their
-// balls (two that share no ball there: a gap or tunnel between parts of the creature).
+// balls (two that share no ball there: a gap or tunnel between parts of the creature);
+// PROBE_REPEAT=N builds N times first and prints each build's timings.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -25,6 +26,27 @@
 #include <string>
 
 using namespace nereid;
+
+namespace {
+
+void printTimings(const SkinMesh &m)
+{
+    std::printf(
+        "ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f refinement "
+        "%.1f volume %.1f checks %.1f output %.1f\n",
+        m.ms,
+        m.timings.estimate,
+        m.timings.sampling,
+        m.timings.repulsion,
+        m.timings.pivoting,
+        m.timings.closing,
+        m.timings.refinement,
+        m.timings.volume,
+        m.timings.checks,
+        m.timings.output);
+}
+
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -78,6 +100,11 @@ int main(int argc, char **argv)
         options.resolution = std::atof(argv[arg]);
     if (std::getenv("PROBE_HINT"))
         options.alphaHint = std::atof(std::getenv("PROBE_HINT"));
+    // PROBE_REPEAT=N: N builds first, each one's timings (the first in a process against the
+    // warm ones), then the build that is probed.
+    if (const char *repeat = std::getenv("PROBE_REPEAT"))
+        for (int i = 0; i < std::atoi(repeat); ++i)
+            printTimings(buildSkin(in, options));
     const SkinMesh m = buildSkin(in, options);
     std::vector<Eigen::Vector3d> p;
     std::vector<SkinFace> f;
@@ -104,19 +131,7 @@ int main(int argc, char **argv)
                 m.volume / m.targetVolume - 1,
                 m.holesClosed,
                 m.remeshes);
-    std::printf(
-        "ms %.1f estimate %.1f sampling %.1f repulsion %.1f pivoting %.1f closing %.1f refinement "
-        "%.1f volume %.1f checks %.1f output %.1f\n",
-        m.ms,
-        m.timings.estimate,
-        m.timings.sampling,
-        m.timings.repulsion,
-        m.timings.pivoting,
-        m.timings.closing,
-        m.timings.refinement,
-        m.timings.volume,
-        m.timings.checks,
-        m.timings.output);
+    printTimings(m);
     std::printf("min angle %.2f mean %.2f hist", angles.minAngle, angles.meanMinAngle);
     for (int h : angles.histogram)
         std::printf(" %d", h);
