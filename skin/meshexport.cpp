@@ -3,10 +3,38 @@
 
 #include "skin/meshexport.h"
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 #include <QDir>
 #include <QFileInfo>
 
 namespace nereid {
+
+namespace {
+
+// OpenMesh's writers log their progress ("[OBJWriter] : write file") to omlog, which reaches
+// the terminal of `nereid-cli skin` beside its own messages: quiet while writing.
+class QuietOpenMeshLog
+{
+public:
+    QuietOpenMeshLog()
+        : m_wasEnabled(omlog().is_enabled())
+    {
+        omlog().disable();
+    }
+    ~QuietOpenMeshLog()
+    {
+        if (m_wasEnabled)
+            omlog().enable();
+    }
+    QuietOpenMeshLog(const QuietOpenMeshLog &) = delete;
+    QuietOpenMeshLog &operator=(const QuietOpenMeshLog &) = delete;
+
+private:
+    bool m_wasEnabled;
+};
+
+} // namespace
 
 bool exportMesh(const SkinTriMesh &mesh, const QString &path, QString *error)
 {
@@ -30,6 +58,7 @@ bool exportMesh(const SkinTriMesh &mesh, const QString &path, QString *error)
         return false;
     }
     try {
+        const QuietOpenMeshLog quiet;
         if (OpenMesh::IO::write_mesh(mesh, path.toStdString(), options))
             return true;
     } catch (const std::exception &e) {

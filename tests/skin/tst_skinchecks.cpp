@@ -1,6 +1,10 @@
 // Unit tests of the skin's pieces: the solid's distance, the mesh checks, export, and buildSkin
 // on small known shapes.
 
+// OpenMesh registers its readers and writers in MeshIO.hh, which must come before the kernel.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
@@ -14,6 +18,7 @@
 
 #include <array>
 #include <numbers>
+#include <sstream>
 
 using namespace nereid;
 using ThreeBalls = std::array<SkinBall, 3>;
@@ -280,23 +285,37 @@ void TestSkinChecks::cancelled()
 void TestSkinChecks::exportFormats_data()
 {
     QTest::addColumn<QString>("suffix");
-    QTest::newRow("obj") << QStringLiteral("obj");
-    QTest::newRow("ply") << QStringLiteral("ply");
-    QTest::newRow("stl") << QStringLiteral("stl");
-    QTest::newRow("off") << QStringLiteral("off");
+    QTest::addColumn<bool>("openMeshLogs"); // does OpenMesh's own writer log its progress?
+    QTest::newRow("obj") << QStringLiteral("obj") << true;
+    QTest::newRow("ply") << QStringLiteral("ply") << false;
+    QTest::newRow("stl") << QStringLiteral("stl") << true;
+    QTest::newRow("off") << QStringLiteral("off") << false;
 }
 
 void TestSkinChecks::exportFormats()
 {
     QFETCH(QString, suffix);
+    QFETCH(bool, openMeshLogs);
     SkinInput in;
     in.balls = {{Eigen::Vector3d(0, 0, 0), 1.0}};
     const SkinMesh m = buildSkin(in, {});
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("skin.") + suffix);
+    // OpenMesh's writers log their progress to omlog ("[OBJWriter] : write file"), which would
+    // reach the terminal beside nereid-cli's own messages; the export keeps it quiet.
+    std::ostringstream log;
+    omlog().connect(log);
+    OpenMesh::IO::write_mesh(m.mesh,
+                             dir.filePath(QStringLiteral("direct.") + suffix).toStdString());
+    QCOMPARE(!log.str().empty(), openMeshLogs);
+    log.str({});
     QString error;
-    QVERIFY2(exportMesh(m.mesh, path, &error), qPrintable(error));
+    const bool written = exportMesh(m.mesh, path, &error);
+    omlog().disconnect(log);
+    QVERIFY2(written, qPrintable(error));
     QVERIFY(QFileInfo(path).size() > 1000);
+    QCOMPARE(log.str(), std::string());
+    QVERIFY(omlog().is_enabled()); // and leaves it as it was
 }
 
 void TestSkinChecks::exportErrors()
