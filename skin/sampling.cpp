@@ -290,8 +290,8 @@ void samplePrimitive(
     std::vector<int> nearPrims;
     // Classifies a lattice point of primitive `own`: covered, near a seam, or free; spawns
     // crease points where a non-tangent primitive's surface passes close by, and finer lattice
-    // points (up to kMaxLevel halvings) where another primitive faces it across a sharp crease
-    // or a narrow gap, so the pivoting ball there is small enough not to bridge it.
+    // points (up to kMaxRefinement halvings) where it meets a primitive sampled at under half its
+    // spacing (see kRefineReach).
     const auto consider = [&](const SkinSample &s, int level) {
         const int own = s.prim;
         bool covered = false;
@@ -301,8 +301,7 @@ void samplePrimitive(
         solid.forEachNear(s.position, [&](int other) {
             if (other == own)
                 return;
-            Eigen::Vector3d g;
-            const double d = solid.primitiveDistance(other, s.position, &g);
+            const double d = solid.primitiveDistance(other, s.position);
             if (d < -1e-12 * s.spacing)
                 covered = true;
             if (solid.isSmoothNeighbour(own, other)) {
@@ -312,7 +311,8 @@ void samplePrimitive(
             contested = contested || std::abs(d) < 2.5 * s.spacing;
             if (std::abs(d) < 0.5 * s.spacing)
                 nearPrims.push_back(other);
-            if (d < 4 * s.spacing && s.normal.dot(g) < 0.7)
+            if (d < kRefineReach * s.spacing
+                && spacingOn(solid, other, s.position, resolution) < 0.5 * s.spacing)
                 refine = true;
         });
         for (int other : nearPrims) {

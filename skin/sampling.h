@@ -50,8 +50,14 @@ inline constexpr double kConeChordFactor = 0.1;
 // at alpha <= 1.
 inline constexpr double kBallLift = 0.14;
 inline constexpr double kConeLift = 0.095;
-// Halvings of the spacing allowed near sharp creases and narrow gaps.
-inline constexpr int kMaxRefinement = 0;
+// Halvings of the spacing allowed where a primitive meets one sampled at under half its spacing
+// (a thin fin or cone leaving a big ball or cone)...
+inline constexpr int kMaxRefinement = 1;
+// ...within this many of its spacings of the other primitive. The solid's local radius there is
+// the thin one's (the property tests' bound is 5% of it), and the faces that bridge the crease
+// from the coarse side stood off by 6-8% of it (the fish's fin roots, the manta's wing roots):
+// frames of the built-in creatures built from scratch meeting the bounds 157 -> 165 of 197.
+inline constexpr double kRefineReach = 2;
 
 // Samples of the solid's surface at the solid's current alpha: a Fibonacci lattice on each ball
 // and staggered rings on each cone side, kept only where no other primitive covers them; points
