@@ -52,16 +52,23 @@ double coneParameter(const SkinSolid &solid, int prim, const Eigen::Vector3d &p)
     return (x * cb - y * sb) / (d * cb);
 }
 
+// The spacing on a cone where its radius is rho (its smaller radius rmin): see kConeChordFactor.
+double coneSpacing(double rho, double rmin, double resolution)
+{
+    return std::min(kSpacingFactor * rho, std::sqrt(kConeChordFactor * rho * rmin)) / resolution;
+}
+
 } // namespace
 
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution)
 {
-    const double f = kSpacingFactor / resolution;
     if (!solid.isCone(prim))
-        return f * solid.alpha() * solid.ball(prim).radius;
+        return kSpacingFactor / resolution * solid.alpha() * solid.ball(prim).radius;
     const auto [ia, ib] = solid.coneBalls(prim);
     const double t = std::clamp(coneParameter(solid, prim, p), 0.0, 1.0);
-    return f * solid.alpha() * ((1 - t) * solid.ball(ia).radius + t * solid.ball(ib).radius);
+    const double ra = solid.alpha() * solid.ball(ia).radius;
+    const double rb = solid.alpha() * solid.ball(ib).radius;
+    return coneSpacing((1 - t) * ra + t * rb, std::min(ra, rb), resolution);
 }
 
 bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove)
@@ -398,10 +405,8 @@ void samplePrimitive(
     const double sb = (ra - rb) / d;
     const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
     const double length = d * cb;
-    const auto spacingAt = [&](double t) {
-        const double rho = (1 - t) * ra + t * rb;
-        return std::min(f * rho, std::sqrt(kConeChordFactor * rho * rmin) / resolution);
-    };
+    const auto spacingAt
+        = [&](double t) { return coneSpacing((1 - t) * ra + t * rb, rmin, resolution); };
     const Eigen::Vector3d e1 = perpendicular(u);
     const Eigen::Vector3d e2 = u.cross(e1);
     std::vector<double> rings{0.0};

@@ -56,7 +56,8 @@ inline constexpr int kMaxRefinement = 1;
 // ...within this many of its spacings of the other primitive. The solid's local radius there is
 // the thin one's (the property tests' bound is 5% of it), and the faces that bridge the crease
 // from the coarse side stood off by 6-8% of it (the fish's fin roots, the manta's wing roots):
-// frames of the built-in creatures built from scratch meeting the bounds 157 -> 165 of 197.
+// frames of the built-in creatures built from scratch meeting the bounds 157 -> 165 of 197
+// (167 once spacingOn() gave a cone's spacing as its lattice has it).
 inline constexpr double kRefineReach = 2;
 
 // Samples of the solid's surface at the solid's current alpha: a Fibonacci lattice on each ball
@@ -99,7 +100,8 @@ std::optional<SkinSample> hopOutOfSolid(const SkinSolid &solid,
                                         double reach,
                                         double resolution);
 
-// Target spacing on primitive `prim` near point p (world units).
+// Target spacing on primitive `prim` near point p (world units): a cone's as its lattice has it,
+// kConeChordFactor's bound included.
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);
 
 // Projects p onto the intersection curve of primitives a and b (Newton on both distance
