@@ -39,6 +39,10 @@ private slots:
     void pairOfBalls();
     void noPreserveVolume();
     void bigBallsAmongTinyOnes();
+    void coneSpacingAsSampled_data();
+    void coneSpacingAsSampled();
+    void finerBesideThinPrimitive_data();
+    void finerBesideThinPrimitive();
     void cancelled();
     void exportFormats_data();
     void exportFormats();
@@ -280,6 +284,90 @@ void TestSkinChecks::cancelled()
     const SkinMesh m = buildSkin(testing::octopus(), {}, &cancel);
     QVERIFY(m.cancelled);
     QCOMPARE(int(m.mesh.n_faces()), 0);
+}
+
+void TestSkinChecks::coneSpacingAsSampled_data()
+{
+    QTest::addColumn<double>("smallRadius");
+    QTest::addColumn<double>("t");
+    QTest::newRow("thin cone, fat end") << 0.1 << 0.1;
+    QTest::newRow("thin cone, middle") << 0.1 << 0.5;
+    QTest::newRow("thin cone, thin end") << 0.1 << 0.9;
+    QTest::newRow("thick cone, middle") << 0.8 << 0.5;
+}
+
+// spacingOn() on a cone is the spacing its lattice was laid at there (the chord bound included,
+// which sets it on a cone that tapers hard).
+void TestSkinChecks::coneSpacingAsSampled()
+{
+    QFETCH(double, smallRadius);
+    QFETCH(double, t);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 1.0}, {Eigen::Vector3d(3, 0, 0), smallRadius}};
+    in.links = {{0, 1}};
+    SkinSolid solid(in, 1.0);
+    const int cone = solid.ballCount();
+    QVERIFY(solid.isCone(cone));
+    const std::vector<SkinSample> samples = sampleSurface(solid, 1.0);
+    // The cone's lattice sample nearest its generatrix at parameter t.
+    const SkinSample *nearest = nullptr;
+    for (const SkinSample &sample : samples)
+        if (sample.kind == SampleKind::Cone && sample.prim == cone
+            && (!nearest || std::abs(sample.t - t) < std::abs(nearest->t - t)))
+            nearest = &sample;
+    QVERIFY(nearest);
+    const double expected = spacingOn(solid, cone, nearest->position, 1.0);
+    QVERIFY2(
+        std::abs(nearest->spacing - expected) <= 1e-6 * expected,
+        qPrintable(
+            QStringLiteral("sampled at %1, spacingOn %2").arg(nearest->spacing).arg(expected)));
+}
+
+void TestSkinChecks::finerBesideThinPrimitive_data()
+{
+    QTest::addColumn<double>("crossingRadius");
+    QTest::addColumn<bool>("finer");
+    QTest::newRow("thin cone across the ball") << 0.08 << true;
+    QTest::newRow("thick cone across the ball") << 0.6 << false;
+}
+
+// Where a thin primitive crosses a big ball's surface, the ball's lattice is halved near it (the
+// local radius there is the thin one's); a thick one leaves it alone.
+void TestSkinChecks::finerBesideThinPrimitive()
+{
+    QFETCH(double, crossingRadius);
+    QFETCH(bool, finer);
+    SkinInput in;
+    // A cone between two balls, not linked to the big one, piercing its surface at (1, 0, 0).
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 1.0},
+                {Eigen::Vector3d(0.6, 0, 0), crossingRadius},
+                {Eigen::Vector3d(1.6, 0, 0), crossingRadius}};
+    in.links = {{1, 2}};
+    SkinSolid solid(in, 1.0);
+    const double ballSpacing = spacingOn(solid, 0, Eigen::Vector3d(1, 0, 0), 1.0);
+    const int cone = solid.ballCount();
+    int near = 0, nearFiner = 0, farFiner = 0;
+    for (const SkinSample &sample : sampleSurface(solid, 1.0)) {
+        if (sample.kind != SampleKind::Ball || sample.prim != 0)
+            continue;
+        const double gap = std::abs(solid.primitiveDistance(cone, sample.position));
+        const bool halved = sample.spacing < 0.75 * ballSpacing;
+        if (gap < ballSpacing) {
+            ++near;
+            nearFiner += halved;
+        } else if (gap > 3 * ballSpacing) {
+            farFiner += halved;
+        }
+    }
+    QVERIFY(near > 0);
+    QCOMPARE(farFiner, 0);
+    // Near a thin one, the samples are the finer ones (a lattice point and its middle child
+    // coincide, and the thinning may keep either).
+    if (finer)
+        QVERIFY2(nearFiner >= 0.8 * near,
+                 qPrintable(QStringLiteral("%1 of %2 finer").arg(nearFiner).arg(near)));
+    else
+        QCOMPARE(nearFiner, 0);
 }
 
 void TestSkinChecks::exportFormats_data()
