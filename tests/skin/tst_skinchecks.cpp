@@ -23,6 +23,23 @@
 using namespace nereid;
 using ThreeBalls = std::array<SkinBall, 3>;
 
+namespace {
+
+// A stream that receives what OpenMesh logs to omlog, for the rest of the run: OpenMesh's
+// disconnect() leaks the wrapper that connect() made, and omlog may still write to its targets
+// at exit, so it is connected once and never freed.
+std::ostringstream &openMeshLog()
+{
+    static std::ostringstream *const log = [] {
+        auto *stream = new std::ostringstream;
+        omlog().connect(*stream);
+        return stream;
+    }();
+    return *log;
+}
+
+} // namespace
+
 class TestSkinChecks : public QObject
 {
     Q_OBJECT
@@ -391,15 +408,14 @@ void TestSkinChecks::exportFormats()
     const QString path = dir.filePath(QStringLiteral("skin.") + suffix);
     // OpenMesh's writers log their progress to omlog ("[OBJWriter] : write file"), which would
     // reach the terminal beside nereid-cli's own messages; the export keeps it quiet.
-    std::ostringstream log;
-    omlog().connect(log);
+    std::ostringstream &log = openMeshLog();
+    log.str({});
     OpenMesh::IO::write_mesh(m.mesh,
                              dir.filePath(QStringLiteral("direct.") + suffix).toStdString());
     QCOMPARE(!log.str().empty(), openMeshLogs);
     log.str({});
     QString error;
     const bool written = exportMesh(m.mesh, path, &error);
-    omlog().disconnect(log);
     QVERIFY2(written, qPrintable(error));
     QVERIFY(QFileInfo(path).size() > 1000);
     QCOMPARE(log.str(), std::string());
