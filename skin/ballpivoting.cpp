@@ -413,7 +413,7 @@ private:
             const double along = v.dot(axis);
             const double v2 = v.squaredNorm();
             const double lhs = v2 + orbit2 - r * r * (1 + 1e-9);
-            // (r^2 (1 + 1e-9): the old test's margin, so that ties fall as they did.)
+            // (r^2 (1 + 1e-9): a point on that shell within rounding counts as in reach.)
             if (lhs > 0 && lhs * lhs > 4 * orbit2 * std::max(0.0, v2 - along * along))
                 continue;
             // The new face is (b, a, k).

@@ -307,8 +307,9 @@ private:
         if (refineEdge(t[size_t(k)], t[size_t((k + 1) % 3)], touched, &s))
             return true;
         // Where a split leaves a sliver or folds (s lies deep under a face that spans a pit,
-        // say), s becomes the centre of a star over the face and its neighbours, or over the
-        // nearest edge's two faces and theirs: the neighbours' far corners join it directly.
+        // say), s becomes the centre of a star over the nearest edge's two faces and their
+        // neighbours, or else over the face and its neighbours: the neighbours' far corners
+        // join it directly.
         const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
         const int across = faceOf(b, a);
         return (across >= 0 && insertStar(withNeighbours({f, across}), s, touched))
