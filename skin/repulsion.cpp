@@ -21,12 +21,15 @@ void relaxSamples(const SkinSolid &solid, std::vector<SkinSample> &samples, int 
         spacing[i] = samples[i].spacing;
     std::vector<double> searchRadius(samples.size());
     for (int it = 0; it < iterations; ++it) {
-        // Only the samples near a seam move (creases stay on their curves): their neighbours
-        // within a spacing.
+        // Only the samples near a seam move (creases and corners stay where they are): their
+        // neighbours within a spacing.
         for (size_t i = 0; i < samples.size(); ++i) {
             points[i] = samples[i].position;
             const SkinSample &s = samples[i];
-            searchRadius[i] = s.nearSeam && s.kind != SampleKind::Crease ? s.spacing : 0;
+            searchRadius[i]
+                = s.nearSeam && (s.kind == SampleKind::Ball || s.kind == SampleKind::Cone)
+                      ? s.spacing
+                      : 0;
         }
         const NeighbourLists neighbours = neighboursWithin(points, searchRadius);
         // Each round reads only the positions it started from (`points`) and writes each

@@ -326,15 +326,36 @@ void samplePrimitive(
             Eigen::Vector3d q = s.position;
             if (!projectToCrease(solid, own, other, q, s.spacing))
                 continue;
-            bool onSurface = true;
+            int cover = -1;
             solid.forEachNear(q, [&](int third) {
                 if (third != own && third != other
                     && solid.primitiveDistance(third, q) < -1e-9 * s.spacing)
-                    onSurface = false;
+                    cover = third;
             });
-            if (!onSurface)
+            if (cover < 0) {
+                creases.push_back(creaseSample(solid, own, other, q, s.spacing));
                 continue;
-            creases.push_back(creaseSample(solid, own, other, q, s.spacing));
+            }
+            // The crease ends in a third primitive near here. Where the three surfaces meet (the
+            // bottom of a pit between three cones, as in the jellyfish's bell web) goes in too, or
+            // the mesh cuts across the pit: frames of the built-in creatures built from scratch
+            // meeting the bounds 167 -> 175 of 197 (jellyfish 13 -> 22).
+            if (solid.isSmoothNeighbour(own, cover) || solid.isSmoothNeighbour(other, cover)
+                || !projectToCorner(solid, own, other, cover, q, s.spacing))
+                continue;
+            bool covered = false;
+            solid.forEachNear(q, [&](int fourth) {
+                if (fourth != own && fourth != other && fourth != cover
+                    && solid.primitiveDistance(fourth, q) < -1e-9 * s.spacing)
+                    covered = true;
+            });
+            if (covered)
+                continue;
+            // Pivoting sizes its ball by the spacing: the finest of the three surfaces'.
+            const double spacing = std::min({s.spacing,
+                                             spacingOn(solid, other, q, resolution),
+                                             spacingOn(solid, cover, q, resolution)});
+            creases.push_back(cornerSample(solid, own, other, cover, q, spacing));
         }
         if (refine && level < kMaxRefinement) {
             // Seven children (a centre and a hexagon) at half the spacing, on the primitive.
@@ -494,7 +515,10 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
         std::vector<std::uint32_t> order(list.size());
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-            return list[a]->spacing < list[b]->spacing;
+            // Corners before the creases that end at them.
+            const bool ca = list[a]->kind == SampleKind::Corner;
+            const bool cb = list[b]->kind == SampleKind::Corner;
+            return ca != cb ? ca : list[a]->spacing < list[b]->spacing;
         });
         for (size_t r = 0; r < order.size(); ++r) {
             contested[offset + r] = list[order[r]];

@@ -49,6 +49,8 @@ private slots:
     void cornerOfThreeBalls_data();
     void cornerOfThreeBalls();
     void cornerOfBallAndCones();
+    void cornersSampled_data();
+    void cornersSampled();
     void topologyOfTetrahedron();
     void detectsHoleAndIntersection();
     void singleBall();
@@ -187,6 +189,56 @@ void TestSkinChecks::cornerOfBallAndCones()
         QVERIFY(std::abs(solid.primitiveDistance(prim, p)) < 1e-9);
     Eigen::Vector3d q(0.2, 0.9, 0.5);
     QVERIFY(!projectToCorner(solid, 1, coneA, 3, q, 2.0));
+}
+
+void TestSkinChecks::cornersSampled_data()
+{
+    QTest::addColumn<ThreeBalls>("balls");
+    QTest::addColumn<double>("alpha");
+    QTest::addColumn<int>("corners"); // where the three spheres meet, on the solid's surface
+    using V = Eigen::Vector3d;
+    const ThreeBalls equal{
+        SkinBall{V(0, 0, 0), 1}, SkinBall{V(1.5, 0, 0), 1}, SkinBall{V(0.75, 1.2, 0), 1}};
+    QTest::newRow("equal balls") << equal << 1.0 << 2;
+    QTest::newRow("equal balls, shrunk") << equal << 0.85 << 2;
+    const ThreeBalls mixed{
+        SkinBall{V(0, 0, 0), 2}, SkinBall{V(2.2, 0.3, 0), 0.9}, SkinBall{V(1.1, 1.9, 0.4), 1.2}};
+    QTest::newRow("mixed radii") << mixed << 1.0 << 2;
+    const ThreeBalls apart{
+        SkinBall{V(0, 0, 0), 1}, SkinBall{V(1.5, 0, 0), 1}, SkinBall{V(0.75, 4, 0), 1}};
+    QTest::newRow("third ball apart") << apart << 1.0 << 0;
+}
+
+// Where the crease of two balls ends in a third (the bottom of a pit between three), the
+// sampling puts a sample exactly there, and every corner sample lies on its three surfaces.
+void TestSkinChecks::cornersSampled()
+{
+    QFETCH(const ThreeBalls, balls);
+    QFETCH(double, alpha);
+    QFETCH(int, corners);
+    SkinInput in;
+    in.balls.assign(balls.begin(), balls.end());
+    const SkinSolid solid(in, alpha);
+    const std::vector<SkinSample> samples = sampleSurface(solid, 1.0);
+    ThreeBalls shrunk = balls;
+    for (auto &b : shrunk)
+        b.radius *= alpha;
+    const auto exact = sphereCorners(shrunk);
+    int found = 0;
+    for (const Eigen::Vector3d &corner : exact) {
+        const bool sampled = std::any_of(samples.begin(), samples.end(), [&](const SkinSample &s) {
+            return s.kind == SampleKind::Corner && (s.position - corner).norm() < 1e-9;
+        });
+        found += sampled && std::abs(solid.distance(corner)) < 1e-9;
+    }
+    QCOMPARE(found, corners);
+    for (const SkinSample &s : samples) {
+        if (s.kind != SampleKind::Corner)
+            continue;
+        for (int prim : {s.prim, s.prim2, s.prim3})
+            QVERIFY(std::abs(solid.primitiveDistance(prim, s.position)) < 1e-9);
+        QVERIFY(std::abs(solid.distance(s.position)) < 1e-9);
+    }
 }
 
 void TestSkinChecks::topologyOfTetrahedron()
