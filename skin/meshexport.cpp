@@ -12,25 +12,28 @@ namespace nereid {
 
 namespace {
 
-// OpenMesh's writers log their progress ("[OBJWriter] : write file") to omlog, which reaches
-// the terminal of `nereid-cli skin` beside its own messages: quiet while writing.
-class QuietOpenMeshLog
+// OpenMesh's writers log their progress ("[OBJWriter] : write file") to omlog and their failures
+// ("[OBJWriter] : cannot open file") to omerr, which reach the terminal of `nereid-cli skin`
+// beside its own messages (a failure's own message says what to do): quiet while writing.
+class QuietOpenMeshStream
 {
 public:
-    QuietOpenMeshLog()
-        : m_wasEnabled(omlog().is_enabled())
+    explicit QuietOpenMeshStream(OpenMesh::mostream &stream)
+        : m_stream(stream)
+        , m_wasEnabled(stream.is_enabled())
     {
-        omlog().disable();
+        m_stream.disable();
     }
-    ~QuietOpenMeshLog()
+    ~QuietOpenMeshStream()
     {
         if (m_wasEnabled)
-            omlog().enable();
+            m_stream.enable();
     }
-    QuietOpenMeshLog(const QuietOpenMeshLog &) = delete;
-    QuietOpenMeshLog &operator=(const QuietOpenMeshLog &) = delete;
+    QuietOpenMeshStream(const QuietOpenMeshStream &) = delete;
+    QuietOpenMeshStream &operator=(const QuietOpenMeshStream &) = delete;
 
 private:
+    OpenMesh::mostream &m_stream;
     bool m_wasEnabled;
 };
 
@@ -57,8 +60,23 @@ bool exportMesh(const SkinTriMesh &mesh, const QString &path, QString *error)
                          .arg(path, info.absolutePath());
         return false;
     }
+    if (info.isDir()) {
+        if (error)
+            *error = QStringLiteral("Cannot write '%1': it is a folder; choose a file name "
+                                    "inside it.")
+                         .arg(path);
+        return false;
+    }
+    if (info.exists() ? !info.isWritable() : !QFileInfo(info.absolutePath()).isWritable()) {
+        if (error)
+            *error = QStringLiteral("Cannot write '%1': permission denied; choose a folder you "
+                                    "can write to.")
+                         .arg(path);
+        return false;
+    }
     try {
-        const QuietOpenMeshLog quiet;
+        const QuietOpenMeshStream quietLog(omlog());
+        const QuietOpenMeshStream quietErrors(omerr());
         if (OpenMesh::IO::write_mesh(mesh, path.toStdString(), options))
             return true;
     } catch (const std::exception &e) {

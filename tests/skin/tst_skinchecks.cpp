@@ -28,13 +28,22 @@ namespace {
 // A stream that receives what OpenMesh logs to omlog, for the rest of the run: OpenMesh's
 // disconnect() leaks the wrapper that connect() made, and omlog may still write to its targets
 // at exit, so it is connected once and never freed.
+std::ostringstream *captured(OpenMesh::mostream &stream)
+{
+    auto *out = new std::ostringstream;
+    stream.connect(*out);
+    return out;
+}
+
 std::ostringstream &openMeshLog()
 {
-    static std::ostringstream *const log = [] {
-        auto *stream = new std::ostringstream;
-        omlog().connect(*stream);
-        return stream;
-    }();
+    static std::ostringstream *const log = captured(omlog());
+    return *log;
+}
+
+std::ostringstream &openMeshErrors()
+{
+    static std::ostringstream *const log = captured(omerr());
     return *log;
 }
 
@@ -484,6 +493,19 @@ void TestSkinChecks::exportErrors()
     QVERIFY(error.contains(QStringLiteral("skin.xyz")));
     QVERIFY(!exportMesh(m.mesh, QStringLiteral("/nonexistent-folder/skin.obj"), &error));
     QVERIFY(error.contains(QStringLiteral("/nonexistent-folder")));
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("folder.obj"));
+    QVERIFY(QDir().mkdir(folder));
+    QVERIFY(!exportMesh(m.mesh, folder, &error));
+    QVERIFY(error.contains(folder) && error.contains(QStringLiteral("folder;")));
+    // Where OpenMesh's writer itself fails (nothing can be created in /proc, not even by root),
+    // its own line stays off the terminal: the error says it once.
+    std::ostringstream &errors = openMeshErrors();
+    errors.str({});
+    QVERIFY(!exportMesh(m.mesh, QStringLiteral("/proc/skin.obj"), &error));
+    QVERIFY(error.contains(QStringLiteral("/proc/skin.obj")));
+    QCOMPARE(errors.str(), std::string());
+    QVERIFY(omerr().is_enabled());
 }
 
 void TestSkinChecks::octopusIsValid()
