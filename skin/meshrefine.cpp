@@ -42,8 +42,14 @@ constexpr double kFlipAngle = 25 * std::numbers::pi / 180;
 // A split point this close to an end of its edge (as a fraction of the edge) moves that end
 // there instead: a split would leave a sliver.
 constexpr double kMoveFraction = 0.25;
-// New faces may meet a neighbour at a dihedral angle up to about 145 degrees (normals' dot).
-constexpr double kMostFolded = -0.8;
+// New faces may meet a neighbour at a dihedral angle up to about 154 degrees (normals' dot):
+// the mesh must fold that sharply to follow a narrow valley into a pit. Meshes meeting the
+// bounds, with the corner samples in: of the property tests' random creatures (357), creatures
+// 200-299 (174) and 300-1299 (1 792), and the built-in creatures' frames built from scratch (197):
+// at -0.8, 348, 162, 1 707 and 175; at -0.85, 351, 166, 1 714 and 179; at -0.9, 349, 167, 1 715
+// and 179; at -0.95, 352, 166, 1 711 and 182; with no limit, 346, 164, 1 717 and 158 (the
+// manta's folds run away).
+constexpr double kMostFolded = -0.9;
 // A point goes into a face (rather than onto its nearest edge) when each barycentric
 // coordinate is above this.
 constexpr double kInsideFraction = 0.15;
