@@ -140,6 +140,16 @@ Surface meshSurface(SkinSolid &solid,
     // another's surface passes close by (a vertex on the covered part of a surface lies inside
     // the solid).
     std::vector<SkinSample> centres;
+    std::vector<Eigen::Vector3d> placed; // every centre of every round
+    const auto sitsOnAnother = [&](const Eigen::Vector3d &q, double tolerance) {
+        std::uint32_t nearest[1];
+        double d2[1];
+        if (sampleIndex->nearest(q, 1, nearest, d2) == 1 && d2[0] < tolerance * tolerance)
+            return true;
+        return std::any_of(placed.begin(), placed.end(), [&](const Eigen::Vector3d &other) {
+            return (other - q).squaredNorm() < tolerance * tolerance;
+        });
+    };
     const auto placeCentre = [&](const Eigen::Vector3d &p) {
         int prim = -1;
         solid.distance(p, &prim);
@@ -157,8 +167,17 @@ Surface meshSurface(SkinSolid &solid,
             // and so on out, if the point stays as near p.
             else if (const auto out = hopOutOfSolid(solid, c, p, reach, resolution))
                 c = *out;
+            // Two corners of neighbouring holes may snap onto one crease point, or onto a
+            // sample already there: a second vertex in the same place makes a flat fin of two
+            // faces back to back. The plain point of the primitive instead.
+            if (sitsOnAnother(c.position, 0.05 * c.spacing)) {
+                SkinSample plain = primitiveSample(solid, prim, p, resolution);
+                if (const auto out = hopOutOfSolid(solid, plain, p, reach, resolution))
+                    c = *out;
+            }
         }
         centres.push_back(c);
+        placed.push_back(c.position);
         return c.position;
     };
     const size_t pivoted = s.faces.size();
