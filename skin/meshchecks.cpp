@@ -44,6 +44,13 @@ bool segmentHitsTriangle(const Vec &s0, const Vec &s1, const Vec &a, const Vec &
     return t > eps && t < 1 - eps;
 }
 
+// Two faces across an edge whose normals' dot is below this (folded back to within 2.6 degrees
+// of each other) count as crossing: hole closing's fans and last triangles made such fins in 52
+// of the 1 792 meshes of creatures 300-1299, which the crossing tests passed.
+constexpr double kOverlappingFold = -0.999;
+// Twice a face's area over its edge squared: a height of 1% of the edge.
+constexpr double kNeedle = 0.01;
+
 } // namespace
 
 bool trianglesIntersect(const std::vector<Vec> &p, const SkinFace &f, const SkinFace &g)
@@ -57,9 +64,24 @@ bool trianglesIntersect(const std::vector<Vec> &p, const SkinFace &f, const Skin
                 sf = i;
                 sg = j;
             }
-    if (shared >= 2)
-        return false;
     const auto P = [&](int v) -> const Vec & { return p[size_t(v)]; };
+    if (shared == 2) {
+        // Across their shared edge, two faces folded flat onto each other overlap (or all but
+        // touch, which a strict test would call the same). A needle's plane (its height under
+        // 1% of the edge) is not defined well enough to tell.
+        int unshared = 0;
+        while (std::find(g.begin(), g.end(), f[size_t(unshared)]) != g.end())
+            ++unshared;
+        const double edge2
+            = (P(f[size_t((unshared + 1) % 3)]) - P(f[size_t((unshared + 2) % 3)])).squaredNorm();
+        const Vec fn = (P(f[1]) - P(f[0])).cross(P(f[2]) - P(f[0]));
+        const Vec gn = (P(g[1]) - P(g[0])).cross(P(g[2]) - P(g[0]));
+        const double fa = fn.norm(), ga = gn.norm();
+        return fa > kNeedle * edge2 && ga > kNeedle * edge2
+               && fn.dot(gn) < kOverlappingFold * fa * ga;
+    }
+    if (shared > 2)
+        return false;
     if (shared == 1) {
         // Only the edges opposite the shared vertex can cross the other face.
         const int f1 = f[size_t((sf + 1) % 3)], f2 = f[size_t((sf + 2) % 3)];

@@ -60,13 +60,16 @@ double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces);
 
 // Number of pairs of faces that intersect other than in their shared vertices or edge
-// (non-coplanar cases; found with a hashed grid, not all pairs). Stops after maxCount.
+// (non-coplanar cases, and two faces folded flat onto each other across their edge; found with a
+// hashed grid, not all pairs). Stops after maxCount.
 int countSelfIntersections(const std::vector<Eigen::Vector3d> &points,
                            const std::vector<SkinFace> &faces,
                            int maxCount = 1000000,
                            std::vector<std::pair<int, int>> *pairs = nullptr);
 
 // Do faces f and g cross other than in shared vertices or a shared edge (non-coplanar cases)?
+// Two faces across an edge that fold flat onto each other (normals within 2.6 degrees of
+// opposite) overlap, and count.
 bool trianglesIntersect(const std::vector<Eigen::Vector3d> &points,
                         const SkinFace &f,
                         const SkinFace &g);

@@ -193,11 +193,13 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                         continue;
                     const SkinFace &f = faces[i];
                     const SkinFace &g = faces[j];
-                    // Faces sharing an edge never count; otherwise one face wholly on one side
-                    // of the other's plane cannot cross it.
-                    if (sharedVertices(f, g) >= 2)
+                    // Faces sharing an edge count only where they fold flat onto each other
+                    // (trianglesIntersect()); otherwise one face wholly on one side of the
+                    // other's plane cannot cross it.
+                    const int shared = sharedVertices(f, g);
+                    if (shared > 2)
                         continue;
-                    if (wellShaped[i] && wellShaped[j]
+                    if (shared < 2 && wellShaped[i] && wellShaped[j]
                         && (clearOfPlane(points, f, normal[i], g)
                             || clearOfPlane(points, g, normal[j], f)))
                         continue;

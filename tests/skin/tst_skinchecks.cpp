@@ -8,6 +8,7 @@
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
+#include "skin/meshverify.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
 
@@ -62,6 +63,8 @@ private slots:
     void cornersSampled();
     void topologyOfTetrahedron();
     void detectsHoleAndIntersection();
+    void foldedFaces_data();
+    void foldedFaces();
     void singleBall();
     void pairOfBalls_data();
     void pairOfBalls();
@@ -280,6 +283,36 @@ void TestSkinChecks::detectsHoleAndIntersection()
         = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 0}};
     const std::vector<SkinFace> g = {{0, 1, 2}, {3, 4, 5}};
     QCOMPARE(countSelfIntersections(q, g), 1);
+}
+
+void TestSkinChecks::foldedFaces_data()
+{
+    QTest::addColumn<double>("opening"); // degrees between the two faces, about their edge
+    QTest::addColumn<double>("height");  // of the first face over the edge, which is 1 long
+    QTest::addColumn<bool>("crossing");
+    QTest::newRow("folded flat") << 0.0 << 1.0 << true;
+    QTest::newRow("folded to 1 degree") << 1.0 << 1.0 << true;
+    QTest::newRow("folded to 10 degrees") << 10.0 << 1.0 << false;
+    QTest::newRow("at a right angle") << 90.0 << 1.0 << false;
+    QTest::newRow("flat, unfolded") << 180.0 << 1.0 << false;
+    QTest::newRow("a needle folded flat") << 0.0 << 0.004 << false;
+}
+
+// Two faces across an edge that fold flat onto each other overlap: the crossing tests count
+// them (hole closing made such fins, which passed before); an open fold does not count, nor a
+// needle, whose plane is not defined well enough to tell.
+void TestSkinChecks::foldedFaces()
+{
+    QFETCH(double, opening);
+    QFETCH(double, height);
+    QFETCH(bool, crossing);
+    const double a = opening * std::numbers::pi / 180;
+    const std::vector<Eigen::Vector3d> p
+        = {{0, 0, 0}, {1, 0, 0}, {0.5, height, 0}, {0.5, std::cos(a), std::sin(a)}};
+    const std::vector<SkinFace> f = {{0, 1, 2}, {1, 0, 3}};
+    QCOMPARE(trianglesIntersect(p, f[0], f[1]), crossing);
+    QCOMPARE(countSelfIntersections(p, f), crossing ? 1 : 0);
+    QCOMPARE(findSelfIntersections(p, f, 10).size(), crossing ? size_t(1) : size_t(0));
 }
 
 void TestSkinChecks::singleBall()
