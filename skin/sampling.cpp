@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <numeric>
 #include <optional>
@@ -50,6 +51,22 @@ double coneParameter(const SkinSolid &solid, int prim, const Eigen::Vector3d &p)
     const double x = v.dot(u);
     const double y = (v - x * u).norm();
     return (x * cb - y * sb) / (d * cb);
+}
+
+// A primitive other than those in `except` that covers q by more than `depth`, or -1 (the last
+// one found, if several do).
+int coverOf(const SkinSolid &solid,
+            const Eigen::Vector3d &q,
+            std::initializer_list<int> except,
+            double depth)
+{
+    int cover = -1;
+    solid.forEachNear(q, [&](int prim) {
+        if (std::find(except.begin(), except.end(), prim) == except.end()
+            && solid.primitiveDistance(prim, q) < -depth)
+            cover = prim;
+    });
+    return cover;
 }
 
 // The spacing on a cone where its radius is rho (its smaller radius rmin): see kConeChordFactor.
@@ -326,12 +343,7 @@ void samplePrimitive(
             Eigen::Vector3d q = s.position;
             if (!projectToCrease(solid, own, other, q, s.spacing))
                 continue;
-            int cover = -1;
-            solid.forEachNear(q, [&](int third) {
-                if (third != own && third != other
-                    && solid.primitiveDistance(third, q) < -1e-9 * s.spacing)
-                    cover = third;
-            });
+            const int cover = coverOf(solid, q, {own, other}, 1e-9 * s.spacing);
             if (cover < 0) {
                 creases.push_back(creaseSample(solid, own, other, q, s.spacing));
                 continue;
@@ -343,13 +355,7 @@ void samplePrimitive(
             if (solid.isSmoothNeighbour(own, cover) || solid.isSmoothNeighbour(other, cover)
                 || !projectToCorner(solid, own, other, cover, q, s.spacing))
                 continue;
-            bool covered = false;
-            solid.forEachNear(q, [&](int fourth) {
-                if (fourth != own && fourth != other && fourth != cover
-                    && solid.primitiveDistance(fourth, q) < -1e-9 * s.spacing)
-                    covered = true;
-            });
-            if (covered)
+            if (coverOf(solid, q, {own, other, cover}, 1e-9 * s.spacing) >= 0)
                 continue;
             // Pivoting sizes its ball by the spacing: the finest of the three surfaces'.
             const double spacing = std::min({s.spacing,
