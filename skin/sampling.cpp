@@ -371,6 +371,8 @@ void samplePrimitive(
             for (int k = 0; k < 7; ++k) {
                 SkinSample child = s;
                 child.spacing = h;
+                // The lift balances the chord error, which goes as the spacing squared.
+                child.lift = 0.25 * s.lift;
                 const double phi = std::numbers::pi / 3 * k;
                 const Eigen::Vector3d offset
                     = k == 6 ? Eigen::Vector3d::Zero()

@@ -458,9 +458,14 @@ void TestSkinChecks::finerBesideThinPrimitive()
     const double ballSpacing = spacingOn(solid, 0, Eigen::Vector3d(1, 0, 0), 1.0);
     const int cone = solid.ballCount();
     int near = 0, nearFiner = 0, farFiner = 0;
+    double worstLift = 0; // a sample's lift off the ball against the lift its spacing calls for
     for (const SkinSample &sample : sampleSurface(solid, 1.0)) {
         if (sample.kind != SampleKind::Ball || sample.prim != 0)
             continue;
+        const double lift = solid.primitiveDistance(0, sample.position);
+        const double radius = solid.primitiveRadius(0);
+        worstLift
+            = std::max(worstLift, lift * radius / (kBallLift * sample.spacing * sample.spacing));
         const double gap = std::abs(solid.primitiveDistance(cone, sample.position));
         const bool halved = sample.spacing < 0.75 * ballSpacing;
         if (gap < ballSpacing) {
@@ -472,6 +477,11 @@ void TestSkinChecks::finerBesideThinPrimitive()
     }
     QVERIFY(near > 0);
     QCOMPARE(farFiner, 0);
+    // The lift balances the chord error, which goes as the spacing squared: a finer sample
+    // stands as far off as its own spacing calls for, not its parent's (the lattice's actual
+    // area per point makes it a few percent more than the nominal spacing says).
+    QVERIFY2(worstLift < 1.1,
+             qPrintable(QStringLiteral("lift %1 of its spacing's").arg(worstLift)));
     // Near a thin one, the samples are the finer ones (a lattice point and its middle child
     // coincide, and the thinning may keep either).
     if (finer)
