@@ -163,14 +163,24 @@ inline Eigen::Vector3d randomUnit(std::mt19937_64 &rng)
 }
 
 enum class CreatureShape { Chain, Tree, Triplets, Quadruplets };
+// How a new ball's radius is drawn: near its parent's (0.6 to 1.4 times it, as a creature's
+// parts taper), or anywhere from 0.1 to 2 whatever its parents' (a thin arm straight out of a
+// big body: linked radii up to 20 times apart).
+enum class RadiusSpread { NearParent, Independent };
 
 // A random creature of `shape` with about `count` balls; deterministic in seed.
-inline Creature randomCreature(std::uint64_t seed, CreatureShape shape, int count)
+inline Creature randomCreature(std::uint64_t seed,
+                               CreatureShape shape,
+                               int count,
+                               RadiusSpread spread = RadiusSpread::NearParent)
 {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> uni(0, 1);
-    const auto radius
-        = [&](double around) { return std::clamp(around * (0.6 + 0.8 * uni(rng)), 0.1, 2.0); };
+    const auto radius = [&](double around) {
+        if (spread == RadiusSpread::Independent)
+            return 0.1 + 1.9 * uni(rng);
+        return std::clamp(around * (0.6 + 0.8 * uni(rng)), 0.1, 2.0);
+    };
     Creature cr;
     BallRecipe root;
     root.radius = 0.1 + 1.9 * uni(rng);

@@ -13,7 +13,8 @@
 // failing mesh lie.
 // NEREID_SKIN_CREATURES overrides the creature count (200; 60 under ASan), NEREID_SKIN_FIRST the
 // first seed. splitPivoting runs the first 40 (12 under ASan) again with ball pivoting's slabs
-// forced on, held to the same guarantees and a floor of 65%.
+// forced on, held to the same guarantees and a floor of 65%. independentRadii runs 100 (30 under
+// ASan) whose radii do not follow their parents'.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -39,9 +40,11 @@ namespace {
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kDefaultCreatures = 60;
 constexpr int kSplitCreatures = 12;
+constexpr int kIndependentCreatures = 30;
 #else
 constexpr int kDefaultCreatures = 200;
 constexpr int kSplitCreatures = 40;
+constexpr int kIndependentCreatures = 100;
 #endif
 
 struct Verdict
@@ -100,13 +103,15 @@ struct Summary
 };
 
 // Skins creatures first .. first + count - 1 at two poses each and checks every mesh.
-Summary runCreatures(int first, int count)
+Summary runCreatures(int first,
+                     int count,
+                     testing::RadiusSpread spread = testing::RadiusSpread::NearParent)
 {
     Summary sum;
     for (int i = first; i < first + count; ++i) {
         const auto shape = testing::CreatureShape(i % 4);
         const testing::Creature cr
-            = testing::randomCreature(std::uint64_t(1000 + i), shape, 4 + i % 13);
+            = testing::randomCreature(std::uint64_t(1000 + i), shape, 4 + i % 13, spread);
         std::vector<testing::Creature> poses{cr};
         for (int k = 0; k < 8 && poses.size() < 2; ++k)
             if (auto other = testing::reposed(cr, std::uint64_t(77 * i + k), 30))
@@ -194,6 +199,7 @@ private slots:
     void meshDistance_data();
     void meshDistance();
     void randomCreatures();
+    void independentRadii();
     void splitPivoting();
 };
 
@@ -333,6 +339,42 @@ void TestSkinProperties::randomCreatures()
              qPrintable(QStringLiteral("%1 of %2 triangles have an angle under 5 degrees")
                             .arg(sum.histogram[0])
                             .arg(triangles)));
+}
+
+// Creatures whose radii are drawn from 0.1 to 2 whatever their parents' (linked radii up to 20
+// times apart, where the local radius beside a big ball is a thin cone's): every mesh watertight
+// and of the right volume, as always. Fewer meet the distance bound than above (about 75%), so
+// the floor is lower: 70%. NEREID_SKIN_CREATURES and NEREID_SKIN_FIRST apply here too.
+void TestSkinProperties::independentRadii()
+{
+    const int count = qEnvironmentVariableIsSet("NEREID_SKIN_CREATURES")
+                          ? qEnvironmentVariableIntValue("NEREID_SKIN_CREATURES")
+                          : kIndependentCreatures;
+    const int first = qEnvironmentVariableIntValue("NEREID_SKIN_FIRST");
+    const Summary sum = runCreatures(first, count, testing::RadiusSpread::Independent);
+    qInfo("independent radii: %d meshes, watertight %d, meeting every property %d (%.1f%%), "
+          "failures by check: hausdorff mesh->solid %d, solid->mesh %d, angle %d; worst Hausdorff "
+          "%.4f / %.4f, smallest angle %.2f deg",
+          sum.meshes,
+          sum.watertight,
+          sum.meshes - sum.failures,
+          100.0 * (sum.meshes - sum.failures) / std::max(1, sum.meshes),
+          sum.fail[4],
+          sum.fail[5],
+          sum.fail[6],
+          sum.worstMesh,
+          sum.worstSolid,
+          sum.minAngle);
+    QCOMPARE(sum.unposed, 0);
+    QCOMPARE(sum.lies, 0);
+    QCOMPARE(sum.volumeMisses, 0);
+    QCOMPARE(sum.alphaOutOfRange, 0);
+    QCOMPARE(sum.watertight, sum.meshes);
+    QVERIFY2(sum.meshes - sum.failures >= 0.70 * sum.meshes,
+             qPrintable(QStringLiteral("only %1 of %2 meshes meet every property")
+                            .arg(sum.meshes - sum.failures)
+                            .arg(sum.meshes)));
+    QVERIFY(sum.worstMesh <= 0.6 && sum.worstSolid <= 0.6);
 }
 
 // Ball pivoting splits large surfaces into slabs pivoted side by side and joined (the octopus,
