@@ -58,13 +58,7 @@ void relaxSamples(const SkinSolid &solid, std::vector<SkinSample> &samples, int 
                 const double step = std::min(0.25 * s.spacing, 0.5 * len * s.spacing);
                 SkinSample moved = s;
                 moveOnPrimitive(solid, moved, s.position + push / len * step);
-                bool covered = false;
-                solid.forEachNear(moved.position, [&](int other) {
-                    if (other != moved.prim
-                        && solid.primitiveDistance(other, moved.position) < -1e-12 * s.spacing)
-                        covered = true;
-                });
-                if (!covered)
+                if (!isCovered(solid, moved))
                     s = moved;
             }
         });

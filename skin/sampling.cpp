@@ -229,6 +229,29 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
     return false;
 }
 
+bool isCovered(const SkinSolid &solid, const SkinSample &sample)
+{
+    double lift = 0;
+    if (sample.kind == SampleKind::Ball) {
+        lift = sample.lift * solid.alpha() * solid.ball(sample.prim).radius;
+    } else if (sample.kind == SampleKind::Cone) {
+        const auto [ia, ib] = solid.coneBalls(sample.prim);
+        lift = sample.lift * solid.alpha()
+               * ((1 - sample.t) * solid.ball(ia).radius + sample.t * solid.ball(ib).radius);
+    }
+    const Eigen::Vector3d base = sample.position - lift * sample.normal;
+    bool covered = false;
+    solid.forEachNear(sample.position, [&](int other) {
+        if (covered || other == sample.prim)
+            return;
+        // (The distance changes by at most the lift between the two points.)
+        const double d = solid.primitiveDistance(other, sample.position);
+        covered = d < -1e-12 * sample.spacing
+                  || (d < lift && solid.primitiveDistance(other, base) < -1e-12 * sample.spacing);
+    });
+    return covered;
+}
+
 SkinSample primitiveSample(const SkinSolid &solid,
                            int prim,
                            const Eigen::Vector3d &target,
@@ -318,7 +341,6 @@ void samplePrimitive(
     // spacing (see kRefineReach).
     const auto consider = [&](const SkinSample &s, int level) {
         const int own = s.prim;
-        bool covered = false;
         bool contested = level > 0;
         bool refine = false;
         nearPrims.clear();
@@ -326,8 +348,6 @@ void samplePrimitive(
             if (other == own)
                 return;
             const double d = solid.primitiveDistance(other, s.position);
-            if (d < -1e-12 * s.spacing)
-                covered = true;
             if (solid.isSmoothNeighbour(own, other)) {
                 contested = contested || d < 0.7 * s.spacing;
                 return;
@@ -381,7 +401,7 @@ void samplePrimitive(
                 todo.push_back({child, level + 1});
             }
         }
-        if (covered)
+        if (isCovered(solid, s))
             return;
         SkinSample out = s;
         out.nearSeam = contested;

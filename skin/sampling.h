@@ -75,6 +75,13 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
 // Returns false if a crease point could not be re-projected (it keeps its old position).
 bool placeSample(const SkinSolid &solid, SkinSample &sample);
 
+// True if another primitive than the sample's own covers the point of its primitive it stands
+// on (its position less its lift): a lifted point can stand clear of a neighbour whose surface
+// has already passed over its own, as past the circle where a thin cone leaves a big ball, and
+// there it would sit off the solid by the big ball's lift, which is many of the thin cone's
+// local radii.
+bool isCovered(const SkinSolid &solid, const SkinSample &sample);
+
 // A sample at point q of the crease of primitives a and b (its normal halfway between theirs).
 SkinSample creaseSample(
     const SkinSolid &solid, int a, int b, const Eigen::Vector3d &q, double spacing);

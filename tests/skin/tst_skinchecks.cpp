@@ -9,6 +9,7 @@
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
 #include "skin/meshverify.h"
+#include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
 
@@ -74,6 +75,8 @@ private slots:
     void coneSpacingAsSampled();
     void finerBesideThinPrimitive_data();
     void finerBesideThinPrimitive();
+    void noLiftedSampleOverSeam_data();
+    void noLiftedSampleOverSeam();
     void cancelled();
     void exportFormats_data();
     void exportFormats();
@@ -489,6 +492,53 @@ void TestSkinChecks::finerBesideThinPrimitive()
                  qPrintable(QStringLiteral("%1 of %2 finer").arg(nearFiner).arg(near)));
     else
         QCOMPARE(nearFiner, 0);
+}
+
+void TestSkinChecks::noLiftedSampleOverSeam_data()
+{
+    QTest::addColumn<double>("thinRadius");
+    QTest::newRow("cone 7 times thinner") << 0.15;
+    QTest::newRow("cone 3 times thinner") << 0.33;
+    QTest::newRow("cone as thick") << 1.0;
+}
+
+// A big ball's samples stand on its surface only where no neighbour covers it: past the circle
+// where a thin linked cone leaves the ball, the ball's surface is inside the cone, and a sample
+// there lifted off the ball would sit off the solid by the ball's lift (several of the cone's
+// local radii). Asked of the sampling and of repulsion.
+void TestSkinChecks::noLiftedSampleOverSeam()
+{
+    QFETCH(double, thinRadius);
+    const int cone = 2;
+    // The cone in a dozen directions, each crossing the ball's lattice differently.
+    for (int k = 0; k < 12; ++k) {
+        const double z = 1 - (2 * k + 1) / 12.0;
+        const double rho = std::sqrt(1 - z * z);
+        const Eigen::Vector3d dir(rho * std::cos(2.4 * k), rho * std::sin(2.4 * k), z);
+        SkinInput in;
+        in.balls = {{Eigen::Vector3d(0, 0, 0), 1.0}, {(1.0 + thinRadius) * dir, thinRadius}};
+        in.links = {{0, 1}};
+        const double alpha = 1.0 - 0.015 * k;
+        SkinSolid solid(in, alpha);
+        std::vector<SkinSample> samples = sampleSurface(solid, 1.0);
+        int checked = 0;
+        const auto overSeam = [&] {
+            int over = 0;
+            for (const SkinSample &s : samples) {
+                if (s.kind != SampleKind::Ball || s.prim != 0)
+                    continue;
+                ++checked;
+                const double lift = s.lift * solid.primitiveRadius(0);
+                const Eigen::Vector3d base = s.position - lift * s.normal;
+                over += solid.primitiveDistance(cone, base) < -1e-9;
+            }
+            return over;
+        };
+        QCOMPARE(overSeam(), 0);
+        relaxSamples(solid, samples, kRepulsionRounds);
+        QCOMPARE(overSeam(), 0);
+        QVERIFY(checked > 100);
+    }
 }
 
 void TestSkinChecks::exportFormats_data()

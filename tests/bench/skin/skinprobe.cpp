@@ -1,6 +1,7 @@
 // Prints the stages, timings and checks of one skin build: `skinprobe [octopus|FILE.nereid|SEED
 // SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0; a random
-// creature at its second pose of the property tests with PROBE_POSE=1). A
+// creature at its second pose of the property tests with PROBE_POSE=1, of their independentRadii
+// with PROBE_SPREAD=independent). A
 // diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
 // for compare_open3d.py; PROBE_NEAR=1 lists the mesh vertices nearest the worst point of the
 // solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh);
@@ -58,8 +59,13 @@ int main(int argc, char **argv)
     });
     if (argc > 3 && seed) {
         const auto number = std::strtoull(argv[1], nullptr, 10);
-        auto cr = testing::randomCreature(
-            1000 + number, testing::CreatureShape(std::atoi(argv[2])), std::atoi(argv[3]));
+        const char *spread = std::getenv("PROBE_SPREAD");
+        auto cr = testing::randomCreature(1000 + number,
+                                          testing::CreatureShape(std::atoi(argv[2])),
+                                          std::atoi(argv[3]),
+                                          spread && std::string(spread) == "independent"
+                                              ? testing::RadiusSpread::Independent
+                                              : testing::RadiusSpread::NearParent);
         // PROBE_POSE=1: the second pose the property tests skin (the first reposing that
         // succeeds, with their seeds).
         if (std::getenv("PROBE_POSE") && std::atoi(std::getenv("PROBE_POSE")) == 1)
