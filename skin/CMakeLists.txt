@@ -33,6 +33,7 @@ add_library(nereid_skin STATIC
     skinscheduler.cpp skinscheduler.h
     solid.cpp solid.h
     solidvolume.cpp solidvolume.h
+    standoff.cpp standoff.h
     unionfind.h
     volumesearch.cpp volumesearch.h
 )

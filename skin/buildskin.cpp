@@ -13,6 +13,7 @@
 #include "skin/slivercollapse.h"
 #include "skin/solid.h"
 #include "skin/solidvolume.h"
+#include "skin/standoff.h"
 #include "skin/trimeshbuild.h"
 #include "skin/volumesearch.h"
 
@@ -22,6 +23,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -45,6 +47,9 @@ bool isCancelled(const std::atomic<bool> *cancel)
 constexpr double kRemeshAlphaChange = 0.03;
 // Ball radius of the pivoting, relative to the local sample spacing.
 constexpr double kPivotFactor = 1.3;
+// The bound on how far a vertex or a face's centre may stand off the solid, in local
+// radii: a verified mesh further off is sampled again, up to the passes' end.
+constexpr double kStandOffBound = 0.05;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
@@ -326,6 +331,7 @@ SkinMesh buildSkin(const SkinInput &input,
     };
     std::vector<Eigen::Vector3d> keptPoints;
     double keptAlpha = alpha;
+    double keptStandOff = std::numeric_limits<double>::infinity();
     // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
     // at the alpha found; if no pass has given a verified mesh yet, two more try a slightly
     // different sampling, which moves the samples off whatever configuration defeated the first.
@@ -378,17 +384,22 @@ SkinMesh buildSkin(const SkinInput &input,
                 [&] { filled = fillOutput(out.mesh, surface, points, true); },
                 [&] { out.watertight = findSelfIntersections(points, surface.faces, 1).empty(); });
         }
+        const double standOff = out.watertight ? worstStandOff(solid, points, surface.faces)
+                                               : std::numeric_limits<double>::infinity();
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
-        // moved so far that samples drawn there fit the solid better; a verified mesh is never
-        // traded for an unverified one.
+        // moved so far that samples drawn there fit the solid better, or if it stands off the
+        // solid by more than the bound (a slightly different sampling moves the samples off
+        // whatever configuration defeated this one). A verified mesh is never traded for an
+        // unverified one, nor for one that stands off further.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
         alpha = found;
         const bool lastPass = pass + 1 == kPassResolution.size();
-        if (out.watertight && (!moved || pass > 0))
+        const bool settled = out.watertight && (!moved || pass > 0);
+        if (settled && standOff <= kStandOffBound)
             break;
-        if (!out.watertight && (kept || lastPass)) {
-            if (kept) {
+        if (lastPass || (!out.watertight && kept)) {
+            if (kept && (!out.watertight || keptStandOff < standOff)) {
                 surface = std::move(*kept);
                 points = std::move(keptPoints);
                 alpha = keptAlpha;
@@ -397,12 +408,16 @@ SkinMesh buildSkin(const SkinInput &input,
             }
             break;
         }
-        if (out.watertight) {
+        if (out.watertight && standOff < keptStandOff) {
             kept = std::move(surface);
             keptPoints = points;
             keptAlpha = alpha;
+            keptStandOff = standOff;
         }
         ++out.remeshes;
+        // The second pass re-meshes at a moved alpha; without that it would repeat this one.
+        if (pass == 0 && settled)
+            ++pass;
     }
     out.alpha = alpha;
     out.holesClosed = surface.holes;

@@ -12,8 +12,10 @@
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
+#include "skin/standoff.h"
 
 #include "tests/skin/creatures.h"
+#include "tests/skin/testmeshes.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -66,6 +68,8 @@ private slots:
     void detectsHoleAndIntersection();
     void foldedFaces_data();
     void foldedFaces();
+    void standOff_data();
+    void standOff();
     void singleBall();
     void pairOfBalls_data();
     void pairOfBalls();
@@ -316,6 +320,43 @@ void TestSkinChecks::foldedFaces()
     QCOMPARE(trianglesIntersect(p, f[0], f[1]), crossing);
     QCOMPARE(countSelfIntersections(p, f), crossing ? 1 : 0);
     QCOMPARE(findSelfIntersections(p, f, 10).size(), crossing ? size_t(1) : size_t(0));
+}
+
+void TestSkinChecks::standOff_data()
+{
+    QTest::addColumn<int>("rings");
+    QTest::addColumn<double>("pushOut"); // how far one vertex is moved out, in radii
+    QTest::newRow("coarse sphere") << 6 << 0.0;
+    QTest::newRow("fine sphere") << 24 << 0.0;
+    QTest::newRow("fine sphere, a vertex 10% out") << 24 << 0.1;
+    QTest::newRow("coarse sphere, a vertex 3% out") << 6 << 0.03;
+}
+
+// worstStandOff() is the largest distance of a vertex or a face's centre from the solid, in local
+// radii: on a ball of radius 2 and a UV sphere inscribed in it, the faces' centres sag inside by
+// an amount known in closed form, and a vertex pushed out stands off by its push. A point no
+// face uses does not count.
+void TestSkinChecks::standOff()
+{
+    QFETCH(int, rings);
+    QFETCH(double, pushOut);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}};
+    const SkinSolid solid(in, 1.0);
+    testing::TestMesh sphere = testing::uvSphere(rings, 2 * rings);
+    for (Eigen::Vector3d &p : sphere.points)
+        p *= 2;
+    sphere.points[1] *= 1 + pushOut;
+    sphere.points.push_back(Eigen::Vector3d(9, 9, 9)); // used by no face
+    double expected = pushOut;
+    for (const SkinFace &f : sphere.faces) {
+        const Eigen::Vector3d c = (sphere.points[size_t(f[0])] + sphere.points[size_t(f[1])]
+                                   + sphere.points[size_t(f[2])])
+                                  / 3;
+        expected = std::max(expected, std::abs(c.norm() - 2) / 2);
+    }
+    QVERIFY(expected > 0);
+    QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces), expected);
 }
 
 void TestSkinChecks::singleBall()

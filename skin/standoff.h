@@ -1,0 +1,19 @@
+#pragma once
+
+#include "skin/ballpivoting.h"
+#include "skin/solid.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace nereid {
+
+// How far the mesh stands off the solid at worst: the largest distance of a vertex or a face's
+// centre from the solid's surface, in local radii (the bound on this side is 0.05).
+// Points where the solid has no primitive near count as infinitely far.
+double worstStandOff(const SkinSolid &solid,
+                     const std::vector<Eigen::Vector3d> &points,
+                     const std::vector<SkinFace> &faces);
+
+} // namespace nereid
