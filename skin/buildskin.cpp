@@ -379,13 +379,20 @@ SkinMesh buildSkin(const SkinInput &input,
         // time on one core); it is the output if this pass's mesh is the one returned.
         out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
         forgetFilled();
+        // How far it stands off the solid is measured beside the search too, on that thread.
+        double standOff = std::numeric_limits<double>::infinity();
         if (out.watertight && options.checkSelfIntersections) {
             runSideBySide(
-                [&] { filled = fillOutput(out.mesh, surface, points, true); },
+                [&] {
+                    filled = fillOutput(out.mesh, surface, points, true);
+                    standOff = worstStandOff(solid, points, surface.faces, 1);
+                },
                 [&] { out.watertight = findSelfIntersections(points, surface.faces, 1).empty(); });
+        } else if (out.watertight) {
+            standOff = worstStandOff(solid, points, surface.faces);
         }
-        const double standOff = out.watertight ? worstStandOff(solid, points, surface.faces)
-                                               : std::numeric_limits<double>::infinity();
+        if (!out.watertight)
+            standOff = std::numeric_limits<double>::infinity();
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better, or if it stands off the

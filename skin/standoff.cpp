@@ -15,7 +15,8 @@ constexpr std::size_t kChunk = 8192;
 
 double worstStandOff(const SkinSolid &solid,
                      const std::vector<Eigen::Vector3d> &points,
-                     const std::vector<SkinFace> &faces)
+                     const std::vector<SkinFace> &faces,
+                     int threads)
 {
     // The vertices the faces use (a collapsed one stays in `points`), then the faces' centres.
     std::vector<char> used(points.size(), 0);
@@ -30,7 +31,10 @@ double worstStandOff(const SkinSolid &solid,
     for (const SkinFace &f : faces)
         asked.push_back((points[size_t(f[0])] + points[size_t(f[1])] + points[size_t(f[2])]) / 3);
     std::vector<double> worst(static_cast<std::size_t>(skinThreads()), 0.0);
-    parallelChunks(asked.size(), kChunk, [&](std::size_t begin, std::size_t end, int chunk) {
+    // With `threads` set, chunks of at least that share of the points: no more chunks than that.
+    const std::size_t least
+        = threads > 0 ? std::max(kChunk, asked.size() / std::size_t(threads)) : kChunk;
+    parallelChunks(asked.size(), least, [&](std::size_t begin, std::size_t end, int chunk) {
         double w = 0;
         for (std::size_t i = begin; i < end; ++i) {
             double radius = 0;

@@ -12,8 +12,10 @@ namespace nereid {
 // How far the mesh stands off the solid at worst: the largest distance of a vertex or a face's
 // centre from the solid's surface, in local radii (the bound on this side is 0.05).
 // Points where the solid has no primitive near count as infinitely far.
+// `threads`: at most this many (0: skinThreads()), for a caller that keeps the others busy.
 double worstStandOff(const SkinSolid &solid,
                      const std::vector<Eigen::Vector3d> &points,
-                     const std::vector<SkinFace> &faces);
+                     const std::vector<SkinFace> &faces,
+                     int threads = 0);
 
 } // namespace nereid
