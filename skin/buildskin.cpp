@@ -333,9 +333,11 @@ SkinMesh buildSkin(const SkinInput &input,
     double keptAlpha = alpha;
     double keptStandOff = std::numeric_limits<double>::infinity();
     // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
-    // at the alpha found; if no pass has given a verified mesh yet, two more try a slightly
-    // different sampling, which moves the samples off whatever configuration defeated the first.
-    constexpr std::array<double, 4> kPassResolution{1.0, 1.0, 1.08, 0.93};
+    // at the alpha found; while no pass has given a verified mesh within the stand-off bound,
+    // the others try a slightly different sampling, which moves the samples off whatever
+    // configuration defeated the first (the last two: meshes meeting every bound, of creatures
+    // with independent radii 0-399, 625 -> 637 of 713).
+    constexpr std::array<double, 6> kPassResolution{1.0, 1.0, 1.08, 0.93, 1.04, 0.96};
     for (std::size_t pass = 0; pass < kPassResolution.size(); ++pass) {
         solid.setAlpha(alpha);
         const double passResolution = options.resolution * kPassResolution[pass];
