@@ -59,6 +59,9 @@ struct Surface
 {
     std::vector<SkinSample> samples;
     std::vector<SkinFace> faces;
+    // Samples of the solid's surface no face uses (pivoting passed them over and refinement
+    // could not put them in): where the mesh may miss the solid.
+    std::vector<SkinSample> missed;
     int holes = 0;
     bool ok = true;
 };
@@ -273,6 +276,9 @@ Surface meshSurface(SkinSolid &solid,
             }
             v = remap[size_t(v)];
         }
+    for (size_t v = 0; v < remap.size(); ++v)
+        if (remap[v] < 0)
+            s.missed.push_back(s.samples[v]);
     s.samples = std::move(used);
     t.closing += msSince(t0);
     return s;
@@ -393,14 +399,18 @@ SkinMesh buildSkin(const SkinInput &input,
         } else if (out.watertight) {
             standOff = worstStandOff(solid, points, surface.faces);
         }
-        if (!out.watertight)
+        // ...and how far it passes from the samples of the solid no face uses.
+        if (out.watertight)
+            standOff = std::max(standOff,
+                                worstMissedSample(solid, surface.missed, points, surface.faces));
+        else
             standOff = std::numeric_limits<double>::infinity();
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better, or if it stands off the
-        // solid by more than the bound (a slightly different sampling moves the samples off
-        // whatever configuration defeated this one). A verified mesh is never traded for an
-        // unverified one, nor for one that stands off further.
+        // solid (or passes its left-out samples) by more than the bound: a slightly different
+        // sampling moves the samples off whatever configuration defeated this one. A verified
+        // mesh is never traded for an unverified one, nor for one that stands off further.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
         alpha = found;
         const bool lastPass = pass + 1 == kPassResolution.size();

@@ -1,6 +1,9 @@
 #include "skin/standoff.h"
 
 #include "skin/parallel.h"
+#include "skin/trianglepoint.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +14,10 @@ namespace nereid {
 namespace {
 // Points per thread.
 constexpr std::size_t kChunk = 8192;
+// Unused samples measured against the faces, at most (the octopus has 4, the
+// built-in creatures up to 19; the random creatures of the property tests up to 138).
+constexpr std::size_t kMostMissed = 64;
+
 } // namespace
 
 double worstStandOff(const SkinSolid &solid,
@@ -44,6 +51,51 @@ double worstStandOff(const SkinSolid &solid,
         worst[size_t(chunk)] = w;
     });
     return *std::max_element(worst.begin(), worst.end());
+}
+
+double worstMissedSample(const SkinSolid &solid,
+                         std::vector<SkinSample> missed,
+                         const std::vector<Eigen::Vector3d> &points,
+                         const std::vector<SkinFace> &faces)
+{
+    // The samples still on the solid's surface at this alpha.
+    std::erase_if(missed, [&](SkinSample &s) {
+        if (!placeSample(solid, s))
+            return true;
+        if (s.kind == SampleKind::Ball || s.kind == SampleKind::Cone)
+            return isCovered(solid, s);
+        return solid.distance(s.position) < -1e-9 * s.spacing; // a crease point a third covers
+    });
+    if (missed.empty() || faces.empty())
+        return 0;
+    // The time below goes as samples times faces: at most kMostMissed of them, evenly taken.
+    if (missed.size() > kMostMissed) {
+        std::vector<SkinSample> some;
+        for (std::size_t k = 0; k < kMostMissed; ++k)
+            some.push_back(missed[k * missed.size() / kMostMissed]);
+        missed = std::move(some);
+    }
+    // They are few (a handful on the octopus): one pass over the faces, each against every
+    // sample for which its box may hold a nearer point than the nearest so far.
+    std::vector<double> best2(missed.size(), std::numeric_limits<double>::infinity());
+    for (const SkinFace &t : faces) {
+        const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
+                              &c = points[size_t(t[2])];
+        const Eigen::AlignedBox3d box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
+        for (std::size_t i = 0; i < missed.size(); ++i) {
+            const Eigen::Vector3d &p = missed[i].position;
+            if (box.squaredExteriorDistance(p) < best2[i])
+                best2[i] = std::min(best2[i], (nearestOnTriangle(p, a, b, c) - p).squaredNorm());
+        }
+    }
+    double worst = 0;
+    for (std::size_t i = 0; i < missed.size(); ++i) {
+        const double radius = solid.localRadius(missed[i].position);
+        worst = std::max(worst,
+                         radius > 0 ? std::sqrt(best2[i]) / radius
+                                    : std::numeric_limits<double>::infinity());
+    }
+    return worst;
 }
 
 } // namespace nereid

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "skin/ballpivoting.h"
+#include "skin/sampling.h"
 #include "skin/solid.h"
 
 #include <Eigen/Core>
@@ -17,5 +18,14 @@ double worstStandOff(const SkinSolid &solid,
                      const std::vector<Eigen::Vector3d> &points,
                      const std::vector<SkinFace> &faces,
                      int threads = 0);
+
+// How far the mesh passes from samples of the solid's surface that it does not use, at worst, in
+// local radii (the other side of the bound, where the mesh may cut a crease or miss a
+// pit): each is placed on the solid at its current alpha, one that a neighbour covers there is
+// skipped, and of many, 64 evenly taken are asked.
+double worstMissedSample(const SkinSolid &solid,
+                         std::vector<SkinSample> missed,
+                         const std::vector<Eigen::Vector3d> &points,
+                         const std::vector<SkinFace> &faces);
 
 } // namespace nereid

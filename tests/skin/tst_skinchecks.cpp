@@ -15,6 +15,7 @@
 #include "skin/standoff.h"
 
 #include "tests/skin/creatures.h"
+#include "tests/skin/skindistance.h"
 #include "tests/skin/testmeshes.h"
 
 #include <QTemporaryDir>
@@ -70,6 +71,7 @@ private slots:
     void foldedFaces();
     void standOff_data();
     void standOff();
+    void missedSamples();
     void singleBall();
     void pairOfBalls_data();
     void pairOfBalls();
@@ -357,6 +359,46 @@ void TestSkinChecks::standOff()
     }
     QVERIFY(expected > 0);
     QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces), expected);
+}
+
+// worstMissedSample() is the largest distance from a sample no face uses to the mesh, in local
+// radii, for the samples still on the solid's surface: against a coarse UV sphere inscribed in a
+// ball, a sample on the ball halfway between two rings stands off by a known amount, and one
+// inside a second ball is not asked.
+void TestSkinChecks::missedSamples()
+{
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}, {Eigen::Vector3d(0, 0, -3.5), 2.0}};
+    const SkinSolid solid(in, 1.0);
+    testing::TestMesh sphere = testing::uvSphere(6, 12);
+    for (Eigen::Vector3d &p : sphere.points)
+        p *= 2;
+    const auto onBall = [&](const Eigen::Vector3d &direction) {
+        SkinSample s;
+        s.kind = SampleKind::Ball;
+        s.prim = 0;
+        s.dir = direction.normalized();
+        s.spacing = 0.5;
+        placeSample(solid, s);
+        return s;
+    };
+    const SkinSample free = onBall(Eigen::Vector3d(0.3, 0.2, 1.0));
+    const SkinSample covered = onBall(Eigen::Vector3d(0.1, 0.1, -1.0));
+    QVERIFY(isCovered(solid, covered));
+    double expected = 1e300;
+    for (const SkinFace &f : sphere.faces)
+        expected = std::min(expected,
+                            (testing::closestOnTriangle(free.position,
+                                                        sphere.points[size_t(f[0])],
+                                                        sphere.points[size_t(f[1])],
+                                                        sphere.points[size_t(f[2])])
+                             - free.position)
+                                .norm());
+    expected /= 2;
+    QVERIFY(expected > 0.01);
+    QCOMPARE(worstMissedSample(solid, {free, covered}, sphere.points, sphere.faces), expected);
+    QCOMPARE(worstMissedSample(solid, {covered}, sphere.points, sphere.faces), 0.0);
+    QCOMPARE(worstMissedSample(solid, {}, sphere.points, sphere.faces), 0.0);
 }
 
 void TestSkinChecks::singleBall()
