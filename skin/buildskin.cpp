@@ -50,6 +50,8 @@ constexpr double kPivotFactor = 1.3;
 // The bound on how far a vertex or a face's centre may stand off the solid, in local
 // radii: a verified mesh further off is sampled again, up to the passes' end.
 constexpr double kStandOffBound = 0.05;
+// Samples below which a surface gets all of the passes (see below).
+constexpr std::size_t kSmallSurface = 10000;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
@@ -413,7 +415,12 @@ SkinMesh buildSkin(const SkinInput &input,
         // mesh is never traded for an unverified one, nor for one that stands off further.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
         alpha = found;
-        const bool lastPass = pass + 1 == kPassResolution.size();
+        // The last two passes only for a small surface, where they are cheap: a pass costs in
+        // proportion to the samples, and on the jellyfish (20 000) a frame that missed on every
+        // pass took 2 s.
+        const std::size_t passes
+            = surface.samples.size() < kSmallSurface ? kPassResolution.size() : 4;
+        const bool lastPass = pass + 1 >= passes;
         const bool settled = out.watertight && (!moved || pass > 0);
         if (settled && standOff <= kStandOffBound)
             break;
