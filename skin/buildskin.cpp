@@ -418,8 +418,9 @@ SkinMesh buildSkin(const SkinInput &input,
         // The last two passes only for a small surface, where they are cheap: a pass costs in
         // proportion to the samples, and on the jellyfish (20 000) a frame that missed on every
         // pass took 2 s.
-        const std::size_t passes
-            = surface.samples.size() < kSmallSurface ? kPassResolution.size() : 4;
+        const std::size_t passes = surface.samples.size() < kSmallSurface
+                                       ? kPassResolution.size()
+                                       : kPassResolution.size() - 2;
         const bool lastPass = pass + 1 >= passes;
         const bool settled = out.watertight && (!moved || pass > 0);
         if (settled && standOff <= kStandOffBound)
