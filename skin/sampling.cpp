@@ -75,6 +75,20 @@ double coneSpacing(double rho, double rmin, double resolution)
     return std::min(kSpacingFactor * rho, std::sqrt(kConeChordFactor * rho * rmin)) / resolution;
 }
 
+// How far a ball or cone sample stands off its primitive along its normal (its lift, relative to
+// the primitive's radius there); 0 for the other kinds.
+double liftDistance(const SkinSolid &solid, const SkinSample &s)
+{
+    if (s.kind == SampleKind::Ball)
+        return s.lift * solid.alpha() * solid.ball(s.prim).radius;
+    if (s.kind != SampleKind::Cone || s.lift <= 0)
+        return 0;
+    const auto [ia, ib] = solid.coneBalls(s.prim);
+    const double rho
+        = solid.alpha() * ((1 - s.t) * solid.ball(ia).radius + s.t * solid.ball(ib).radius);
+    return s.lift * rho;
+}
+
 } // namespace
 
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution)
@@ -194,20 +208,13 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
 {
     switch (s.kind) {
     case SampleKind::Ball:
-        s.position = solid.ballPoint(s.prim, s.dir)
-                     + s.lift * solid.alpha() * solid.ball(s.prim).radius * s.dir;
+        s.position = solid.ballPoint(s.prim, s.dir) + liftDistance(solid, s) * s.dir;
         s.normal = s.dir;
         return true;
-    case SampleKind::Cone: {
+    case SampleKind::Cone:
         s.position = solid.conePoint(s.prim, s.t, s.dir, &s.normal);
-        if (s.lift > 0) {
-            const auto [ia, ib] = solid.coneBalls(s.prim);
-            const double rho
-                = solid.alpha() * ((1 - s.t) * solid.ball(ia).radius + s.t * solid.ball(ib).radius);
-            s.position += s.lift * rho * s.normal;
-        }
+        s.position += liftDistance(solid, s) * s.normal;
         return true;
-    }
     case SampleKind::Crease: {
         Eigen::Vector3d q = s.position;
         if (!projectToCrease(solid, s.prim, s.prim2, q, 4 * s.spacing))
@@ -231,14 +238,7 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
 
 bool isCovered(const SkinSolid &solid, const SkinSample &sample)
 {
-    double lift = 0;
-    if (sample.kind == SampleKind::Ball) {
-        lift = sample.lift * solid.alpha() * solid.ball(sample.prim).radius;
-    } else if (sample.kind == SampleKind::Cone) {
-        const auto [ia, ib] = solid.coneBalls(sample.prim);
-        lift = sample.lift * solid.alpha()
-               * ((1 - sample.t) * solid.ball(ia).radius + sample.t * solid.ball(ib).radius);
-    }
+    const double lift = liftDistance(solid, sample);
     const Eigen::Vector3d base = sample.position - lift * sample.normal;
     bool covered = false;
     solid.forEachNear(sample.position, [&](int other) {

@@ -324,6 +324,18 @@ void TestSkinChecks::foldedFaces()
     QCOMPARE(findSelfIntersections(p, f, 10).size(), crossing ? size_t(1) : size_t(0));
 }
 
+namespace {
+// A UV sphere of `rings` rings and twice as many segments, inscribed in a ball of radius 2 at
+// the origin.
+testing::TestMesh sphereOfRadius2(int rings)
+{
+    testing::TestMesh sphere = testing::uvSphere(rings, 2 * rings);
+    for (Eigen::Vector3d &p : sphere.points)
+        p *= 2;
+    return sphere;
+}
+} // namespace
+
 void TestSkinChecks::standOff_data()
 {
     QTest::addColumn<int>("rings");
@@ -345,9 +357,7 @@ void TestSkinChecks::standOff()
     SkinInput in;
     in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}};
     const SkinSolid solid(in, 1.0);
-    testing::TestMesh sphere = testing::uvSphere(rings, 2 * rings);
-    for (Eigen::Vector3d &p : sphere.points)
-        p *= 2;
+    testing::TestMesh sphere = sphereOfRadius2(rings);
     sphere.points[1] *= 1 + pushOut;
     sphere.points.push_back(Eigen::Vector3d(9, 9, 9)); // used by no face
     double expected = pushOut;
@@ -370,9 +380,7 @@ void TestSkinChecks::missedSamples()
     SkinInput in;
     in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}, {Eigen::Vector3d(0, 0, -3.5), 2.0}};
     const SkinSolid solid(in, 1.0);
-    testing::TestMesh sphere = testing::uvSphere(6, 12);
-    for (Eigen::Vector3d &p : sphere.points)
-        p *= 2;
+    const testing::TestMesh sphere = sphereOfRadius2(6);
     const auto onBall = [&](const Eigen::Vector3d &direction) {
         SkinSample s;
         s.kind = SampleKind::Ball;
