@@ -303,7 +303,8 @@ size_t fillOutput(SkinTriMesh &mesh,
 
 SkinMesh buildSkin(const SkinInput &input,
                    const SkinOptions &options,
-                   const std::atomic<bool> *cancel)
+                   const std::atomic<bool> *cancel,
+                   const ProvisionalSkin &provisional)
 {
     const auto start = Clock::now();
     SkinMesh out;
@@ -340,6 +341,25 @@ SkinMesh buildSkin(const SkinInput &input,
     std::vector<Eigen::Vector3d> keptPoints;
     double keptAlpha = alpha;
     double keptStandOff = std::numeric_limits<double>::infinity();
+    // Completes `m` with a surface at alpha `a`: its figures and, unless `took` says it was
+    // filled beside the checks, its OpenMesh mesh.
+    const auto complete = [&](SkinMesh &m,
+                              const Surface &s,
+                              const std::vector<Eigen::Vector3d> &p,
+                              double a,
+                              std::optional<size_t> took) {
+        m.alpha = a;
+        m.holesClosed = s.holes;
+        m.sampleCount = int(s.samples.size());
+        m.volume = enclosedVolume(p, s.faces);
+        const auto t0 = Clock::now();
+        if (!took)
+            took = fillOutput(m.mesh, s, p, m.watertight);
+        if (*took != s.faces.size())
+            m.watertight = false; // OpenMesh refused a non-manifold face
+        m.timings.output = msSince(t0);
+        m.ms = msSince(start);
+    };
     // Sampling density of each pass relative to the asked resolution: the second pass re-meshes
     // at the alpha found; while no pass has given a verified mesh within the stand-off bound,
     // the others try a slightly different sampling, which moves the samples off whatever
@@ -423,6 +443,7 @@ SkinMesh buildSkin(const SkinInput &input,
                                        : kPassResolution.size() - 2;
         const bool lastPass = pass + 1 >= passes;
         const bool settled = out.watertight && (!moved || pass > 0);
+        out.standOff = standOff;
         if (settled && standOff <= kStandOffBound)
             break;
         if (lastPass || (!out.watertight && kept)) {
@@ -431,11 +452,22 @@ SkinMesh buildSkin(const SkinInput &input,
                 points = std::move(keptPoints);
                 alpha = keptAlpha;
                 out.watertight = true;
+                out.standOff = keptStandOff;
                 forgetFilled();
             }
             break;
         }
         if (out.watertight && standOff < keptStandOff) {
+            if (provisional) {
+                SkinMesh shown = out; // with this surface's OpenMesh mesh, where it was filled
+                shown.provisional = true;
+                complete(shown, surface, points, alpha, filled);
+                if (isCancelled(cancel)) {
+                    out.cancelled = true;
+                    return out;
+                }
+                provisional(std::move(shown));
+            }
             kept = std::move(surface);
             keptPoints = points;
             keptAlpha = alpha;
@@ -446,18 +478,7 @@ SkinMesh buildSkin(const SkinInput &input,
         if (pass == 0 && settled)
             ++pass;
     }
-    out.alpha = alpha;
-    out.holesClosed = surface.holes;
-    out.sampleCount = int(surface.samples.size());
-    out.volume = enclosedVolume(points, surface.faces);
-
-    const auto t0 = Clock::now();
-    if (!filled)
-        filled = fillOutput(out.mesh, surface, points, out.watertight);
-    if (*filled != surface.faces.size())
-        out.watertight = false; // OpenMesh refused a non-manifold face
-    out.timings.output = msSince(t0);
-    out.ms = msSince(start);
+    complete(out, surface, points, alpha, filled);
     return out;
 }
 

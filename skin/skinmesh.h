@@ -2,6 +2,8 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <limits>
+
 namespace nereid {
 
 // Vertex positions and normals in double precision; the skin is exported from this type.
@@ -42,7 +44,15 @@ struct SkinMesh
     bool cancelled = false; // the build was cancelled; the mesh is empty
     int holesClosed = 0;    // boundary loops the hole-closing pass had to fill
     int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far, checks failed)
-    double ms = 0;          // total wall-clock time
+    // How far a verified mesh strays from the solid by the pipeline's own measure, in local
+    // radii: the largest distance of a vertex or a face's centre from the solid, or of a sample
+    // of the solid no face uses from the mesh (infinite when the mesh was not verified). The
+    // pipeline samples again while it exceeds 0.05.
+    double standOff = std::numeric_limits<double>::infinity();
+    // Sent to buildSkin's `provisional` callback: a verified mesh that misses the bound above,
+    // shown while the build samples again for a closer one.
+    bool provisional = false;
+    double ms = 0; // total wall-clock time
     SkinTimings timings;
     int sampleCount = 0;
 };

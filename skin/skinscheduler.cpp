@@ -74,7 +74,18 @@ void SkinScheduler::work()
         // Over an animation or a drag alpha hardly moves: the last one spares the coarse guess.
         if (job.options.preserveVolume && job.options.alphaHint <= 0)
             job.options.alphaHint = m_lastAlpha;
-        auto mesh = std::make_shared<SkinMesh>(buildSkin(job.input, job.options, cancel.get()));
+        const quint64 generation = job.generation;
+        const auto shown = [this, generation, &cancel](SkinMesh provisional) {
+            if (cancel->load())
+                return; // stale already
+            auto result = std::make_shared<const SkinMesh>(std::move(provisional));
+            QMetaObject::invokeMethod(
+                this,
+                [this, result, generation] { deliverProvisional(result, generation); },
+                Qt::QueuedConnection);
+        };
+        auto mesh
+            = std::make_shared<SkinMesh>(buildSkin(job.input, job.options, cancel.get(), shown));
         if (!mesh->cancelled && mesh->watertight && job.options.preserveVolume)
             m_lastAlpha = mesh->alpha;
         if (cancel->load() || mesh->cancelled) {
@@ -82,7 +93,6 @@ void SkinScheduler::work()
             continue;
         }
         std::shared_ptr<const SkinMesh> result = std::move(mesh);
-        const quint64 generation = job.generation;
         QMetaObject::invokeMethod(
             this,
             [this, result, generation] { deliver(result, generation); },
@@ -96,6 +106,13 @@ void SkinScheduler::deliver(std::shared_ptr<const SkinMesh> mesh, quint64 genera
         return; // a newer mesh is already out
     m_delivered = generation;
     emit meshReady(std::move(mesh), generation);
+}
+
+void SkinScheduler::deliverProvisional(std::shared_ptr<const SkinMesh> mesh, quint64 generation)
+{
+    if (generation <= m_delivered)
+        return; // its final mesh, or a newer one, is already out
+    emit provisionalMeshReady(std::move(mesh), generation);
 }
 
 } // namespace nereid

@@ -19,7 +19,10 @@ namespace nereid {
 // (only the newest pending one is built next) and the build in progress is cancelled when a
 // newer request arrives. Results arrive through a queued meshReady() in the scheduler's thread,
 // in increasing generation order; older results are dropped, and the newest request is always
-// delivered last. The destructor cancels and waits for the worker.
+// delivered last. While a build samples again for a mesh closer to the solid, the verified mesh
+// it already has comes out through provisionalMeshReady(), so an edit shows at once; those are
+// dropped once that generation's or a newer final mesh is out. The destructor cancels and
+// waits for the worker.
 class SkinScheduler : public QObject
 {
     Q_OBJECT
@@ -40,6 +43,9 @@ public:
 
 signals:
     void meshReady(std::shared_ptr<const nereid::SkinMesh> mesh, quint64 generation);
+    // A verified mesh of `generation` (SkinMesh::provisional set) while its build goes on; its
+    // meshReady() follows unless a newer request cancels it.
+    void provisionalMeshReady(std::shared_ptr<const nereid::SkinMesh> mesh, quint64 generation);
 
 private:
     struct Job
@@ -50,6 +56,7 @@ private:
     };
     void work();
     void deliver(std::shared_ptr<const SkinMesh> mesh, quint64 generation);
+    void deliverProvisional(std::shared_ptr<const SkinMesh> mesh, quint64 generation);
 
     QThreadPool m_pool;
     std::mutex m_mutex;

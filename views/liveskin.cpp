@@ -3,6 +3,8 @@
 #include "skin/skinscheduler.h"
 #include "views/skinsnapshot.h"
 
+#include <cmath>
+
 namespace nereid {
 
 LiveSkin::LiveSkin(QObject *parent)
@@ -10,6 +12,7 @@ LiveSkin::LiveSkin(QObject *parent)
     , m_scheduler(new SkinScheduler(this))
 {
     connect(m_scheduler, &SkinScheduler::meshReady, this, &LiveSkin::delivered);
+    connect(m_scheduler, &SkinScheduler::provisionalMeshReady, this, &LiveSkin::delivered);
 }
 
 LiveSkin::~LiveSkin() = default;
@@ -66,19 +69,26 @@ void LiveSkin::delivered(std::shared_ptr<const SkinMesh> mesh, quint64 generatio
     if (!mesh || mesh->cancelled)
         return;
     m_mesh = mesh;
-    m_delivered = generation;
+    // A provisional mesh is shown, but the pose's build goes on: not up to date yet.
+    if (!mesh->provisional)
+        m_delivered = generation;
     if (generation == m_requested)
         m_preserveVolume = m_requestedPreservesVolume;
     const QString volume = m_preserveVolume
                                ? tr("volume %1% of the balls'")
                                      .arg(100 * mesh->volume / mesh->targetVolume, 0, 'f', 1)
                                : tr("volume not preserved");
-    const QString summary = tr("Skin: %1 vertices, %2 faces, %3, %4, %5 ms")
-                                .arg(mesh->mesh.n_vertices())
-                                .arg(mesh->mesh.n_faces())
-                                .arg(mesh->watertight ? tr("watertight") : tr("NOT watertight"))
-                                .arg(volume)
-                                .arg(qRound(mesh->ms));
+    QString summary = tr("Skin: %1 vertices, %2 faces, %3, %4")
+                          .arg(mesh->mesh.n_vertices())
+                          .arg(mesh->mesh.n_faces())
+                          .arg(mesh->watertight ? tr("watertight") : tr("NOT watertight"))
+                          .arg(volume);
+    if (std::isfinite(mesh->standOff))
+        summary += tr(", deviation ≤ %1% of the local radius")
+                       .arg(100 * mesh->standOff, 0, 'f', mesh->standOff < 0.1 ? 1 : 0);
+    summary += mesh->provisional
+                   ? tr(", %1 ms; sampling again for a closer fit…").arg(qRound(mesh->ms))
+                   : tr(", %1 ms").arg(qRound(mesh->ms));
     emit skinReady(skinGeometry(mesh->mesh), summary);
 }
 

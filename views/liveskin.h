@@ -15,7 +15,8 @@ struct SkinMesh;
 
 /// Keeps a skin of the document's current pose on its way: while enabled, every pose change
 /// sends a snapshot to a SkinScheduler (which coalesces bursts and cancels stale builds on its
-/// worker thread) and each delivered mesh comes out as geometry for the viewport. Never blocks.
+/// worker thread) and each delivered mesh comes out as geometry for the viewport, a provisional
+/// one too (shown while the build samples again for a closer fit). Never blocks.
 /// Builds with the document's preserve_volume setting, and rebuilds when it changes.
 class LiveSkin : public QObject
 {
@@ -30,7 +31,8 @@ public:
     void setEnabled(bool enabled);
     bool isEnabled() const { return m_enabled; }
 
-    /// The newest mesh delivered (nullptr: none yet), and whether it shows the current pose.
+    /// The newest mesh delivered (nullptr: none yet), and whether it is the current pose's final
+    /// one (not a provisional mesh, nor an older pose's).
     std::shared_ptr<const SkinMesh> mesh() const { return m_mesh; }
     bool isUpToDate() const;
     /// Whether mesh() was built with the document's preserve_volume on (its alpha searched so
@@ -39,7 +41,8 @@ public:
     SkinScheduler *scheduler() const { return m_scheduler; }
 
 signals:
-    /// A new mesh arrived; \a summary says its size, verdict and build time.
+    /// A new mesh arrived; \a summary says its size, verdict, deviation and build time, and
+    /// whether a closer mesh of the same pose is on its way.
     void skinReady(std::shared_ptr<const nereid::SkinGeometry> geometry, const QString &summary);
 
 private:

@@ -1,4 +1,5 @@
 #include "model/document.h"
+#include "model/documentio.h"
 #include "skin/skinmesh.h"
 #include "views/liveskin.h"
 
@@ -10,7 +11,8 @@
 using namespace nereid;
 
 /// The live skin follows the document's preserve_volume: built with it from the start, rebuilt
-/// when a command (or its undo) changes it.
+/// when a command (or its undo) changes it. It shows a provisional mesh while the build samples
+/// again for a closer one.
 class TestLiveSkin : public QObject
 {
     Q_OBJECT
@@ -18,6 +20,7 @@ class TestLiveSkin : public QObject
 private slots:
     void followsPreserveVolume_data();
     void followsPreserveVolume();
+    void showsProvisionalMesh();
 };
 
 namespace {
@@ -108,6 +111,48 @@ void TestLiveSkin::followsPreserveVolume()
     QVERIFY(!skin.isUpToDate());
     QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
     QVERIFY2(matches(skin, !preserve, &why), qPrintable(why));
+}
+
+void TestLiveSkin::showsProvisionalMesh()
+{
+    // Frame 9 of the jellyfish, from scratch: its first meshes stand off the solid by more than
+    // 5% of the local radius between two rim cones, so the build samples again.
+    const LoadResult loaded = loadDocument(QStringLiteral(":/creatures/jellyfish.nereid"));
+    QVERIFY2(loaded.document, qPrintable(loaded.error));
+    Document document(*loaded.document);
+    document.setFrame(9);
+    LiveSkin skin;
+    // At each skinReady: whether the mesh shown is provisional, whether the skin is up to date,
+    // and the status line.
+    struct Shown
+    {
+        bool provisional, upToDate;
+        QString summary;
+    };
+    std::vector<Shown> shown;
+    connect(&skin, &LiveSkin::skinReady, this, [&](const auto &, const QString &summary) {
+        shown.push_back({skin.mesh()->provisional, skin.isUpToDate(), summary});
+    });
+    skin.setDocument(&document);
+    skin.setEnabled(true);
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 120000);
+    QVERIFY2(shown.size() >= 2,
+             "frame 9 of the jellyfish no longer needs another pass: take a frame that does "
+             "(tests/bench/skin/frame_sweep.sh lists the frames that miss the bound)");
+    for (size_t i = 0; i + 1 < shown.size(); ++i) {
+        QVERIFY(shown[i].provisional);
+        QVERIFY(!shown[i].upToDate);
+        QVERIFY2(shown[i].summary.contains(QStringLiteral("sampling again for a closer fit")),
+                 qPrintable(shown[i].summary));
+    }
+    QVERIFY(!shown.back().provisional);
+    QVERIFY(shown.back().upToDate);
+    QVERIFY2(!shown.back().summary.contains(QStringLiteral("sampling again")),
+             qPrintable(shown.back().summary));
+    QVERIFY2(shown.back().summary.contains(QStringLiteral("watertight, volume")),
+             qPrintable(shown.back().summary));
+    QVERIFY2(shown.back().summary.contains(QStringLiteral("deviation ≤ ")),
+             qPrintable(shown.back().summary));
 }
 
 QTEST_MAIN(TestLiveSkin)

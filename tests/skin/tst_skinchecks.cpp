@@ -22,6 +22,7 @@
 #include <QtTest>
 
 #include <array>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -84,6 +85,7 @@ private slots:
     void noLiftedSampleOverSeam_data();
     void noLiftedSampleOverSeam();
     void cancelled();
+    void provisionalMeshes();
     void exportFormats_data();
     void exportFormats();
     void exportErrors();
@@ -489,6 +491,68 @@ void TestSkinChecks::cancelled()
     const SkinMesh m = buildSkin(testing::octopus(), {}, &cancel);
     QVERIFY(m.cancelled);
     QCOMPARE(int(m.mesh.n_faces()), 0);
+}
+
+// buildSkin's provisional meshes: while it samples again for a mesh closer to the solid, it
+// hands out each verified mesh closer than the ones before, complete; the result stays the one
+// a build without the callback gives.
+void TestSkinChecks::provisionalMeshes()
+{
+    // Creatures with independent radii: a thin part straight out of a big one, where the first
+    // mesh misses the bound more often (seeds 1, 2, 4 and 7 of these needed another pass when
+    // this was written).
+    int withProvisional = 0;
+    for (int i = 0; i < 8; ++i) {
+        const auto cr = testing::randomCreature(1000 + std::uint64_t(i),
+                                                testing::CreatureShape(i % 4),
+                                                4 + i % 13,
+                                                testing::RadiusSpread::Independent);
+        const auto in = testing::evaluate(cr);
+        QVERIFY(in);
+        std::vector<SkinMesh> shown;
+        const SkinMesh m
+            = buildSkin(*in, {}, nullptr, [&](SkinMesh s) { shown.push_back(std::move(s)); });
+        QVERIFY(!m.provisional);
+        QVERIFY(int(shown.size()) <= m.remeshes); // each is followed by another pass
+        double previous = std::numeric_limits<double>::infinity();
+        for (const SkinMesh &s : shown) {
+            QVERIFY(s.provisional);
+            QVERIFY(s.watertight);
+            QVERIFY(s.standOff < previous);
+            previous = s.standOff;
+            std::vector<Eigen::Vector3d> p;
+            std::vector<SkinFace> f;
+            meshArrays(s.mesh, &p, &f);
+            QVERIFY(verifyWatertight(p, f, true));
+            QCOMPARE(qsizetype(p.size()), qsizetype(s.sampleCount));
+            QVERIFY(std::abs(enclosedVolume(p, f) - s.volume) <= 1e-9 * s.volume);
+            QVERIFY(std::abs(s.volume / s.targetVolume - 1) < 1e-3);
+            // Its stand-off covers every vertex and face centre of the mesh handed out.
+            const SkinSolid solid(*in, s.alpha);
+            double worst = 0;
+            const auto note = [&](const Eigen::Vector3d &q) {
+                worst = std::max(worst, std::abs(solid.distance(q)) / solid.localRadius(q));
+            };
+            for (const Eigen::Vector3d &q : p)
+                note(q);
+            for (const SkinFace &t : f)
+                note((p[size_t(t[0])] + p[size_t(t[1])] + p[size_t(t[2])]) / 3);
+            QVERIFY2(worst <= s.standOff * (1 + 1e-9),
+                     qPrintable(
+                         QStringLiteral("creature %1: %2 > %3").arg(i).arg(worst).arg(s.standOff)));
+        }
+        if (!shown.empty()) {
+            ++withProvisional;
+            QVERIFY(m.watertight);
+            QVERIFY(m.standOff <= shown.back().standOff); // the closest one is returned
+        }
+        const SkinMesh plain = buildSkin(*in, {});
+        QCOMPARE(plain.mesh.n_faces(), m.mesh.n_faces());
+        QCOMPARE(plain.alpha, m.alpha);
+        QCOMPARE(plain.standOff, m.standOff);
+    }
+    qInfo("%d of 8 creatures showed a provisional mesh", withProvisional);
+    QVERIFY(withProvisional >= 2);
 }
 
 void TestSkinChecks::coneSpacingAsSampled_data()

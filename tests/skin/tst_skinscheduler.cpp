@@ -52,6 +52,7 @@ class TestSkinScheduler : public QObject
 private slots:
     void singleRequest();
     void burstDeliversNewestLast();
+    void provisionalBeforeFinal();
     void requestNeverBlocks();
     void destroyWhileBusy();
 };
@@ -99,6 +100,43 @@ void TestSkinScheduler::burstDeliversNewestLast()
     qInfo("90 requests, %lld delivered, %d cancelled or superseded",
           qlonglong(spy.count()),
           scheduler.cancelledCount());
+}
+
+// A pose whose first verified mesh misses the distance bound shows that mesh at once, then the
+// closer one; never the other way round.
+void TestSkinScheduler::provisionalBeforeFinal()
+{
+    // Independent radii, seed 7: its build needs two more passes for the bound.
+    const auto in = testing::evaluate(testing::randomCreature(
+        1007, testing::CreatureShape(3), 11, testing::RadiusSpread::Independent));
+    QVERIFY(in);
+    SkinScheduler scheduler;
+    // What arrived, in order: generation, and whether provisional.
+    std::vector<std::pair<quint64, bool>> arrivals;
+    std::vector<std::shared_ptr<const SkinMesh>> meshes;
+    const auto note = [&](std::shared_ptr<const SkinMesh> mesh, quint64 generation) {
+        arrivals.emplace_back(generation, mesh->provisional);
+        meshes.push_back(std::move(mesh));
+    };
+    connect(&scheduler, &SkinScheduler::meshReady, this, note);
+    connect(&scheduler, &SkinScheduler::provisionalMeshReady, this, note);
+    const quint64 g = scheduler.request(*in);
+    QTRY_COMPARE_WITH_TIMEOUT(scheduler.deliveredGeneration(), g, 60000);
+    QVERIFY(arrivals.size() >= 2);
+    for (size_t i = 0; i < arrivals.size(); ++i) {
+        QCOMPARE(arrivals[i].first, g);
+        QCOMPARE(arrivals[i].second, i + 1 < arrivals.size()); // only the last one is final
+        QVERIFY(meshes[i]->watertight);
+        QVERIFY(meshes[i]->mesh.n_faces() > 100);
+        if (i > 0)
+            QVERIFY(meshes[i]->standOff <= meshes[i - 1]->standOff);
+    }
+    QVERIFY(meshes.front()->ms < meshes.back()->ms); // out before the build ended
+    // Nothing of that pose comes after its final mesh.
+    const size_t arrived = arrivals.size();
+    scheduler.waitForIdle();
+    QCoreApplication::processEvents();
+    QCOMPARE(arrivals.size(), arrived);
 }
 
 void TestSkinScheduler::requestNeverBlocks()

@@ -7,7 +7,8 @@
 // solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh);
 // PROBE_BALLS=1 prints the balls and links, and the primitives near each worst point by their
 // balls (two that share no ball there: a gap or tunnel between parts of the creature);
-// PROBE_REPEAT=N builds N times first and prints each build's timings.
+// PROBE_REPEAT=N builds N times first and prints each build's timings. Prints when each
+// provisional mesh came and the pipeline's own stand-off of each and of the result.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -111,7 +112,10 @@ int main(int argc, char **argv)
     if (const char *repeat = std::getenv("PROBE_REPEAT"))
         for (int i = 0; i < std::atoi(repeat); ++i)
             printTimings(buildSkin(in, options));
-    const SkinMesh m = buildSkin(in, options);
+    // Each provisional mesh (one a further pass tries to better) as it comes.
+    const SkinMesh m = buildSkin(in, options, nullptr, [](SkinMesh shown) {
+        std::printf("provisional at %.1f ms, stand-off %.4f\n", shown.ms, shown.standOff);
+    });
     std::vector<Eigen::Vector3d> p;
     std::vector<SkinFace> f;
     meshArrays(m.mesh, &p, &f);
@@ -130,13 +134,14 @@ int main(int argc, char **argv)
                 topo.nonManifoldVertices,
                 topo.components,
                 countSelfIntersections(p, f, 1000));
-    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d\n",
+    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d stand-off %.4f\n",
                 m.alpha,
                 m.volume,
                 m.targetVolume,
                 m.volume / m.targetVolume - 1,
                 m.holesClosed,
-                m.remeshes);
+                m.remeshes,
+                m.standOff);
     printTimings(m);
     std::printf("min angle %.2f mean %.2f hist", angles.minAngle, angles.meanMinAngle);
     for (int h : angles.histogram)
