@@ -308,6 +308,7 @@ SkinMesh buildSkin(const SkinInput &input,
 {
     const auto start = Clock::now();
     SkinMesh out;
+    out.resolution = options.resolution;
     SkinSolid solid(input, 1.0);
     out.targetVolume = solid.targetVolume();
     const bool valid = std::all_of(input.balls.begin(), input.balls.end(), [](const SkinBall &b) {
@@ -444,7 +445,7 @@ SkinMesh buildSkin(const SkinInput &input,
         const bool lastPass = pass + 1 >= passes;
         const bool settled = out.watertight && (!moved || pass > 0);
         out.standOff = standOff;
-        if (settled && standOff <= kStandOffBound)
+        if (settled && (standOff <= kStandOffBound || !options.retryForDistance))
             break;
         if (lastPass || (!out.watertight && kept)) {
             if (kept && (!out.watertight || keptStandOff < standOff)) {

@@ -46,13 +46,14 @@ struct SkinMesh
     int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far, checks failed)
     // How far a verified mesh strays from the solid by the pipeline's own measure, in local
     // radii: the largest distance of a vertex or a face's centre from the solid, or of a sample
-    // of the solid no face uses from the mesh (infinite when the mesh was not verified). The
-    // pipeline samples again while it exceeds 0.05.
+    // of the solid no face uses from the mesh (infinite when the mesh was not verified). With
+    // SkinOptions::retryForDistance the pipeline samples again while it exceeds 0.05.
     double standOff = std::numeric_limits<double>::infinity();
-    // Sent to buildSkin's `provisional` callback: a verified mesh that misses the bound above,
-    // shown while the build samples again for a closer one.
+    // Sent to buildSkin's `provisional` callback: a verified mesh that a further pass will try
+    // to better, shown while the build goes on.
     bool provisional = false;
-    double ms = 0; // total wall-clock time
+    double resolution = 1; // SkinOptions::resolution it was built at
+    double ms = 0;         // total wall-clock time
     SkinTimings timings;
     int sampleCount = 0;
 };

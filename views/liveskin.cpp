@@ -13,6 +13,12 @@ LiveSkin::LiveSkin(QObject *parent)
 {
     connect(m_scheduler, &SkinScheduler::meshReady, this, &LiveSkin::delivered);
     connect(m_scheduler, &SkinScheduler::provisionalMeshReady, this, &LiveSkin::delivered);
+    m_settle.setSingleShot(true);
+    m_settle.setInterval(kSettleMs);
+    connect(&m_settle, &QTimer::timeout, this, [this] {
+        if (m_enabled && m_requestedPreview)
+            request();
+    });
 }
 
 LiveSkin::~LiveSkin() = default;
@@ -33,28 +39,48 @@ void LiveSkin::setDocument(Document *document)
 void LiveSkin::setEnabled(bool enabled)
 {
     m_enabled = enabled;
-    if (m_enabled && m_stale)
+    if (!m_enabled)
+        m_settle.stop();
+    else if (m_stale || m_requestedPreview)
         request();
+}
+
+void LiveSkin::setPreviewWhileEditing(bool on)
+{
+    m_previewWhileEditing = on;
+    if (!on && m_enabled && m_requestedPreview)
+        request(); // the full skin now, not after the burst
 }
 
 bool LiveSkin::isUpToDate() const
 {
-    return !m_stale && m_mesh && m_delivered == m_requested;
+    return !m_stale && !m_requestedPreview && m_mesh && m_delivered == m_requested;
 }
 
 void LiveSkin::poseChanged()
 {
     m_stale = true;
+    const bool burst = m_sinceChange.isValid() && m_sinceChange.elapsed() < kBurstGapMs;
+    m_sinceChange.start();
     if (m_enabled)
-        request();
+        request(burst && m_previewWhileEditing);
 }
 
-void LiveSkin::request()
+void LiveSkin::request(bool preview)
 {
     if (!m_document || m_document->graph().isEmpty())
         return;
     SkinOptions options;
     options.preserveVolume = m_document->preserveVolume();
+    // A preview takes the first verified mesh of a coarser sampling; the full skin follows
+    // when the pose has rested (each new preview puts that off).
+    options.resolution = preview ? kPreviewResolution : 1.0;
+    options.retryForDistance = !preview;
+    m_requestedPreview = preview;
+    if (preview)
+        m_settle.start();
+    else
+        m_settle.stop();
     // Starting from the last alpha spares the coarse estimate: poses change little at a time.
     if (options.preserveVolume && m_mesh && !m_mesh->cancelled)
         options.alphaHint = m_mesh->alpha;
@@ -78,7 +104,8 @@ void LiveSkin::delivered(std::shared_ptr<const SkinMesh> mesh, quint64 generatio
                                ? tr("volume %1% of the balls'")
                                      .arg(100 * mesh->volume / mesh->targetVolume, 0, 'f', 1)
                                : tr("volume not preserved");
-    QString summary = tr("Skin: %1 vertices, %2 faces, %3, %4")
+    QString summary = (mesh->resolution < 1 ? tr("Skin preview: %1 vertices, %2 faces, %3, %4")
+                                            : tr("Skin: %1 vertices, %2 faces, %3, %4"))
                           .arg(mesh->mesh.n_vertices())
                           .arg(mesh->mesh.n_faces())
                           .arg(mesh->watertight ? tr("watertight") : tr("NOT watertight"))

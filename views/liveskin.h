@@ -3,8 +3,10 @@
 #include "model/document.h"
 #include "views/viewportrenderer.h"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QPointer>
+#include <QTimer>
 
 #include <memory>
 
@@ -17,7 +19,9 @@ struct SkinMesh;
 /// sends a snapshot to a SkinScheduler (which coalesces bursts and cancels stale builds on its
 /// worker thread) and each delivered mesh comes out as geometry for the viewport, a provisional
 /// one too (shown while the build samples again for a closer fit). Never blocks.
-/// Builds with the document's preserve_volume setting, and rebuilds when it changes.
+/// Builds with the document's preserve_volume setting, and rebuilds when it changes. While the
+/// pose changes in quick succession (a drag, playback) it builds quicker previews at a coarser
+/// sampling, and the full skin once the pose rests.
 class LiveSkin : public QObject
 {
     Q_OBJECT
@@ -40,6 +44,23 @@ public:
     bool meshPreservesVolume() const { return m_preserveVolume; }
     SkinScheduler *scheduler() const { return m_scheduler; }
 
+    /// Whether pose changes in quick succession get previews (on by default): built at
+    /// kPreviewResolution, with the first verified mesh, in about half the time of the full skin.
+    void setPreviewWhileEditing(bool on);
+    bool previewsWhileEditing() const { return m_previewWhileEditing; }
+    /// Whether the newest request is a preview: a burst of pose changes is under way, or its
+    /// full skin is yet to be asked for.
+    bool isPreviewing() const { return m_requestedPreview; }
+
+    /// The previews' sampling resolution (SkinOptions::resolution; the full skin's is 1).
+    static constexpr double kPreviewResolution = 0.7;
+    /// Pose changes closer together than this are a burst (a drag or playback)...
+    static constexpr int kBurstGapMs = 300;
+    /// ...which has ended once the pose has rested this long: the full skin follows.
+    static constexpr int kSettleMs = 250;
+    /// Another rest than kSettleMs (a test's, so that a slow build's preview has time to come).
+    void setSettleMs(int ms) { m_settle.setInterval(ms); }
+
 signals:
     /// A new mesh arrived; \a summary says its size, verdict, deviation and build time, and
     /// whether a closer mesh of the same pose is on its way.
@@ -47,7 +68,7 @@ signals:
 
 private:
     void poseChanged();
-    void request();
+    void request(bool preview = false);
     void delivered(std::shared_ptr<const SkinMesh> mesh, quint64 generation);
 
     QPointer<Document> m_document;
@@ -59,6 +80,10 @@ private:
     bool m_requestedPreservesVolume = true;
     quint64 m_requested = 0;
     quint64 m_delivered = 0;
+    bool m_previewWhileEditing = true;
+    bool m_requestedPreview = false; // the newest request was a preview
+    QElapsedTimer m_sinceChange;     // since the last pose change
+    QTimer m_settle;                 // the full skin after a burst
 };
 
 } // namespace nereid

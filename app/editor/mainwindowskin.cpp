@@ -18,6 +18,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QProgressDialog>
+#include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -111,6 +112,16 @@ void MainWindow::createSkinUi()
 #endif
     });
 
+    QAction *preview = addAction(display,
+                                 QStringLiteral("actionSkinPreview"),
+                                 tr("&Quick Skin While Editing"),
+                                 QKeySequence(),
+                                 tr("While you drag or play, show a coarser skin built in about "
+                                    "half the time; the full skin follows when the pose rests"));
+    preview->setCheckable(true);
+    preview->setChecked(
+        QSettings().value(QStringLiteral("skin/previewWhileEditing"), true).toBool());
+
     m_skinStatus = new QLabel(this);
     m_skinStatus->setObjectName(QStringLiteral("SkinStatus"));
     statusBar()->addPermanentWidget(m_skinStatus);
@@ -135,6 +146,14 @@ void MainWindow::createSkinUi()
 #ifdef NEREID_HAVE_SKIN
     m_liveSkin = new LiveSkin(this);
     m_liveSkin->setDocument(m_document);
+    m_liveSkin->setPreviewWhileEditing(preview->isChecked());
+    connect(preview, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("skin/previewWhileEditing"), on);
+        m_liveSkin->setPreviewWhileEditing(on);
+        statusBar()->showMessage(on ? tr("A quick skin follows drags and playback")
+                                    : tr("Every skin is built in full"),
+                                 4000);
+    });
     m_skinExporter = new SkinExporter(this);
     connect(m_liveSkin,
             &LiveSkin::skinReady,
@@ -144,8 +163,10 @@ void MainWindow::createSkinUi()
                     m_viewport->setSkin(std::move(geometry));
                 m_skinStatus->setText(summary);
             });
+    // (After the live skin's own connection: it has asked for this pose's skin already.) In a
+    // burst the status keeps the previews' summaries, which come too often to be replaced.
     connect(m_document, &Document::poseChanged, this, [this] {
-        if (m_liveSkin->isEnabled())
+        if (m_liveSkin->isEnabled() && !m_liveSkin->isPreviewing())
             m_skinStatus->setText(tr("Skin: updating…"));
     });
 #else
@@ -153,6 +174,7 @@ void MainWindow::createSkinUi()
         action->setEnabled(static_cast<DisplayMode>(action->data().toInt()) == DisplayMode::Balls);
     exportAction->setEnabled(false);
     preserve->setEnabled(false);
+    preview->setEnabled(false);
 #endif
     if (!m_viewport) {
         for (QAction *action : m_displayModes->actions())

@@ -1,5 +1,6 @@
 #include "model/document.h"
 #include "model/documentio.h"
+#include "model/edits.h"
 #include "skin/skinmesh.h"
 #include "views/liveskin.h"
 
@@ -21,6 +22,8 @@ private slots:
     void followsPreserveVolume_data();
     void followsPreserveVolume();
     void showsProvisionalMesh();
+    void previewsDuringBursts_data();
+    void previewsDuringBursts();
 };
 
 namespace {
@@ -153,6 +156,66 @@ void TestLiveSkin::showsProvisionalMesh()
              qPrintable(shown.back().summary));
     QVERIFY2(shown.back().summary.contains(QStringLiteral("deviation ≤ ")),
              qPrintable(shown.back().summary));
+}
+
+void TestLiveSkin::previewsDuringBursts_data()
+{
+    QTest::addColumn<bool>("previews");
+    QTest::newRow("previews while editing") << true;
+    QTest::newRow("every skin in full") << false;
+}
+
+// Pose changes in quick succession (a drag) get previews at the coarser resolution, with their
+// first verified mesh; the full skin follows once the pose rests, and only it counts as up to
+// date. With previews off, every skin is built in full.
+void TestLiveSkin::previewsDuringBursts()
+{
+    QFETCH(bool, previews);
+    Document document(chain(true));
+    LiveSkin skin;
+    skin.setPreviewWhileEditing(previews);
+    QCOMPARE(skin.previewsWhileEditing(), previews);
+    // Time for the last preview to come, even under the sanitizers, before the full skin is
+    // asked for (which would cancel it).
+    skin.setSettleMs(2000);
+    std::vector<std::shared_ptr<const SkinMesh>> shown;
+    connect(&skin, &LiveSkin::skinReady, this, [&](const auto &, const QString &summary) {
+        shown.push_back(skin.mesh());
+        QCOMPARE(summary.startsWith(QStringLiteral("Skin preview: ")), skin.mesh()->resolution < 1);
+    });
+    skin.setDocument(&document);
+    skin.setEnabled(true);
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
+    QCOMPARE(skin.mesh()->resolution, 1.0); // a single change is built in full
+    const size_t first = shown.size();
+
+    // A drag: a change every 20 ms, waiting each time for the skin asked for (a preview, while
+    // they keep coming).
+    double theta = 20;
+    for (int step = 0; step < 6; ++step) {
+        theta += 2;
+        QVERIFY(!document.perform(
+            setDof(document.scene(), 1, Dof::Theta2, theta, false), QStringLiteral("Drag"), 7));
+        QVERIFY(!skin.isUpToDate());
+        QTest::qWait(20);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(skin.isUpToDate(), 60000);
+    const auto full = skin.mesh();
+    QCOMPARE(full->resolution, 1.0);
+    QVERIFY(full->watertight);
+    int previewCount = 0;
+    for (size_t i = first; i < shown.size(); ++i)
+        if (shown[i]->resolution < 1) {
+            ++previewCount;
+            QCOMPARE(shown[i]->resolution, LiveSkin::kPreviewResolution);
+            QVERIFY(shown[i]->watertight);
+            QVERIFY(shown[i]->mesh.n_faces() < full->mesh.n_faces()); // coarser
+            QVERIFY(i + 1 < shown.size());                            // and not the last
+        }
+    if (previews)
+        QVERIFY(previewCount >= 1);
+    else
+        QCOMPARE(previewCount, 0);
 }
 
 QTEST_MAIN(TestLiveSkin)

@@ -21,6 +21,7 @@
 #include "skin/poseinput.h"
 #include "tests/skin/creatures.h"
 #include "views/heapreuse.h"
+#include "views/liveskin.h"
 
 #include <benchmark/benchmark.h>
 
@@ -263,6 +264,28 @@ void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
     buildCounters(state, last);
 }
 
+// The editor's preview while a ball is dragged or the animation plays (LiveSkin): a coarser
+// sampling, hinted, and the first verified mesh without passes for the distance bound.
+void BM_BuildSkinPreview(benchmark::State &state, const std::string &name)
+{
+    const SkinInput &in = creaturePose(name);
+    if (in.balls.empty()) {
+        state.SkipWithError("creature not found among the built-in resources");
+        return;
+    }
+    SkinOptions options;
+    options.alphaHint = buildSkin(in, {}).alpha;
+    options.resolution = LiveSkin::kPreviewResolution;
+    options.retryForDistance = false;
+    SkinMesh last;
+    for (auto _ : state) {
+        last = buildSkin(in, options);
+        benchmark::DoNotOptimize(&last);
+    }
+    buildCounters(state, last);
+    state.counters["stand_off_pct"] = 100 * last.standOff;
+}
+
 // End to end from scratch (no hint: alpha is first guessed from the solid's volume).
 void BM_BuildSkinOctopusCold(benchmark::State &state)
 {
@@ -298,6 +321,13 @@ BENCHMARK_CAPTURE(BM_BuildSkinCreature, eel, std::string("eel"))->Unit(benchmark
 BENCHMARK_CAPTURE(BM_BuildSkinCreature, jellyfish, std::string("jellyfish"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BuildSkinCreature, manta, std::string("manta"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinPreview, octopus, std::string("octopus"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinPreview, fish, std::string("fish"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinPreview, eel, std::string("eel"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinPreview, jellyfish, std::string("jellyfish"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildSkinPreview, manta, std::string("manta"))->Unit(benchmark::kMillisecond);
 int main(int argc, char **argv)
 {
     benchmark::Initialize(&argc, argv);
