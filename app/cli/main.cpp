@@ -22,10 +22,13 @@ namespace {
 std::unique_ptr<QCoreApplication> makeApplication(int &argc, char **argv)
 {
 #ifdef NEREID_HAVE_RENDER
-    if (argc > 1 && std::strcmp(argv[1], "render") == 0 && nereid::renderDisplayAvailable()) {
-        nereid::keepFreedHeapForReuse();
+    // `render` and `skin --frames` make and free tens of megabytes per frame (Mesa's binning
+    // memory, the skin's samples and meshes); handed back to the kernel each time, they are
+    // faulted in again: twelve octopus frames through `skin` faulted 46 000 pages against 7 800
+    // (2.48-2.75 s against 2.39-2.65, run alternately).
+    nereid::keepFreedHeapForReuse();
+    if (argc > 1 && std::strcmp(argv[1], "render") == 0 && nereid::renderDisplayAvailable())
         return std::make_unique<QGuiApplication>(argc, argv);
-    }
 #endif
     return std::make_unique<QCoreApplication>(argc, argv);
 }
