@@ -164,7 +164,8 @@ Summary runCreatures(int first,
                 if (!qEnvironmentVariableIsSet("NEREID_SKIN_VERBOSE") && closed)
                     continue;
                 qWarning("creature %d (shape %d, %zu balls) pose %zu: topo %d out %d selfX %d "
-                         "vol %.2e haus %.3f/%.3f angle %.1f watertight-flag %d",
+                         "vol %.2e haus %.3f/%.3f angle %.1f watertight-flag %d (its own "
+                         "stand-off %.3f, %d more passes)",
                          i,
                          int(shape),
                          in->balls.size(),
@@ -176,7 +177,9 @@ Summary runCreatures(int first,
                          v.worstMeshRatio,
                          v.worstSolidRatio,
                          v.minAngle,
-                         int(m.watertight));
+                         int(m.watertight),
+                         m.standOff,
+                         m.remeshes);
                 if (qEnvironmentVariableIntValue("NEREID_SKIN_VERBOSE") > 1) {
                     const SkinSolid solid(*in, m.alpha);
                     qWarning("    worst mesh point: %s; worst solid point: %s",
