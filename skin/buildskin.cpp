@@ -410,28 +410,33 @@ SkinMesh buildSkin(const SkinInput &input,
         // time on one core); it is the output if this pass's mesh is the one returned.
         out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
         forgetFilled();
-        // How far it stands off the solid is measured beside the search too, on that thread.
+        // How far it strays from the solid is measured beside the search too, on that thread:
+        // its vertices and faces' centres off the solid, and how far it passes from the samples
+        // of the solid no face uses and from the solid beside its creases (where it may cut
+        // across a valley).
+        const auto strays = [&](int threads) {
+            const double off
+                = std::max(worstStandOff(solid, points, surface.faces, threads),
+                           worstMissedSample(solid, surface.missed, points, surface.faces));
+            return worstCreaseGap(solid, surface.samples, points, surface.faces, off);
+        };
         double standOff = std::numeric_limits<double>::infinity();
         if (out.watertight && options.checkSelfIntersections) {
             runSideBySide(
                 [&] {
                     filled = fillOutput(out.mesh, surface, points, true);
-                    standOff = worstStandOff(solid, points, surface.faces, 1);
+                    standOff = strays(1);
                 },
                 [&] { out.watertight = findSelfIntersections(points, surface.faces, 1).empty(); });
         } else if (out.watertight) {
-            standOff = worstStandOff(solid, points, surface.faces);
+            standOff = strays(0);
         }
-        // ...and how far it passes from the samples of the solid no face uses.
-        if (out.watertight)
-            standOff = std::max(standOff,
-                                worstMissedSample(solid, surface.missed, points, surface.faces));
-        else
+        if (!out.watertight)
             standOff = std::numeric_limits<double>::infinity();
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
-        // moved so far that samples drawn there fit the solid better, or if it stands off the
-        // solid (or passes its left-out samples) by more than the bound: a slightly different
+        // moved so far that samples drawn there fit the solid better, or if it strays from the
+        // solid by more than the bound (by the measures above): a slightly different
         // sampling moves the samples off whatever configuration defeated this one. A verified
         // mesh is never traded for an unverified one, nor for one that stands off further.
         const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;

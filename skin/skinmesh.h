@@ -45,8 +45,9 @@ struct SkinMesh
     int holesClosed = 0;    // boundary loops the hole-closing pass had to fill
     int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far, checks failed)
     // How far a verified mesh strays from the solid by the pipeline's own measure, in local
-    // radii: the largest distance of a vertex or a face's centre from the solid, or of a sample
-    // of the solid no face uses from the mesh (infinite when the mesh was not verified). With
+    // radii: the largest distance of a vertex or a face's centre from the solid, or from the mesh
+    // of a sample of the solid no face uses or of a point beside a crease (standoff.h; infinite
+    // when the mesh was not verified). With
     // SkinOptions::retryForDistance the pipeline samples again while it exceeds 0.05.
     double standOff = std::numeric_limits<double>::infinity();
     // Sent to buildSkin's `provisional` callback: a verified mesh that a further pass will try

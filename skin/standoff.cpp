@@ -1,5 +1,6 @@
 #include "skin/standoff.h"
 
+#include "skin/facegrid.h"
 #include "skin/parallel.h"
 #include "skin/trianglepoint.h"
 
@@ -7,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 
 namespace nereid {
 
@@ -17,6 +20,16 @@ constexpr std::size_t kChunk = 8192;
 // Unused samples measured against the faces, at most (the octopus has 4, the
 // built-in creatures up to 19; the random creatures of the property tests up to 138).
 constexpr std::size_t kMostMissed = 64;
+
+// Where worstCreaseGap() asks, in spacings of the crease vertex: along the crease (either way;
+// the crease points are 0.7 spacings apart), and across it on each primitive's surface. Along
+// the crease it catches most (independent radii 0-199, meshes meeting every bound: 319 of 355
+// without the measure, 326 with one point each way at 0.35, 334 with these two; across alone
+// made no difference).
+constexpr double kAlongCrease[] = {0.2, 0.4};
+constexpr double kAcrossCrease[] = {0.2, 0.4};
+// Newton steps that bring a point across the crease onto its primitive's surface.
+constexpr int kOntoSurfaceSteps = 2;
 
 } // namespace
 
@@ -94,6 +107,89 @@ double worstMissedSample(const SkinSolid &solid,
         worst = std::max(worst,
                          radius > 0 ? std::sqrt(best2[i]) / radius
                                     : std::numeric_limits<double>::infinity());
+    }
+    return worst;
+}
+
+double worstCreaseGap(const SkinSolid &solid,
+                      const std::vector<SkinSample> &samples,
+                      const std::vector<Eigen::Vector3d> &points,
+                      const std::vector<SkinFace> &faces,
+                      double floor)
+{
+    // Each vertex's faces (counting sort).
+    std::vector<std::uint32_t> first(points.size() + 1, 0);
+    for (const SkinFace &f : faces)
+        for (int v : f)
+            ++first[size_t(v) + 1];
+    for (std::size_t v = 0; v < points.size(); ++v)
+        first[v + 1] += first[v];
+    std::vector<std::uint32_t> fan(first.back());
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (std::size_t f = 0; f < faces.size(); ++f)
+            for (int v : faces[f])
+                fan[fill[size_t(v)]++] = std::uint32_t(f);
+    }
+    std::optional<FaceGrid> grid; // built when a point is first not near its vertex's faces
+    double worst = floor;
+    for (std::size_t v = 0; v < points.size() && v < samples.size(); ++v) {
+        const SkinSample &s = samples[v];
+        if (first[v] == first[v + 1] || s.kind != SampleKind::Crease)
+            continue;
+        const Eigen::Vector3d &p = points[v];
+        const int prims[2] = {s.prim, s.prim2};
+        // The local radius beside the crease is at least the smaller primitive's.
+        const double least
+            = std::min(solid.primitiveRadius(prims[0]), solid.primitiveRadius(prims[1]));
+        // The mesh's distance from q, a point of the solid's surface with outward normal n,
+        // unless another primitive covers q. The faces of v first: a point they pass within
+        // `worst` of cannot make it worse.
+        const auto ask = [&](const Eigen::Vector3d &q, const Eigen::Vector3d &n) {
+            const double enough2 = worst * least * worst * least;
+            for (std::uint32_t k = first[v]; k < first[v + 1]; ++k) {
+                const SkinFace &t = faces[fan[k]];
+                const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
+                                      &c = points[size_t(t[2])];
+                if ((nearestOnTriangle(q, a, b, c) - q).squaredNorm() <= enough2)
+                    return;
+            }
+            if (solid.distance(q) < -1e-9 * s.spacing)
+                return;
+            if (!grid)
+                grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
+            double distance = 0;
+            if (grid->nearestFace(q, n, &distance) < 0)
+                return;
+            const double radius = solid.localRadius(q);
+            worst = std::max(
+                worst, radius > 0 ? distance / radius : std::numeric_limits<double>::infinity());
+        };
+        Eigen::Vector3d normal[2];
+        for (int k = 0; k < 2; ++k)
+            solid.primitiveDistance(prims[k], p, &normal[k]);
+        const Eigen::Vector3d tangent = normal[0].cross(normal[1]);
+        if (tangent.norm() < 1e-6)
+            continue; // the two surfaces are tangent here: no valley
+        const Eigen::Vector3d valley = (normal[0] + normal[1]).normalized();
+        for (const double step : kAlongCrease)
+            for (const double sign : {-1.0, 1.0}) {
+                Eigen::Vector3d q = p + sign * step * s.spacing * tangent.normalized();
+                if (projectToCrease(solid, prims[0], prims[1], q, s.spacing))
+                    ask(q, valley);
+            }
+        for (int k = 0; k < 2; ++k) {
+            // Away from the other primitive along this one's surface: out of it.
+            const Eigen::Vector3d &own = normal[k], &other = normal[1 - k];
+            const Eigen::Vector3d away = (other - other.dot(own) * own).normalized();
+            for (const double step : kAcrossCrease) {
+                Eigen::Vector3d q = p + step * s.spacing * away;
+                Eigen::Vector3d n = own;
+                for (int i = 0; i < kOntoSurfaceSteps; ++i)
+                    q -= solid.primitiveDistance(prims[k], q, &n) * n;
+                ask(q, n);
+            }
+        }
     }
     return worst;
 }

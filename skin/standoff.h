@@ -28,4 +28,16 @@ double worstMissedSample(const SkinSolid &solid,
                          const std::vector<Eigen::Vector3d> &points,
                          const std::vector<SkinFace> &faces);
 
+// How far the mesh passes from the solid beside its creases, at worst, in local radii: the
+// solid -> mesh side where misses cluster (within a third of a spacing of a crease between two
+// primitives, where the mesh cuts across the valley or past a pit). Asked at points of the solid
+// around each crease vertex the faces use: along the crease, and across it on both primitives'
+// surfaces, a fifth and two fifths of a spacing away, those no other primitive covers. Returns `floor` where no point is further off than that (points
+// the crease vertex's own faces pass within it of are not searched further).
+double worstCreaseGap(const SkinSolid &solid,
+                      const std::vector<SkinSample> &samples,
+                      const std::vector<Eigen::Vector3d> &points,
+                      const std::vector<SkinFace> &faces,
+                      double floor = 0);
+
 } // namespace nereid

@@ -73,6 +73,8 @@ private slots:
     void standOff_data();
     void standOff();
     void missedSamples();
+    void creaseGap_data();
+    void creaseGap();
     void singleBall();
     void pairOfBalls_data();
     void pairOfBalls();
@@ -409,6 +411,122 @@ void TestSkinChecks::missedSamples()
     QCOMPARE(worstMissedSample(solid, {free, covered}, sphere.points, sphere.faces), expected);
     QCOMPARE(worstMissedSample(solid, {covered}, sphere.points, sphere.faces), 0.0);
     QCOMPARE(worstMissedSample(solid, {}, sphere.points, sphere.faces), 0.0);
+}
+
+namespace {
+// Two unit balls at x = -0.6 and 0.6, meshed by hand: on each, rings of `segments` vertices at
+// even polar angles from its far pole to the crease (the circle of radius 0.8 at x = 0), the
+// crease ring shared, pushed out from the axis by `push`. The samples say where each vertex
+// lies (the crease ring's are crease samples of balls 0 and 1), spaced as the crease ring.
+struct TwoBalls
+{
+    testing::TestMesh mesh;
+    std::vector<SkinSample> samples;
+};
+TwoBalls twoBallsMeshed(int segments, int rings, double push)
+{
+    TwoBalls out;
+    const double creaseAngle = std::acos(-0.6); // polar angle of the crease from either pole
+    const double spacing = 2 * 0.8 * std::sin(std::numbers::pi / segments);
+    const auto add = [&](const Eigen::Vector3d &p, int ball, bool crease) {
+        SkinSample s;
+        s.position = p;
+        s.spacing = spacing;
+        s.prim = ball;
+        if (crease) {
+            s.kind = SampleKind::Crease;
+            s.prim = 0;
+            s.prim2 = 1;
+        } else {
+            s.kind = SampleKind::Ball;
+            s.dir = (p - Eigen::Vector3d(ball == 0 ? -0.6 : 0.6, 0, 0)).normalized();
+        }
+        out.mesh.points.push_back(p);
+        out.samples.push_back(s);
+        return int(out.mesh.points.size()) - 1;
+    };
+    std::vector<int> crease(static_cast<size_t>(segments));
+    for (int k = 0; k < segments; ++k) {
+        const double theta = 2 * std::numbers::pi * k / segments;
+        crease[size_t(k)]
+            = add((0.8 + push) * Eigen::Vector3d(0, std::cos(theta), std::sin(theta)), 0, true);
+    }
+    for (int ball = 0; ball < 2; ++ball) {
+        const double side = ball == 0 ? -1 : 1; // the pole's side
+        const Eigen::Vector3d centre(0.6 * side, 0, 0);
+        const int pole = add(centre + Eigen::Vector3d(side, 0, 0), ball, false);
+        std::vector<int> previous;
+        for (int j = 1; j <= rings; ++j) {
+            std::vector<int> ring(static_cast<size_t>(segments));
+            for (int k = 0; k < segments; ++k) {
+                if (j == rings) {
+                    ring[size_t(k)] = crease[size_t(k)];
+                    continue;
+                }
+                const double phi = creaseAngle * j / rings;
+                const double theta = 2 * std::numbers::pi * k / segments;
+                ring[size_t(k)] = add(centre
+                                          + Eigen::Vector3d(side * std::cos(phi),
+                                                            std::sin(phi) * std::cos(theta),
+                                                            std::sin(phi) * std::sin(theta)),
+                                      ball,
+                                      false);
+            }
+            for (int k = 0; k < segments; ++k) {
+                const int k1 = (k + 1) % segments;
+                if (j == 1) {
+                    out.mesh.faces.push_back({pole, ring[size_t(k)], ring[size_t(k1)]});
+                } else {
+                    out.mesh.faces.push_back(
+                        {previous[size_t(k)], ring[size_t(k)], ring[size_t(k1)]});
+                    out.mesh.faces.push_back(
+                        {previous[size_t(k)], ring[size_t(k1)], previous[size_t(k1)]});
+                }
+            }
+            previous = ring;
+        }
+        // The far pole of ball 0 lies on -x: its faces wind the other way round.
+        if (ball == 0)
+            for (size_t f = out.mesh.faces.size() - size_t(segments * (2 * rings - 1));
+                 f < out.mesh.faces.size();
+                 ++f)
+                std::swap(out.mesh.faces[f][1], out.mesh.faces[f][2]);
+    }
+    return out;
+}
+} // namespace
+
+void TestSkinChecks::creaseGap_data()
+{
+    QTest::addColumn<int>("segments");
+    QTest::addColumn<double>("push"); // the crease ring's, out from the axis
+    QTest::newRow("on the crease, coarse") << 24 << 0.0;
+    QTest::newRow("on the crease, fine") << 64 << 0.0;
+    QTest::newRow("crease ring 0.03 out") << 48 << 0.03;
+    QTest::newRow("crease ring 0.08 out") << 48 << 0.08;
+}
+
+// worstCreaseGap() measures the solid beside its creases against the mesh: on two overlapping
+// unit balls meshed with their crease ring on the crease, only the chords' sag (under 1% of the
+// radius); with the ring pushed out, the mesh bridges the valley as a ridge, and the crease lies
+// under the ridge by the push, less the sag of the ridge's edges between the probes (the unit
+// balls' local radius is 1). A floor above the gap is returned as it is.
+void TestSkinChecks::creaseGap()
+{
+    QFETCH(int, segments);
+    QFETCH(double, push);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(-0.6, 0, 0), 1.0}, {Eigen::Vector3d(0.6, 0, 0), 1.0}};
+    const SkinSolid solid(in, 1.0);
+    const TwoBalls two = twoBallsMeshed(segments, 12, push);
+    QVERIFY(verifyWatertight(two.mesh.points, two.mesh.faces, true));
+    const double gap = worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces);
+    if (push == 0) {
+        QVERIFY2(gap < 0.01, qPrintable(QString::number(gap)));
+    } else {
+        QVERIFY2(gap > 0.9 * push && gap <= push, qPrintable(QString::number(gap)));
+    }
+    QCOMPARE(worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0.5), 0.5);
 }
 
 void TestSkinChecks::singleBall()

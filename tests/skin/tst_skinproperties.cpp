@@ -6,8 +6,8 @@
 // Asserted: every mesh is watertight (closed 2-manifold, outward, no self-intersections, by
 // these independent checks), its `watertight` flag says so, it meets the volume bound, and its
 // alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are not met by
-// every mesh yet (about 98% meet every property): they are printed, and held to floors that
-// keep what has been reached — at least 95% of the meshes meet every property, no point is
+// every mesh yet (99-100% meet every property): they are printed, and held to floors that
+// keep what has been reached — at least 97% of the meshes meet every property, no point is
 // further than 0.5 local radii from the other surface, and fewer than one triangle in 10 000
 // has an angle under 5 degrees. NEREID_SKIN_VERBOSE=2 says where the worst points of each
 // failing mesh lie.
@@ -329,7 +329,7 @@ void TestSkinProperties::randomCreatures()
         qPrintable(
             QStringLiteral("only %1 of %2 meshes watertight").arg(sum.watertight).arg(sum.meshes)));
     // Floors below the bounds (see the top of the file): they catch a step back.
-    QVERIFY2(sum.meshes - sum.failures >= 0.95 * sum.meshes,
+    QVERIFY2(sum.meshes - sum.failures >= 0.97 * sum.meshes,
              qPrintable(QStringLiteral("only %1 of %2 meshes meet every property")
                             .arg(sum.meshes - sum.failures)
                             .arg(sum.meshes)));
@@ -346,8 +346,8 @@ void TestSkinProperties::randomCreatures()
 
 // Creatures whose radii are drawn from 0.1 to 2 whatever their parents' (linked radii up to 20
 // times apart, where the local radius beside a big ball is a thin cone's): every mesh watertight
-// and of the right volume, as always. Fewer meet the distance bound than above (about 87%), so
-// the floor is lower: 80%. NEREID_SKIN_CREATURES and NEREID_SKIN_FIRST apply here too.
+// and of the right volume, as always. Fewer meet the distance bound than above (91-96%), so
+// the floor is lower: 85%. NEREID_SKIN_CREATURES and NEREID_SKIN_FIRST apply here too.
 void TestSkinProperties::independentRadii()
 {
     const int count = qEnvironmentVariableIsSet("NEREID_SKIN_CREATURES")
@@ -373,7 +373,7 @@ void TestSkinProperties::independentRadii()
     QCOMPARE(sum.volumeMisses, 0);
     QCOMPARE(sum.alphaOutOfRange, 0);
     QCOMPARE(sum.watertight, sum.meshes);
-    QVERIFY2(sum.meshes - sum.failures >= 0.80 * sum.meshes,
+    QVERIFY2(sum.meshes - sum.failures >= 0.85 * sum.meshes,
              qPrintable(QStringLiteral("only %1 of %2 meshes meet every property")
                             .arg(sum.meshes - sum.failures)
                             .arg(sum.meshes)));
