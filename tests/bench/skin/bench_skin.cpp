@@ -246,8 +246,10 @@ const SkinInput &creaturePose(const std::string &name)
 }
 
 // A built-in creature end to end, hinted with the alpha its first build (from scratch) finds,
-// as the editor rebuilds it while a ball is dragged.
-void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
+// as the editor rebuilds it while a ball is dragged: in full, or as the editor's preview
+// (LiveSkin: a coarser sampling, and the first verified mesh without passes for the distance
+// bound).
+void buildCreature(benchmark::State &state, const std::string &name, bool preview)
 {
     const SkinInput &in = creaturePose(name);
     if (in.balls.empty()) {
@@ -256,27 +258,10 @@ void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
     }
     SkinOptions options;
     options.alphaHint = buildSkin(in, {}).alpha;
-    SkinMesh last;
-    for (auto _ : state) {
-        last = buildSkin(in, options);
-        benchmark::DoNotOptimize(&last);
+    if (preview) {
+        options.resolution = LiveSkin::kPreviewResolution;
+        options.retryForDistance = false;
     }
-    buildCounters(state, last);
-}
-
-// The editor's preview while a ball is dragged or the animation plays (LiveSkin): a coarser
-// sampling, hinted, and the first verified mesh without passes for the distance bound.
-void BM_BuildSkinPreview(benchmark::State &state, const std::string &name)
-{
-    const SkinInput &in = creaturePose(name);
-    if (in.balls.empty()) {
-        state.SkipWithError("creature not found among the built-in resources");
-        return;
-    }
-    SkinOptions options;
-    options.alphaHint = buildSkin(in, {}).alpha;
-    options.resolution = LiveSkin::kPreviewResolution;
-    options.retryForDistance = false;
     SkinMesh last;
     for (auto _ : state) {
         last = buildSkin(in, options);
@@ -284,6 +269,16 @@ void BM_BuildSkinPreview(benchmark::State &state, const std::string &name)
     }
     buildCounters(state, last);
     state.counters["stand_off_pct"] = 100 * last.standOff;
+}
+
+void BM_BuildSkinCreature(benchmark::State &state, const std::string &name)
+{
+    buildCreature(state, name, false);
+}
+
+void BM_BuildSkinPreview(benchmark::State &state, const std::string &name)
+{
+    buildCreature(state, name, true);
 }
 
 // End to end from scratch (no hint: alpha is first guessed from the solid's volume).
