@@ -43,12 +43,14 @@ struct SkinMesh
     bool watertight = false;
     bool cancelled = false; // the build was cancelled; the mesh is empty
     int holesClosed = 0;    // boundary loops the hole-closing pass had to fill
-    int remeshes = 0;       // extra sampling+pivoting passes (alpha moved too far, checks failed)
+    // Extra sampling and pivoting passes: alpha moved too far, the checks failed, or the mesh
+    // strayed from the solid by more than the bound below.
+    int remeshes = 0;
     // How far a verified mesh strays from the solid by the pipeline's own measure, in local
-    // radii: the largest distance of a vertex or a face's centre from the solid, or from the mesh
-    // of a sample of the solid no face uses or of a point beside a crease (standoff.h; infinite
-    // when the mesh was not verified). With
-    // SkinOptions::retryForDistance the pipeline samples again while it exceeds 0.05.
+    // radii: the largest distance of a vertex or a face's centre from the solid, or from the
+    // mesh of a sample of the solid no face uses or of a point beside a crease (standoff.h);
+    // infinite when the mesh was not verified. With SkinOptions::retryForDistance the pipeline
+    // samples again while it exceeds 0.05.
     double standOff = std::numeric_limits<double>::infinity();
     // Sent to buildSkin's `provisional` callback: a verified mesh that a further pass will try
     // to better, shown while the build goes on.
