@@ -31,10 +31,10 @@ struct SkinOptions
     double alpha = 1.0;                 // shrink factor used when !preserveVolume
     double alphaHint = 0.0;             // a previous frame's alpha (0: none); saves a re-mesh
     bool checkSelfIntersections = true; // part of the `watertight` verdict (costs a few ms)
-    // Sample again while a verified mesh stands off the solid by more than 5% of the local
-    // radius (SkinMesh::standOff); off, the first verified mesh is the result, as a quick
-    // preview wants.
-    bool retryForDistance = true;
+    // Sample again while a verified mesh misses the bounds: strays from the solid by more
+    // than 5% of the local radius (SkinMesh::standOff) or has a triangle under 5 degrees. Off,
+    // the first verified mesh is the result, as a quick preview wants.
+    bool retryForBounds = true;
 };
 
 } // namespace nereid

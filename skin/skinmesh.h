@@ -2,6 +2,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <limits>
 
 namespace nereid {
@@ -16,6 +17,16 @@ struct SkinMeshTraits : public OpenMesh::DefaultTraits
 };
 
 using SkinTriMesh = OpenMesh::TriMesh_ArrayKernelT<SkinMeshTraits>;
+
+// The bounds on a skin: how far it may stray from the solid, in local radii, and the
+// smallest angle of a triangle, in degrees.
+inline constexpr double kStandOffBound = 0.05;
+inline constexpr double kAngleBound = 5;
+// How far a mesh misses them, as a fraction of them: at most 1 where it meets both.
+inline double boundsMiss(double standOff, double minAngle)
+{
+    return std::max(standOff / kStandOffBound, kAngleBound / std::max(minAngle, 1e-9));
+}
 
 // Wall-clock time of each stage of buildSkin, in milliseconds.
 struct SkinTimings
@@ -49,9 +60,10 @@ struct SkinMesh
     // How far a verified mesh strays from the solid by the pipeline's own measure, in local
     // radii: the largest distance of a vertex or a face's centre from the solid, or from the
     // mesh of a sample of the solid no face uses or of a point beside a crease (standoff.h);
-    // infinite when the mesh was not verified. With SkinOptions::retryForDistance the pipeline
-    // samples again while it exceeds 0.05.
+    // infinite when the mesh was not verified. With SkinOptions::retryForBounds the pipeline
+    // samples again while it exceeds 0.05 (or a triangle is thinner than 5 degrees).
     double standOff = std::numeric_limits<double>::infinity();
+    double minAngle = 0; // its triangles' smallest angle, in degrees (0: not verified)
     // Sent to buildSkin's `provisional` callback: a verified mesh that a further pass will try
     // to better, shown while the build goes on.
     bool provisional = false;

@@ -75,7 +75,7 @@ void LiveSkin::request(bool preview)
     // A preview takes the first verified mesh of a coarser sampling; the full skin follows
     // when the pose has rested (each new preview puts that off).
     options.resolution = preview ? kPreviewResolution : 1.0;
-    options.retryForDistance = !preview;
+    options.retryForBounds = !preview;
     m_requestedPreview = preview;
     if (preview)
         m_settle.start();

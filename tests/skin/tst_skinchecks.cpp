@@ -611,9 +611,9 @@ void TestSkinChecks::cancelled()
     QCOMPARE(int(m.mesh.n_faces()), 0);
 }
 
-// buildSkin's provisional meshes: while it samples again for a mesh closer to the solid, it
-// hands out each verified mesh closer than the ones before, complete; the result stays the one
-// a build without the callback gives.
+// buildSkin's provisional meshes: while it samples again for a mesh that meets the bounds, it
+// hands out each verified mesh that misses them by less than the ones before, complete; the
+// result stays the one a build without the callback gives.
 void TestSkinChecks::provisionalMeshes()
 {
     // Creatures with independent radii: a thin part straight out of a big one, where the first
@@ -636,8 +636,9 @@ void TestSkinChecks::provisionalMeshes()
         for (const SkinMesh &s : shown) {
             QVERIFY(s.provisional);
             QVERIFY(s.watertight);
-            QVERIFY(s.standOff < previous);
-            previous = s.standOff;
+            const double miss = boundsMiss(s.standOff, s.minAngle);
+            QVERIFY(miss < previous); // each misses the bounds by less than the one before
+            previous = miss;
             std::vector<Eigen::Vector3d> p;
             std::vector<SkinFace> f;
             meshArrays(s.mesh, &p, &f);
@@ -645,6 +646,7 @@ void TestSkinChecks::provisionalMeshes()
             QCOMPARE(qsizetype(p.size()), qsizetype(s.sampleCount));
             QVERIFY(std::abs(enclosedVolume(p, f) - s.volume) <= 1e-9 * s.volume);
             QVERIFY(std::abs(s.volume / s.targetVolume - 1) < 1e-3);
+            QCOMPARE(s.minAngle, angleStats(p, f).minAngle);
             // Its stand-off covers every vertex and face centre of the mesh handed out.
             const SkinSolid solid(*in, s.alpha);
             double worst = 0;
@@ -662,12 +664,15 @@ void TestSkinChecks::provisionalMeshes()
         if (!shown.empty()) {
             ++withProvisional;
             QVERIFY(m.watertight);
-            QVERIFY(m.standOff <= shown.back().standOff); // the closest one is returned
+            // The one that misses least is returned.
+            QVERIFY(boundsMiss(m.standOff, m.minAngle)
+                    <= boundsMiss(shown.back().standOff, shown.back().minAngle));
         }
         const SkinMesh plain = buildSkin(*in, {});
         QCOMPARE(plain.mesh.n_faces(), m.mesh.n_faces());
         QCOMPARE(plain.alpha, m.alpha);
         QCOMPARE(plain.standOff, m.standOff);
+        QCOMPARE(plain.minAngle, m.minAngle);
     }
     qInfo("%d of 8 creatures showed a provisional mesh", withProvisional);
     QVERIFY(withProvisional >= 2);

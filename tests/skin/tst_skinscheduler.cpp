@@ -129,7 +129,8 @@ void TestSkinScheduler::provisionalBeforeFinal()
         QVERIFY(meshes[i]->watertight);
         QVERIFY(meshes[i]->mesh.n_faces() > 100);
         if (i > 0)
-            QVERIFY(meshes[i]->standOff <= meshes[i - 1]->standOff);
+            QVERIFY(boundsMiss(meshes[i]->standOff, meshes[i]->minAngle)
+                    <= boundsMiss(meshes[i - 1]->standOff, meshes[i - 1]->minAngle));
     }
     QVERIFY(meshes.front()->ms < meshes.back()->ms); // out before the build ended
     // Nothing of that pose comes after its final mesh.

@@ -260,7 +260,7 @@ void buildCreature(benchmark::State &state, const std::string &name, bool previe
     options.alphaHint = buildSkin(in, {}).alpha;
     if (preview) {
         options.resolution = LiveSkin::kPreviewResolution;
-        options.retryForDistance = false;
+        options.retryForBounds = false;
     }
     SkinMesh last;
     for (auto _ : state) {
