@@ -14,6 +14,7 @@
 #include "skin/solid.h"
 #include "skin/solidvolume.h"
 #include "skin/standoff.h"
+#include "skin/triangleangle.h"
 #include "skin/trimeshbuild.h"
 #include "skin/volumesearch.h"
 
@@ -283,6 +284,19 @@ Surface meshSurface(SkinSolid &solid,
     return s;
 }
 
+// The smallest angle of any face, in degrees: the largest of their smallest angles' cosines,
+// taken back once (an acos per face cost the octopus 2.6 ms).
+double smallestAngleDegrees(const std::vector<Eigen::Vector3d> &points,
+                            const std::vector<SkinFace> &faces)
+{
+    double cosine = -1;
+    for (const SkinFace &f : faces)
+        cosine = std::max(
+            cosine,
+            smallestAngleCosine(points[size_t(f[0])], points[size_t(f[1])], points[size_t(f[2])]));
+    return std::acos(cosine) * 180 / std::numbers::pi;
+}
+
 // Fills `mesh` (empty) with a surface; returns how many of its faces OpenMesh took.
 // `closedManifold`: the faces are known to form a closed 2-manifold (a faster way in).
 size_t fillOutput(SkinTriMesh &mesh,
@@ -408,32 +422,40 @@ SkinMesh buildSkin(const SkinInput &input,
         // time on one core); it is the output if this pass's mesh is the one returned.
         out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
         forgetFilled();
-        // How far it strays from the solid is measured beside the search too, on that thread:
-        // its vertices and faces' centres off the solid, and how far it passes from the samples
-        // of the solid no face uses and from the solid beside its creases (where it may cut
-        // across a valley). With its thinnest triangle, that says how far it misses the issue's
-        // bounds (boundsMiss(); the angle counts too since with it seeds 300-1299 meeting both
-        // went 1 776 -> 1 779 of 1 792, none left under 5 degrees where a cap of 0.7 was, and
-        // independent radii 0-399 662 -> 669 of 715).
-        double standOff = std::numeric_limits<double>::infinity();
-        double minAngle = 0;
-        const auto measure = [&](int threads) {
-            const double off
-                = std::max(worstStandOff(solid, points, surface.faces, threads),
-                           worstMissedSample(solid, surface.missed, points, surface.faces));
-            standOff = worstCreaseGap(solid, surface.samples, points, surface.faces, off);
-            minAngle = angleStats(points, surface.faces).minAngle;
+        // How far it strays from the solid is measured beside the search too: its vertices and
+        // faces' centres off the solid and how far it passes from the solid beside its creases
+        // (where it may cut across a valley) on that thread, how far it passes from the samples
+        // of the solid no face uses on this one, after the search, with its thinnest triangle.
+        // Together they say how far it misses the bounds (boundsMiss(); the angle counts
+        // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
+        // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
+        double strays = 0, missed = 0, minAngle = 0;
+        const auto measureThere = [&](int threads) {
+            strays = worstCreaseGap(solid,
+                                    surface.samples,
+                                    points,
+                                    surface.faces,
+                                    worstStandOff(solid, points, surface.faces, threads));
+        };
+        const auto measureHere = [&] {
+            missed = worstMissedSample(solid, surface.missed, points, surface.faces);
+            minAngle = smallestAngleDegrees(points, surface.faces);
         };
         if (out.watertight && options.checkSelfIntersections) {
             runSideBySide(
                 [&] {
                     filled = fillOutput(out.mesh, surface, points, true);
-                    measure(1);
+                    measureThere(1);
                 },
-                [&] { out.watertight = findSelfIntersections(points, surface.faces, 1).empty(); });
+                [&] {
+                    out.watertight = findSelfIntersections(points, surface.faces, 1).empty();
+                    measureHere();
+                });
         } else if (out.watertight) {
-            measure(0);
+            measureThere(0);
+            measureHere();
         }
+        double standOff = std::max(strays, missed);
         if (!out.watertight) {
             standOff = std::numeric_limits<double>::infinity();
             minAngle = 0;

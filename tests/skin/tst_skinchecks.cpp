@@ -646,7 +646,7 @@ void TestSkinChecks::provisionalMeshes()
             QCOMPARE(qsizetype(p.size()), qsizetype(s.sampleCount));
             QVERIFY(std::abs(enclosedVolume(p, f) - s.volume) <= 1e-9 * s.volume);
             QVERIFY(std::abs(s.volume / s.targetVolume - 1) < 1e-3);
-            QCOMPARE(s.minAngle, angleStats(p, f).minAngle);
+            QVERIFY(std::abs(s.minAngle - angleStats(p, f).minAngle) < 1e-6);
             // Its stand-off covers every vertex and face centre of the mesh handed out.
             const SkinSolid solid(*in, s.alpha);
             double worst = 0;
