@@ -168,13 +168,14 @@ double worstCreaseGap(const SkinSolid &solid,
         Eigen::Vector3d normal[2];
         for (int k = 0; k < 2; ++k)
             solid.primitiveDistance(prims[k], p, &normal[k]);
-        const Eigen::Vector3d tangent = normal[0].cross(normal[1]);
-        if (tangent.norm() < 1e-6)
+        const Eigen::Vector3d along = normal[0].cross(normal[1]); // the crease's direction
+        if (along.norm() < 1e-6)
             continue; // the two surfaces are tangent here: no valley
+        const Eigen::Vector3d tangent = along.normalized();
         const Eigen::Vector3d valley = (normal[0] + normal[1]).normalized();
         for (const double step : kAlongCrease)
             for (const double sign : {-1.0, 1.0}) {
-                Eigen::Vector3d q = p + sign * step * s.spacing * tangent.normalized();
+                Eigen::Vector3d q = p + sign * step * s.spacing * tangent;
                 if (projectToCrease(solid, prims[0], prims[1], q, s.spacing))
                     ask(q, valley);
             }

@@ -32,8 +32,9 @@ double worstMissedSample(const SkinSolid &solid,
 // solid -> mesh side where misses cluster (within a third of a spacing of a crease between two
 // primitives, where the mesh cuts across the valley or past a pit). Asked at points of the solid
 // around each crease vertex the faces use: along the crease, and across it on both primitives'
-// surfaces, a fifth and two fifths of a spacing away, those no other primitive covers. Returns `floor` where no point is further off than that (points
-// the crease vertex's own faces pass within it of are not searched further).
+// surfaces, a fifth and two fifths of a spacing away, those no other primitive covers. Returns
+// `floor` where no point is further off than that (points the crease vertex's own faces pass
+// within it of are not searched further).
 double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinSample> &samples,
                       const std::vector<Eigen::Vector3d> &points,
