@@ -379,9 +379,18 @@ SkinMesh buildSkin(const SkinInput &input,
     // configuration defeated the first (the last two: meshes meeting every bound, of creatures
     // with independent radii 0-399, 625 -> 637 of 713).
     constexpr std::array<double, 6> kPassResolution{1.0, 1.0, 1.08, 0.93, 1.04, 0.96};
-    for (std::size_t pass = 0; pass < kPassResolution.size(); ++pass) {
+    // Where a verified mesh still misses the bounds after them, one more pass at the asked
+    // resolution samples the primitives near where each pass missed more finely (detail()).
+    // Meshes meeting every bound: the built-in creatures' frames built from scratch 190 -> 194 of
+    // 197 and chained 96 -> 100 of 101, seeds 300-1299 1 779 -> 1 784 of 1 792, independent radii
+    // 0-399 669 -> 673 of 715. Finer from the first miss on instead traded as many away as it won
+    // (the perturbed passes mend most misses of small creatures, and better).
+    constexpr std::size_t kDetailPass = kPassResolution.size();
+    std::vector<std::vector<Eigen::Vector3d>> missesByPass;
+    for (std::size_t pass = 0; pass <= kDetailPass; ++pass) {
         solid.setAlpha(alpha);
-        const double passResolution = options.resolution * kPassResolution[pass];
+        const double passResolution
+            = options.resolution * (pass < kDetailPass ? kPassResolution[pass] : 1.0);
         // After a mesh that failed the checks, crossings are looked for over the whole mesh.
         const bool searchEverywhere = pass > 0 && !out.watertight;
         surface = meshSurface(solid, passResolution, out.timings, cancel, searchEverywhere);
@@ -429,16 +438,19 @@ SkinMesh buildSkin(const SkinInput &input,
         // Together they say how far it misses the bounds (boundsMiss(); the angle counts
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
+        // They also keep the points where the mesh misses the bound (for the detail pass).
         double strays = 0, missed = 0, minAngle = 0;
+        OffBound offThere{kStandOffBound, {}}, offHere{kStandOffBound, {}};
         const auto measureThere = [&](int threads) {
             strays = worstCreaseGap(solid,
                                     surface.samples,
                                     points,
                                     surface.faces,
-                                    worstStandOff(solid, points, surface.faces, threads));
+                                    worstStandOff(solid, points, surface.faces, threads, &offThere),
+                                    &offThere);
         };
         const auto measureHere = [&] {
-            missed = worstMissedSample(solid, surface.missed, points, surface.faces);
+            missed = worstMissedSample(solid, surface.missed, points, surface.faces, &offHere);
             minAngle = smallestAngleDegrees(points, surface.faces);
         };
         if (out.watertight && options.checkSelfIntersections) {
@@ -461,6 +473,11 @@ SkinMesh buildSkin(const SkinInput &input,
             minAngle = 0;
         }
         const double miss = boundsMiss(standOff, minAngle);
+        if (out.watertight && miss > 1 && (!offThere.points.empty() || !offHere.points.empty())) {
+            missesByPass.push_back(std::move(offThere.points));
+            missesByPass.back().insert(
+                missesByPass.back().end(), offHere.points.begin(), offHere.points.end());
+        }
         out.timings.checks += msSince(t0);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better, or if it misses the bounds
@@ -475,7 +492,8 @@ SkinMesh buildSkin(const SkinInput &input,
         const std::size_t passes = surface.samples.size() < kSmallSurface
                                        ? kPassResolution.size()
                                        : kPassResolution.size() - 2;
-        const bool lastPass = pass + 1 >= passes;
+        const bool beforeDetail = pass < kDetailPass && pass + 1 >= passes;
+        const bool lastPass = pass == kDetailPass || (beforeDetail && missesByPass.empty());
         const bool settled = out.watertight && (!moved || pass > 0);
         out.standOff = standOff;
         out.minAngle = minAngle;
@@ -509,6 +527,11 @@ SkinMesh buildSkin(const SkinInput &input,
             keptAlpha = alpha;
             keptStandOff = standOff;
             keptMinAngle = minAngle;
+        }
+        if (beforeDetail) {
+            for (const auto &misses : missesByPass)
+                sampleFinerNear(solid, misses);
+            pass = kDetailPass - 1;
         }
         ++out.remeshes;
         // The second pass re-meshes at a moved alpha; without that it would repeat this one.

@@ -93,6 +93,7 @@ double liftDistance(const SkinSolid &solid, const SkinSample &s)
 
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution)
 {
+    resolution *= solid.detail(prim);
     if (!solid.isCone(prim))
         return kSpacingFactor / resolution * solid.alpha() * solid.ball(prim).radius;
     const auto [ia, ib] = solid.coneBalls(prim);
@@ -100,6 +101,21 @@ double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, dou
     const double ra = solid.alpha() * solid.ball(ia).radius;
     const double rb = solid.alpha() * solid.ball(ib).radius;
     return coneSpacing((1 - t) * ra + t * rb, std::min(ra, rb), resolution);
+}
+
+void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misses)
+{
+    std::vector<char> near(size_t(solid.primitiveCount()), 0);
+    for (const Eigen::Vector3d &p : misses) {
+        const double reach = kDetailReach * solid.localRadius(p);
+        solid.forEachNear(p, [&](int prim) {
+            if (std::abs(solid.primitiveDistance(prim, p)) <= reach)
+                near[size_t(prim)] = 1;
+        });
+    }
+    for (int prim = 0; prim < solid.primitiveCount(); ++prim)
+        if (near[size_t(prim)])
+            solid.setDetail(prim, std::min(kMostDetail, kDetailStep * solid.detail(prim)));
 }
 
 bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove)
@@ -320,7 +336,8 @@ struct PrimitiveSamples
 };
 
 // Lays the lattice on primitive `prim` (a Fibonacci lattice on a ball, staggered rings on a
-// cone's side) and classifies every point of it. `f` is the spacing relative to the radius.
+// cone's side) and classifies every point of it. `f` is the spacing relative to the radius (the
+// primitive's detail() included); `resolution` is the one asked of the whole surface.
 void samplePrimitive(
     const SkinSolid &solid, int prim, double f, double resolution, PrimitiveSamples &out)
 {
@@ -449,13 +466,14 @@ void samplePrimitive(
     const double ra = solid.alpha() * solid.ball(ia).radius;
     const double rb = solid.alpha() * solid.ball(ib).radius;
     const double rmin = std::min(ra, rb);
+    const double detailed = resolution * solid.detail(prim);
     const Eigen::Vector3d u = solid.coneAxis(prim);
     const double d = (solid.ball(ib).center - solid.ball(ia).center).norm();
     const double sb = (ra - rb) / d;
     const double cb = std::sqrt(std::max(0.0, 1 - sb * sb));
     const double length = d * cb;
     const auto spacingAt
-        = [&](double t) { return coneSpacing((1 - t) * ra + t * rb, rmin, resolution); };
+        = [&](double t) { return coneSpacing((1 - t) * ra + t * rb, rmin, detailed); };
     const Eigen::Vector3d e1 = perpendicular(u);
     const Eigen::Vector3d e2 = u.cross(e1);
     std::vector<double> rings{0.0};
@@ -505,7 +523,8 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
     std::vector<PrimitiveSamples> perPrimitive(size_t(solid.primitiveCount()));
     parallelTasks(perPrimitive.size(), [&](std::size_t prim, int) {
         if (!isCancelled(cancel))
-            samplePrimitive(solid, int(prim), f, resolution, perPrimitive[prim]);
+            samplePrimitive(
+                solid, int(prim), f / solid.detail(int(prim)), resolution, perPrimitive[prim]);
     });
     if (isCancelled(cancel))
         return {};

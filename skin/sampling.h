@@ -60,7 +60,8 @@ inline constexpr int kMaxRefinement = 1;
 // (167 once spacingOn() gave a cone's spacing as its lattice has it).
 inline constexpr double kRefineReach = 2;
 
-// Samples of the solid's surface at the solid's current alpha: a Fibonacci lattice on each ball
+// Samples of the solid's surface at the solid's current alpha (each primitive at `resolution`
+// times its detail()): a Fibonacci lattice on each ball
 // and staggered rings on each cone side, kept only where no other primitive covers them; points
 // ON every crease (intersection curve of two primitives that are not tangent) and at every
 // corner where a crease ends in a third primitive; then samples too close to one another across
@@ -69,6 +70,15 @@ inline constexpr double kRefineReach = 2;
 std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
                                       double resolution,
                                       const std::atomic<bool> *cancel = nullptr);
+
+// Each call raises the detail() of the primitives near `misses` (points where a mesh missed the
+// bounds: within kDetailReach local radii of them) by kDetailStep, up to kMostDetail, so that a
+// later sampleSurface() samples them more finely there. Measured on the built-in creatures'
+// frames and the property tests' creatures, against steps of 1.3 and 2 and reaches of 0.3 and 1.
+inline constexpr double kDetailStep = 1.5;
+inline constexpr double kMostDetail = 2.25;
+inline constexpr double kDetailReach = 0.5;
+void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misses);
 
 // Moves a sample onto the solid at the solid's current alpha, keeping its parameters (a ball
 // direction, a cone (t, azimuth), or a crease's two primitives: re-projected by Newton steps).
@@ -109,7 +119,7 @@ std::optional<SkinSample> hopOutOfSolid(const SkinSolid &solid,
                                         double resolution);
 
 // Target spacing on primitive `prim` near point p (world units): a cone's as its lattice has it,
-// kConeChordFactor's bound included.
+// kConeChordFactor's bound and the primitive's detail() included.
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);
 
 // Projects p onto the intersection curve of primitives a and b (Newton on both distance

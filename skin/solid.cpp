@@ -136,6 +136,13 @@ void SkinSolid::updateFrames()
     }
 }
 
+void SkinSolid::setDetail(int prim, double detail)
+{
+    if (m_detail.empty())
+        m_detail.assign(size_t(primitiveCount()), 1.0f);
+    m_detail[size_t(prim)] = float(detail);
+}
+
 std::int64_t SkinSolid::cellKey(const Eigen::Vector3d &p) const
 {
     return packCell(std::int64_t(std::floor(p.x() / m_cell)),

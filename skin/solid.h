@@ -25,6 +25,13 @@ public:
     double alpha() const { return m_alpha; }
 
     int primitiveCount() const { return int(m_balls.size() + m_links.size()); }
+    // How many times finer than the asked resolution a primitive is sampled (1 unless set):
+    // a pass that missed the bounds somewhere samples the primitives there more finely.
+    double detail(int prim) const
+    {
+        return m_detail.empty() ? 1.0 : double(m_detail[size_t(prim)]);
+    }
+    void setDetail(int prim, double detail);
     int ballCount() const { return int(m_balls.size()); }
     bool isCone(int prim) const { return prim >= ballCount(); }
     // The two balls of a cone primitive (or the ball twice).
@@ -98,6 +105,7 @@ private:
     std::vector<SkinBall> m_balls;
     std::vector<std::pair<int, int>> m_links;
     std::vector<ConeFrame> m_frames;           // one per link
+    std::vector<float> m_detail;               // per primitive, empty while all are 1
     std::vector<std::vector<int>> m_ballLinks; // cone primitives touching each ball
     double m_alpha = 1;
     double m_margin = 0;

@@ -36,7 +36,8 @@ constexpr int kOntoSurfaceSteps = 2;
 double worstStandOff(const SkinSolid &solid,
                      const std::vector<Eigen::Vector3d> &points,
                      const std::vector<SkinFace> &faces,
-                     int threads)
+                     int threads,
+                     OffBound *off)
 {
     // The vertices the faces use (a collapsed one stays in `points`), then the faces' centres.
     std::vector<char> used(points.size(), 0);
@@ -50,7 +51,9 @@ double worstStandOff(const SkinSolid &solid,
             asked.push_back(points[v]);
     for (const SkinFace &f : faces)
         asked.push_back((points[size_t(f[0])] + points[size_t(f[1])] + points[size_t(f[2])]) / 3);
-    std::vector<double> worst(static_cast<std::size_t>(skinThreads()), 0.0);
+    const auto threadCount = static_cast<std::size_t>(skinThreads());
+    std::vector<double> worst(threadCount, 0.0);
+    std::vector<std::vector<Eigen::Vector3d>> beyond(threadCount);
     // With `threads` set, chunks of at least that share of the points: no more chunks than that.
     const std::size_t least
         = threads > 0 ? std::max(kChunk, asked.size() / std::size_t(threads)) : kChunk;
@@ -59,17 +62,24 @@ double worstStandOff(const SkinSolid &solid,
         for (std::size_t i = begin; i < end; ++i) {
             double radius = 0;
             const double d = std::abs(solid.distance(asked[i], &radius));
-            w = std::max(w, radius > 0 ? d / radius : std::numeric_limits<double>::infinity());
+            const double e = radius > 0 ? d / radius : std::numeric_limits<double>::infinity();
+            w = std::max(w, e);
+            if (off && e > off->bound)
+                beyond[size_t(chunk)].push_back(asked[i]);
         }
         worst[size_t(chunk)] = w;
     });
+    if (off)
+        for (const auto &points : beyond)
+            off->points.insert(off->points.end(), points.begin(), points.end());
     return *std::max_element(worst.begin(), worst.end());
 }
 
 double worstMissedSample(const SkinSolid &solid,
                          std::vector<SkinSample> missed,
                          const std::vector<Eigen::Vector3d> &points,
-                         const std::vector<SkinFace> &faces)
+                         const std::vector<SkinFace> &faces,
+                         OffBound *off)
 {
     // The samples still on the solid's surface at this alpha.
     std::erase_if(missed, [&](SkinSample &s) {
@@ -104,9 +114,11 @@ double worstMissedSample(const SkinSolid &solid,
     double worst = 0;
     for (std::size_t i = 0; i < missed.size(); ++i) {
         const double radius = solid.localRadius(missed[i].position);
-        worst = std::max(worst,
-                         radius > 0 ? std::sqrt(best2[i]) / radius
-                                    : std::numeric_limits<double>::infinity());
+        const double e
+            = radius > 0 ? std::sqrt(best2[i]) / radius : std::numeric_limits<double>::infinity();
+        worst = std::max(worst, e);
+        if (off && e > off->bound)
+            off->points.push_back(missed[i].position);
     }
     return worst;
 }
@@ -115,7 +127,8 @@ double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinSample> &samples,
                       const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces,
-                      double floor)
+                      double floor,
+                      OffBound *off)
 {
     // Each vertex's faces (counting sort).
     std::vector<std::uint32_t> first(points.size() + 1, 0);
@@ -146,7 +159,9 @@ double worstCreaseGap(const SkinSolid &solid,
         // unless another primitive covers q. The faces of v first: a point they pass within
         // `worst` of cannot make it worse.
         const auto ask = [&](const Eigen::Vector3d &q, const Eigen::Vector3d &n) {
-            const double enough2 = worst * least * worst * least;
+            // Collecting, every point beyond the bound is wanted, not only the worst.
+            const double enough = off ? std::min(worst, off->bound) : worst;
+            const double enough2 = enough * least * enough * least;
             for (std::uint32_t k = first[v]; k < first[v + 1]; ++k) {
                 const SkinFace &t = faces[fan[k]];
                 const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
@@ -162,8 +177,11 @@ double worstCreaseGap(const SkinSolid &solid,
             if (grid->nearestFace(q, n, &distance) < 0)
                 return;
             const double radius = solid.localRadius(q);
-            worst = std::max(
-                worst, radius > 0 ? distance / radius : std::numeric_limits<double>::infinity());
+            const double e
+                = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
+            worst = std::max(worst, e);
+            if (off && e > off->bound)
+                off->points.push_back(q);
         };
         Eigen::Vector3d normal[2];
         for (int k = 0; k < 2; ++k)

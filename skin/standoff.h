@@ -10,23 +10,35 @@
 
 namespace nereid {
 
+// Where a measure below found the mesh and the solid further apart than `bound` local radii: the
+// points it asked there (where another pass samples the solid more finely).
+struct OffBound
+{
+    double bound = 0;
+    std::vector<Eigen::Vector3d> points;
+};
+
 // How far the mesh stands off the solid at worst: the largest distance of a vertex or a face's
 // centre from the solid's surface, in local radii (the bound on this side is 0.05).
 // Points where the solid has no primitive near count as infinitely far.
 // `threads`: at most this many (0: skinThreads()), for a caller that keeps the others busy.
+// With `off`, the vertices and centres further off than its bound go into it.
 double worstStandOff(const SkinSolid &solid,
                      const std::vector<Eigen::Vector3d> &points,
                      const std::vector<SkinFace> &faces,
-                     int threads = 0);
+                     int threads = 0,
+                     OffBound *off = nullptr);
 
 // How far the mesh passes from samples of the solid's surface that it does not use, at worst, in
 // local radii (the other side of the bound, where the mesh may cut a crease or miss a
 // pit): each is placed on the solid at its current alpha, one that a neighbour covers there is
-// skipped, and of many, 64 evenly taken are asked.
+// skipped, and of many, 64 evenly taken are asked. With `off`, those further off than its bound
+// go into it.
 double worstMissedSample(const SkinSolid &solid,
                          std::vector<SkinSample> missed,
                          const std::vector<Eigen::Vector3d> &points,
-                         const std::vector<SkinFace> &faces);
+                         const std::vector<SkinFace> &faces,
+                         OffBound *off = nullptr);
 
 // How far the mesh passes from the solid beside its creases, at worst, in local radii: the
 // solid -> mesh side where misses cluster (within a third of a spacing of a crease between two
@@ -34,11 +46,13 @@ double worstMissedSample(const SkinSolid &solid,
 // around each crease vertex the faces use: along the crease, and across it on both primitives'
 // surfaces, a fifth and two fifths of a spacing away, those no other primitive covers. Returns
 // `floor` where no point is further off than that (points the crease vertex's own faces pass
-// within it of are not searched further).
+// within it of are not searched further). With `off`, the points further off than its bound go
+// into it.
 double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinSample> &samples,
                       const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces,
-                      double floor = 0);
+                      double floor = 0,
+                      OffBound *off = nullptr);
 
 } // namespace nereid

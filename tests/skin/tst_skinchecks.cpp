@@ -84,6 +84,8 @@ private slots:
     void coneSpacingAsSampled();
     void finerBesideThinPrimitive_data();
     void finerBesideThinPrimitive();
+    void finerWhereMissed_data();
+    void finerWhereMissed();
     void noLiftedSampleOverSeam_data();
     void noLiftedSampleOverSeam();
     void cancelled();
@@ -373,6 +375,24 @@ void TestSkinChecks::standOff()
     }
     QVERIFY(expected > 0);
     QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces), expected);
+    // With a bound, exactly the used vertices and the centres further off than it are kept.
+    for (const double bound : {0.5 * expected, 0.99 * expected, expected}) {
+        std::vector<Eigen::Vector3d> asked;
+        for (const SkinFace &f : sphere.faces)
+            asked.push_back((sphere.points[size_t(f[0])] + sphere.points[size_t(f[1])]
+                             + sphere.points[size_t(f[2])])
+                            / 3);
+        for (size_t v = 0; v + 1 < sphere.points.size(); ++v)
+            asked.push_back(sphere.points[v]);
+        size_t beyond = 0;
+        for (const Eigen::Vector3d &p : asked)
+            beyond += std::abs(p.norm() - 2) / 2 > bound ? 1 : 0;
+        OffBound off{bound, {}};
+        QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces, 0, &off), expected);
+        QCOMPARE(off.points.size(), beyond);
+        for (const Eigen::Vector3d &p : off.points)
+            QVERIFY(std::abs(p.norm() - 2) / 2 > bound);
+    }
 }
 
 // worstMissedSample() is the largest distance from a sample no face uses to the mesh, in local
@@ -409,6 +429,13 @@ void TestSkinChecks::missedSamples()
     expected /= 2;
     QVERIFY(expected > 0.01);
     QCOMPARE(worstMissedSample(solid, {free, covered}, sphere.points, sphere.faces), expected);
+    // With a bound under its distance the free sample is kept, over it nothing.
+    OffBound under{0.9 * expected, {}}, over{1.1 * expected, {}};
+    worstMissedSample(solid, {free, covered}, sphere.points, sphere.faces, &under);
+    worstMissedSample(solid, {free, covered}, sphere.points, sphere.faces, &over);
+    QCOMPARE(under.points.size(), size_t(1));
+    QVERIFY(under.points.front().isApprox(free.position));
+    QVERIFY(over.points.empty());
     QCOMPARE(worstMissedSample(solid, {covered}, sphere.points, sphere.faces), 0.0);
     QCOMPARE(worstMissedSample(solid, {}, sphere.points, sphere.faces), 0.0);
 }
@@ -527,6 +554,25 @@ void TestSkinChecks::creaseGap()
         QVERIFY2(gap > 0.9 * push && gap <= push, qPrintable(QString::number(gap)));
     }
     QCOMPARE(worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0.5), 0.5);
+    // With a bound of 0.05, the points it asked further from the mesh than that are kept: some
+    // where the ring stands out by more, none where it stands out by less. Each is on the solid
+    // and as far from the mesh as said (every face asked).
+    OffBound off{0.05, {}};
+    QCOMPARE(worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0, &off), gap);
+    QCOMPARE(!off.points.empty(), push > 0.05);
+    for (const Eigen::Vector3d &q : off.points) {
+        QVERIFY(std::abs(solid.distance(q)) < 1e-6);
+        double nearest = 1e300;
+        for (const SkinFace &f : two.mesh.faces)
+            nearest = std::min(nearest,
+                               (testing::closestOnTriangle(q,
+                                                           two.mesh.points[size_t(f[0])],
+                                                           two.mesh.points[size_t(f[1])],
+                                                           two.mesh.points[size_t(f[2])])
+                                - q)
+                                   .norm());
+        QVERIFY2(nearest > 0.05 * 0.999, qPrintable(QString::number(nearest)));
+    }
 }
 
 void TestSkinChecks::singleBall()
@@ -770,6 +816,51 @@ void TestSkinChecks::finerBesideThinPrimitive()
                  qPrintable(QStringLiteral("%1 of %2 finer").arg(nearFiner).arg(near)));
     else
         QCOMPARE(nearFiner, 0);
+}
+
+void TestSkinChecks::finerWhereMissed_data()
+{
+    QTest::addColumn<int>("calls");
+    QTest::addColumn<double>("detail");
+    QTest::newRow("once") << 1 << kDetailStep;
+    QTest::newRow("twice") << 2 << kDetailStep * kDetailStep;
+    QTest::newRow("four times: no finer than the most") << 4 << kMostDetail;
+}
+
+// sampleFinerNear() makes the primitives near a miss finer, and only those: of two balls far
+// apart, the one a point on its surface lies on is sampled at its detail's times the resolution
+// (spacing over the detail, samples by its square) and the other as before.
+void TestSkinChecks::finerWhereMissed()
+{
+    QFETCH(int, calls);
+    QFETCH(double, detail);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 1.0}, {Eigen::Vector3d(5, 0, 0), 0.5}};
+    SkinSolid solid(in, 1.0);
+    const auto perBall = [&](int ball, double *spacing) {
+        int count = 0;
+        for (const SkinSample &sample : sampleSurface(solid, 1.0))
+            if (sample.prim == ball) {
+                ++count;
+                *spacing = sample.spacing;
+            }
+        return count;
+    };
+    double spacing0 = 0, spacing1 = 0;
+    const int before0 = perBall(0, &spacing0), before1 = perBall(1, &spacing1);
+    for (int k = 0; k < calls; ++k)
+        sampleFinerNear(solid, {Eigen::Vector3d(0, 1, 0)});
+    QCOMPARE(solid.detail(0), detail);
+    QCOMPARE(solid.detail(1), 1.0);
+    double finer0 = 0, finer1 = 0;
+    const int after0 = perBall(0, &finer0), after1 = perBall(1, &finer1);
+    QCOMPARE(after1, before1);
+    QCOMPARE(finer1, spacing1);
+    QVERIFY(std::abs(finer0 * detail / spacing0 - 1) < 1e-9);
+    QVERIFY(std::abs(spacingOn(solid, 0, Eigen::Vector3d(0, 1, 0), 1.0) - finer0) < 1e-12);
+    const double ratio = double(after0) / before0;
+    QVERIFY2(std::abs(ratio / (detail * detail) - 1) < 0.1,
+             qPrintable(QStringLiteral("%1 -> %2 samples").arg(before0).arg(after0)));
 }
 
 void TestSkinChecks::noLiftedSampleOverSeam_data()
