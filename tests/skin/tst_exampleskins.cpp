@@ -5,7 +5,7 @@
 // and `nereid-cli skin --frames` do. NEREID_SKIN_FRAME_STEP overrides the frame step.
 // On every other frame the further bounds are measured: every vertex, face centre and
 // dense point of the exact solid within 5% of the local radius of the other surface, and no
-// angle under 5 degrees. They do not hold on every frame yet (about half meet both): the count
+// angle under 5 degrees. They do not hold on every frame yet (all but one or two): the count
 // is printed, and held to the floors of the property test (no point further than 0.5 local
 // radii, fewer than one triangle in 10 000 under 5 degrees). NEREID_SKIN_VERBOSE says where the
 // worst points of each frame that misses lie.

@@ -346,7 +346,7 @@ void TestSkinProperties::randomCreatures()
 
 // Creatures whose radii are drawn from 0.1 to 2 whatever their parents' (linked radii up to 20
 // times apart, where the local radius beside a big ball is a thin cone's): every mesh watertight
-// and of the right volume, as always. Fewer meet the distance bound than above (91-96%), so
+// and of the right volume, as always. Fewer meet the distance bound than above (92-97%), so
 // the floor is lower: 85%. NEREID_SKIN_CREATURES and NEREID_SKIN_FIRST apply here too.
 void TestSkinProperties::independentRadii()
 {
