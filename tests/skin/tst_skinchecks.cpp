@@ -395,6 +395,23 @@ void TestSkinChecks::standOff()
     }
 }
 
+namespace {
+// The distance from q to the nearest of the faces, searched one by one.
+double distanceToFaces(const Eigen::Vector3d &q,
+                       const std::vector<Eigen::Vector3d> &points,
+                       const std::vector<SkinFace> &faces)
+{
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const SkinFace &f : faces)
+        nearest = std::min(nearest,
+                           (testing::closestOnTriangle(
+                                q, points[size_t(f[0])], points[size_t(f[1])], points[size_t(f[2])])
+                            - q)
+                               .norm());
+    return nearest;
+}
+} // namespace
+
 // worstMissedSample() is the largest distance from a sample no face uses to the mesh, in local
 // radii, for the samples still on the solid's surface: against a coarse UV sphere inscribed in a
 // ball, a sample on the ball halfway between two rings stands off by a known amount, and one
@@ -417,16 +434,7 @@ void TestSkinChecks::missedSamples()
     const SkinSample free = onBall(Eigen::Vector3d(0.3, 0.2, 1.0));
     const SkinSample covered = onBall(Eigen::Vector3d(0.1, 0.1, -1.0));
     QVERIFY(isCovered(solid, covered));
-    double expected = 1e300;
-    for (const SkinFace &f : sphere.faces)
-        expected = std::min(expected,
-                            (testing::closestOnTriangle(free.position,
-                                                        sphere.points[size_t(f[0])],
-                                                        sphere.points[size_t(f[1])],
-                                                        sphere.points[size_t(f[2])])
-                             - free.position)
-                                .norm());
-    expected /= 2;
+    const double expected = distanceToFaces(free.position, sphere.points, sphere.faces) / 2;
     QVERIFY(expected > 0.01);
     QCOMPARE(worstMissedSample(solid, {free, covered}, sphere.points, sphere.faces), expected);
     // With a bound under its distance the free sample is kept, over it nothing.
@@ -562,15 +570,7 @@ void TestSkinChecks::creaseGap()
     QCOMPARE(!off.points.empty(), push > 0.05);
     for (const Eigen::Vector3d &q : off.points) {
         QVERIFY(std::abs(solid.distance(q)) < 1e-6);
-        double nearest = 1e300;
-        for (const SkinFace &f : two.mesh.faces)
-            nearest = std::min(nearest,
-                               (testing::closestOnTriangle(q,
-                                                           two.mesh.points[size_t(f[0])],
-                                                           two.mesh.points[size_t(f[1])],
-                                                           two.mesh.points[size_t(f[2])])
-                                - q)
-                                   .norm());
+        const double nearest = distanceToFaces(q, two.mesh.points, two.mesh.faces);
         QVERIFY2(nearest > 0.05 * 0.999, qPrintable(QString::number(nearest)));
     }
 }
