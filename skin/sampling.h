@@ -61,11 +61,11 @@ inline constexpr int kMaxRefinement = 1;
 inline constexpr double kRefineReach = 2;
 
 // Samples of the solid's surface at the solid's current alpha (each primitive at `resolution`
-// times its detail()): a Fibonacci lattice on each ball
-// and staggered rings on each cone side, kept only where no other primitive covers them; points
-// ON every crease (intersection curve of two primitives that are not tangent) and at every
-// corner where a crease ends in a third primitive; then samples too close to one another across
-// seams are redrawn away (greedy thinning: corners, then creases, first).
+// times its detail()): a Fibonacci lattice on each ball and staggered rings on each cone side,
+// kept only where no other primitive covers them; points ON every crease (intersection curve of
+// two primitives that are not tangent) and at every corner where a crease ends in a third
+// primitive; then samples too close to one another across seams are redrawn away (greedy
+// thinning: corners, then creases, first).
 // Returns an empty vector if *cancel becomes true.
 std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
                                       double resolution,

@@ -70,8 +70,8 @@ double worstStandOff(const SkinSolid &solid,
         worst[size_t(chunk)] = w;
     });
     if (off)
-        for (const auto &points : beyond)
-            off->points.insert(off->points.end(), points.begin(), points.end());
+        for (const auto &chunkPoints : beyond)
+            off->points.insert(off->points.end(), chunkPoints.begin(), chunkPoints.end());
     return *std::max_element(worst.begin(), worst.end());
 }
 
