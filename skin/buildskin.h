@@ -14,9 +14,11 @@ namespace nereid {
 // from the solid's own volume (solidvolume.h). The surface is sampled and pivoted again at the
 // alpha found if the moved mesh fails the checks or alpha moved far, and at slightly different
 // sampling densities while no verified mesh keeps within 0.05 local radii of the solid
-// (SkinMesh::standOff) with no triangle under 5 degrees; the verified mesh that misses those
-// bounds least is returned (SkinMesh::remeshes counts the extra passes). Returns a result with `cancelled` set (and an empty mesh) as soon as *cancel
-// becomes true; safe to call from any thread.
+// (SkinMesh::standOff) with no triangle under 5 degrees, then once more with the primitives near
+// where those passes missed sampled more finely (SkinSolid::detail()); the verified mesh that
+// misses those bounds least is returned (SkinMesh::remeshes counts the extra passes). Returns a
+// result with `cancelled` set (and an empty mesh) as soon as *cancel becomes true; safe to call
+// from any thread.
 //
 // `provisional`, if set, is called (on the calling thread) with each verified mesh that another
 // pass will try to better, if it misses the bounds by less than any before it: a result with

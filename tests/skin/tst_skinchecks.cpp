@@ -366,24 +366,22 @@ void TestSkinChecks::standOff()
     testing::TestMesh sphere = sphereOfRadius2(rings);
     sphere.points[1] *= 1 + pushOut;
     sphere.points.push_back(Eigen::Vector3d(9, 9, 9)); // used by no face
+    // What it asks: the faces' centres, then the vertices the faces use.
+    std::vector<Eigen::Vector3d> asked;
+    for (const SkinFace &f : sphere.faces)
+        asked.push_back((sphere.points[size_t(f[0])] + sphere.points[size_t(f[1])]
+                         + sphere.points[size_t(f[2])])
+                        / 3);
+    const size_t centres = asked.size();
+    for (size_t v = 0; v + 1 < sphere.points.size(); ++v)
+        asked.push_back(sphere.points[v]);
     double expected = pushOut;
-    for (const SkinFace &f : sphere.faces) {
-        const Eigen::Vector3d c = (sphere.points[size_t(f[0])] + sphere.points[size_t(f[1])]
-                                   + sphere.points[size_t(f[2])])
-                                  / 3;
-        expected = std::max(expected, std::abs(c.norm() - 2) / 2);
-    }
+    for (size_t i = 0; i < centres; ++i)
+        expected = std::max(expected, std::abs(asked[i].norm() - 2) / 2);
     QVERIFY(expected > 0);
     QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces), expected);
     // With a bound, exactly the used vertices and the centres further off than it are kept.
     for (const double bound : {0.5 * expected, 0.99 * expected, expected}) {
-        std::vector<Eigen::Vector3d> asked;
-        for (const SkinFace &f : sphere.faces)
-            asked.push_back((sphere.points[size_t(f[0])] + sphere.points[size_t(f[1])]
-                             + sphere.points[size_t(f[2])])
-                            / 3);
-        for (size_t v = 0; v + 1 < sphere.points.size(); ++v)
-            asked.push_back(sphere.points[v]);
         size_t beyond = 0;
         for (const Eigen::Vector3d &p : asked)
             beyond += std::abs(p.norm() - 2) / 2 > bound ? 1 : 0;
