@@ -987,10 +987,15 @@ private:
     void relaxSlivers()
     {
         std::vector<int> fan, touched;
+        // Compared as cosines: an arc cosine per face cost the octopus about a millisecond.
+        const double sliverCosine = std::cos(kSliverAngle);
         for (int pass = 0; pass < kSliverPasses; ++pass) {
             bool moved = false;
             for (size_t f = 0; f < m_f.size(); ++f) {
-                if (thinnest(m_f[f]) >= kSliverAngle)
+                const SkinFace &face = m_f[f];
+                if (smallestAngleCosine(
+                        m_p[size_t(face[0])], m_p[size_t(face[1])], m_p[size_t(face[2])])
+                    <= sliverCosine)
                     continue;
                 const SkinFace t = m_f[f];
                 for (int v : t) {
