@@ -440,7 +440,8 @@ SkinMesh buildSkin(const SkinInput &input,
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
         // They also keep the points where the mesh misses the bound (for the detail pass).
         double strays = 0, missed = 0, minAngle = 0;
-        OffBound offThere{kStandOffBound, {}}, offHere{kStandOffBound, {}};
+        const double bound = standOffBoundAt(options.resolution);
+        OffBound offThere{bound, {}}, offHere{bound, {}};
         const auto measureThere = [&](int threads) {
             strays = worstCreaseGap(solid,
                                     surface.samples,
@@ -472,7 +473,7 @@ SkinMesh buildSkin(const SkinInput &input,
             standOff = std::numeric_limits<double>::infinity();
             minAngle = 0;
         }
-        const double miss = boundsMiss(standOff, minAngle);
+        const double miss = boundsMiss(standOff, minAngle, options.resolution);
         if (out.watertight && miss > 1 && (!offThere.points.empty() || !offHere.points.empty())) {
             missesByPass.push_back(std::move(offThere.points));
             missesByPass.back().insert(
@@ -500,7 +501,9 @@ SkinMesh buildSkin(const SkinInput &input,
         if (settled && (miss <= 1 || !options.retryForBounds))
             break;
         if (lastPass || (!out.watertight && kept)) {
-            if (kept && (!out.watertight || boundsMiss(keptStandOff, keptMinAngle) < miss)) {
+            if (kept
+                && (!out.watertight
+                    || boundsMiss(keptStandOff, keptMinAngle, options.resolution) < miss)) {
                 surface = std::move(*kept);
                 points = std::move(keptPoints);
                 alpha = keptAlpha;
@@ -511,7 +514,7 @@ SkinMesh buildSkin(const SkinInput &input,
             }
             break;
         }
-        if (out.watertight && miss < boundsMiss(keptStandOff, keptMinAngle)) {
+        if (out.watertight && miss < boundsMiss(keptStandOff, keptMinAngle, options.resolution)) {
             if (provisional) {
                 SkinMesh shown = out; // with this surface's OpenMesh mesh, where it was filled
                 shown.provisional = true;

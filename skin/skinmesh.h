@@ -22,10 +22,19 @@ using SkinTriMesh = OpenMesh::TriMesh_ArrayKernelT<SkinMeshTraits>;
 // smallest angle of a triangle, in degrees.
 inline constexpr double kStandOffBound = 0.05;
 inline constexpr double kAngleBound = 5;
-// How far a mesh misses them, as a fraction of them: at most 1 where it meets both.
-inline double boundsMiss(double standOff, double minAngle)
+// The stand-off a mesh built at `resolution` is held to: the bound at the default
+// resolution and finer. Coarser, the chords between samples sag as the spacing squared, and so
+// does the bound (as refinement's does): held to 0.05, a mesh asked for at resolution 0.5 missed
+// on every pass, and the octopus took six times as long as at resolution 1 for as many faces.
+inline double standOffBoundAt(double resolution)
 {
-    return std::max(standOff / kStandOffBound, kAngleBound / std::max(minAngle, 1e-9));
+    return kStandOffBound / std::min(1.0, resolution * resolution);
+}
+// How far a mesh misses the bounds at its resolution, as a fraction of them: at most 1 where it
+// meets both.
+inline double boundsMiss(double standOff, double minAngle, double resolution = 1)
+{
+    return std::max(standOff / standOffBoundAt(resolution), kAngleBound / std::max(minAngle, 1e-9));
 }
 
 // Wall-clock time of each stage of buildSkin, in milliseconds.
@@ -61,7 +70,8 @@ struct SkinMesh
     // radii: the largest distance of a vertex or a face's centre from the solid, or from the
     // mesh of a sample of the solid no face uses or of a point beside a crease (standoff.h);
     // infinite when the mesh was not verified. With SkinOptions::retryForBounds the pipeline
-    // samples again while it exceeds 0.05 (or a triangle is thinner than 5 degrees).
+    // samples again while it exceeds standOffBoundAt(resolution), 0.05 at resolution 1 (or a
+    // triangle is thinner than 5 degrees).
     double standOff = std::numeric_limits<double>::infinity();
     double minAngle = 0; // its triangles' smallest angle, in degrees (0: not verified)
     // Sent to buildSkin's `provisional` callback: a verified mesh that a further pass will try

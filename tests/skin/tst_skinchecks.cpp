@@ -79,6 +79,8 @@ private slots:
     void pairOfBalls_data();
     void pairOfBalls();
     void noPreserveVolume();
+    void coarserResolution_data();
+    void coarserResolution();
     void bigBallsAmongTinyOnes();
     void coneSpacingAsSampled_data();
     void coneSpacingAsSampled();
@@ -645,6 +647,59 @@ void TestSkinChecks::noPreserveVolume()
     QVERIFY(m.watertight);
     QCOMPARE(m.alpha, 0.8);
     QVERIFY(m.volume < m.targetVolume);
+}
+
+// A coarser resolution trades detail for speed: fewer faces (about as the resolution squared),
+// still watertight and of the target volume, and the mesh stays within the stand-off bound for
+// its resolution (standOffBoundAt()), which grows as the chords' sag does, without a pass more.
+void TestSkinChecks::coarserResolution_data()
+{
+    QTest::addColumn<int>("seed"); // -1: the octopus
+    QTest::addColumn<int>("shape");
+    QTest::addColumn<int>("balls");
+    QTest::addColumn<bool>("independent");
+    QTest::newRow("octopus") << -1 << 0 << 0 << false;
+    QTest::newRow("chain") << 2000 << 0 << 18 << false;
+    QTest::newRow("chain, independent radii") << 2004 << 0 << 9 << true;
+    QTest::newRow("triplets, independent radii") << 2046 << 2 << 7 << true;
+    QTest::newRow("quadruplets") << 7 << 3 << 12 << false;
+}
+
+void TestSkinChecks::coarserResolution()
+{
+    QFETCH(int, seed);
+    QFETCH(int, shape);
+    QFETCH(int, balls);
+    QFETCH(bool, independent);
+    std::optional<SkinInput> in = testing::octopus();
+    if (seed >= 0)
+        in = testing::evaluate(testing::randomCreature(
+            std::uint64_t(seed),
+            testing::CreatureShape(shape),
+            balls,
+            independent ? testing::RadiusSpread::Independent : testing::RadiusSpread::NearParent));
+    QVERIFY(in);
+    size_t atOne = 0, finer = 0; // faces at resolution 1, and at the one before
+    for (const double resolution : {1.0, 0.7, 0.5}) {
+        SkinOptions options;
+        options.resolution = resolution;
+        const SkinMesh m = buildSkin(*in, options);
+        const QByteArray where = "resolution " + QByteArray::number(resolution);
+        QVERIFY2(m.watertight, where);
+        QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3, where);
+        QVERIFY2(m.standOff <= standOffBoundAt(resolution), where);
+        QVERIFY2(m.minAngle >= kAngleBound, where);
+        const size_t faces = m.mesh.n_faces();
+        if (atOne == 0) {
+            atOne = faces;
+        } else {
+            QVERIFY2(faces < finer, where);
+            // At least in proportion to the resolution (about its square on a large creature;
+            // a small one keeps the samples of its creases and corners).
+            QVERIFY2(double(faces) < 1.2 * resolution * double(atOne), where);
+        }
+        finer = faces;
+    }
 }
 
 void TestSkinChecks::cancelled()
