@@ -32,8 +32,9 @@ struct SkinOptions
     double alphaHint = 0.0;             // a previous frame's alpha (0: none); saves a re-mesh
     bool checkSelfIntersections = true; // part of the `watertight` verdict (costs a few ms)
     // Sample again while a verified mesh misses the bounds: strays from the solid by more
-    // than 5% of the local radius (SkinMesh::standOff) or has a triangle under 5 degrees. Off,
-    // the first verified mesh is the result, as a quick preview wants.
+    // than 5% of the local radius (SkinMesh::standOff; more at a coarser resolution,
+    // standOffBoundAt()) or has a triangle under 5 degrees. Off, the first verified mesh is the
+    // result, as a quick preview wants.
     bool retryForBounds = true;
 };
 

@@ -649,9 +649,10 @@ void TestSkinChecks::noPreserveVolume()
     QVERIFY(m.volume < m.targetVolume);
 }
 
-// A coarser resolution trades detail for speed: fewer faces (about as the resolution squared),
-// still watertight and of the target volume, and the mesh stays within the stand-off bound for
-// its resolution (standOffBoundAt()), which grows as the chords' sag does, without a pass more.
+// A coarser resolution trades detail for speed: fewer faces (at least in proportion to the
+// resolution), still watertight and of the target volume, and within the stand-off bound for its
+// resolution (standOffBoundAt(), which grows as the chords' sag does). Held to the bound of
+// resolution 1, a coarse mesh missed on every pass and came out about as fine as at 1.
 void TestSkinChecks::coarserResolution_data()
 {
     QTest::addColumn<int>("seed"); // -1: the octopus
