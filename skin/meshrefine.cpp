@@ -221,6 +221,10 @@ private:
     {
         return smallestAngle(m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])]);
     }
+    double thinnestCosine(const SkinFace &t) const
+    {
+        return smallestAngleCosine(m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])]);
+    }
     double spacingOf(int a, int b) const
     {
         return std::min(m_s[size_t(a)].spacing, m_s[size_t(b)].spacing);
@@ -992,10 +996,7 @@ private:
         for (int pass = 0; pass < kSliverPasses; ++pass) {
             bool moved = false;
             for (size_t f = 0; f < m_f.size(); ++f) {
-                const SkinFace &face = m_f[f];
-                if (smallestAngleCosine(
-                        m_p[size_t(face[0])], m_p[size_t(face[1])], m_p[size_t(face[2])])
-                    <= sliverCosine)
+                if (thinnestCosine(m_f[f]) <= sliverCosine)
                     continue;
                 const SkinFace t = m_f[f];
                 for (int v : t) {
