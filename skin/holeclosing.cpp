@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <numeric>
 #include <span>
 #include <unordered_map>
@@ -23,21 +24,77 @@ using Vec = Eigen::Vector3d;
 // Vertices per block handed to a thread when pinched vertices are looked for.
 constexpr size_t kPinchScanBlock = 4096;
 
-// The directed edges of the faces (the values are not used).
+// The directed edges of the faces, each with the third corner of its face: a -> b of face
+// (a, b, c) holds c, so the faces around a vertex can be walked.
 using FaceEdges = VertexEdgeMap<7>;
 
 // Adds face (a, b, c) and its edges.
 void addFace(std::vector<SkinFace> &faces, FaceEdges &edges, int a, int b, int c)
 {
     faces.push_back({a, b, c});
-    edges.insert(a, b);
-    edges.insert(b, c);
-    edges.insert(c, a);
+    edges.insert(a, b, c);
+    edges.insert(b, c, a);
+    edges.insert(c, a, b);
+}
+
+// Steps around a vertex of a fan before a walk gives up (a fan is a few dozen faces at most;
+// the bound only stops a walk that a non-manifold edge would send round in circles).
+constexpr int kMaxFanSteps = 256;
+
+// At a pinched vertex v (faces of two or more fans meet there, so several hole edges leave it,
+// listed in `leaving`), the one that goes on along the hole the walk arrived on from `prev`. The
+// faces round v from edge v -> prev (one fan) end at a hole edge v -> t on the fan's far side,
+// which borders another hole; of the other leaving edges, the one first met turning clockwise
+// (seen from outside) from prev. Taking any leaving edge could walk along a ring of pinched
+// vertices: where pivoting left a band of triangular holes round a thin tentacle, the walk went
+// round the ring and its fill capped the tube (the jellyfish at resolution 0.5: all eight
+// tentacles cut off, each a closed piece of its own).
+int nextOnHole(int prev,
+               int v,
+               const std::vector<int> &leaving,
+               const FaceEdges &edges,
+               const std::vector<Vec> &points)
+{
+    int sameFan = -1;
+    Vec normal = Vec::Zero();
+    const Vec &pv = points[size_t(v)];
+    for (int u = prev, step = 0; step < kMaxFanSteps; ++step) {
+        const int *third = edges.find(v, u);
+        if (!third)
+            break;
+        normal += (points[size_t(u)] - pv).cross(points[size_t(*third)] - pv);
+        if (!edges.contains(v, *third)) {
+            sameFan = *third;
+            break;
+        }
+        u = *third;
+    }
+    const Vec toPrev = points[size_t(prev)] - pv;
+    int best = -1;
+    double bestAngle = 0;
+    for (int next : leaving) {
+        if (next == sameFan)
+            continue;
+        // Clockwise about the normal from prev to next, in [0, 2 pi).
+        const Vec toNext = points[size_t(next)] - pv;
+        double angle
+            = -std::atan2(toPrev.cross(toNext).dot(normal), toPrev.dot(toNext) * normal.norm());
+        if (angle < 0)
+            angle += 2 * std::numbers::pi;
+        if (best < 0 || angle < bestAngle) {
+            best = next;
+            bestAngle = angle;
+        }
+    }
+    return best >= 0 ? best : leaving.front();
 }
 
 // Simple closed loops of missing directed edges (each hole edge v->u where u->v is a face edge
-// without a twin), split at repeated vertices.
-std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, const FaceEdges &edges)
+// without a twin), split at repeated vertices. At a pinched vertex the walk goes on along the
+// same hole (nextOnHole()).
+std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces,
+                                        const FaceEdges &edges,
+                                        const std::vector<Vec> &points)
 {
     std::unordered_multimap<int, int> out; // hole edges by start vertex
     for (const auto &f : faces)
@@ -48,22 +105,34 @@ std::vector<std::vector<int>> holeLoops(const std::vector<SkinFace> &faces, cons
                 out.emplace(v, u);
         }
     std::vector<std::vector<int>> loops;
+    std::vector<int> leaving;
     while (!out.empty()) {
         auto it = out.begin();
         const int start = it->first;
         std::vector<int> walk{start};
+        int prev = start;
         int cur = it->second;
         out.erase(it);
         bool closed = true;
         while (cur != start) {
             walk.push_back(cur);
-            auto nx = out.find(cur);
-            if (nx == out.end()) {
+            const auto [first, last] = out.equal_range(cur);
+            if (first == last) {
                 closed = false;
                 break;
             }
-            cur = nx->second;
-            out.erase(nx);
+            auto chosen = first;
+            if (std::next(first) != last) {
+                leaving.clear();
+                for (auto e = first; e != last; ++e)
+                    leaving.push_back(e->second);
+                const int next = nextOnHole(prev, cur, leaving, edges, points);
+                while (chosen->second != next)
+                    ++chosen;
+            }
+            prev = cur;
+            cur = chosen->second;
+            out.erase(chosen);
         }
         if (!closed)
             continue;
@@ -333,9 +402,9 @@ HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,
     FaceEdges edges(points.size());
     for (const auto &f : faces)
         for (int i = 0; i < 3; ++i)
-            edges.insert(f[size_t(i)], f[size_t((i + 1) % 3)]);
+            edges.insert(f[size_t(i)], f[size_t((i + 1) % 3)], f[size_t((i + 2) % 3)]);
     for (int round = 0; round < 3; ++round) {
-        const auto loops = holeLoops(faces, edges);
+        const auto loops = holeLoops(faces, edges, points);
         if (loops.empty())
             break;
         stats.unclosed = 0;

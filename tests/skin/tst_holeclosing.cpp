@@ -4,7 +4,9 @@
 // with long flat faces; small holes close by ear clipping either way. (A whole hemisphere is
 // beyond it: along a flat boundary every corner's bisector points into the sphere, and the fill
 // is ear clipping's. Turning to the surface's tangent there cost meshes on the property test.)
-// It reports the hole's rim. crossingsOf() over a list of faces finds the crossings of those.
+// It reports the hole's rim. A band of triangle-shaped holes whose corners on one ring are
+// pinched (each has its own faces and one of the band's) closes into the sphere again, hole by
+// hole. crossingsOf() over a list of faces finds the crossings of those.
 
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
@@ -16,7 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <random>
 #include <set>
 
 using namespace nereid;
@@ -25,6 +29,8 @@ using Vec = Eigen::Vector3d;
 namespace {
 
 using testing::TestMesh;
+
+enum FaceOrder { BandFirst, BandLast, Shuffled };
 
 // The unit sphere of testing::uvSphere() with the faces whose centre lies above polar angle
 // `capAngle` (radians) from the north pole removed.
@@ -72,6 +78,8 @@ class TestHoleClosing : public QObject
 private slots:
     void capHole_data();
     void capHole();
+    void bandOfTriangleHoles_data();
+    void bandOfTriangleHoles();
     void crossingsOfListedFaces();
 };
 
@@ -167,6 +175,92 @@ void TestHoleClosing::capHole()
         QVERIFY(earLongest <= 2.5 * meanEdge);
         QCOMPARE(advanced.faces, clipped.faces);
     }
+}
+
+void TestHoleClosing::bandOfTriangleHoles_data()
+{
+    QTest::addColumn<int>("segments");
+    QTest::addColumn<int>("ring"); // the band lies between this ring and the next
+    // The order of the faces: the walk's choice at a pinched corner used to follow it. The
+    // band's faces first or last (where that choice went wrong at every corner), or shuffled.
+    QTest::addColumn<int>("order");
+    QTest::addColumn<unsigned>("seed"); // of the shuffle
+    const struct
+    {
+        const char *name;
+        int segments, ring;
+    } bands[] = {{"11 segments by the pole", 11, 2},
+                 {"11 segments at the equator", 11, 6},
+                 {"8 segments", 8, 5},
+                 {"24 segments", 24, 8}};
+    for (const auto &band : bands) {
+        QTest::addRow("%s, band first", band.name)
+            << band.segments << band.ring << int(BandFirst) << 0u;
+        QTest::addRow("%s, band last", band.name)
+            << band.segments << band.ring << int(BandLast) << 0u;
+        for (unsigned seed = 1; seed <= 3; ++seed)
+            QTest::addRow("%s, shuffle %u", band.name, seed)
+                << band.segments << band.ring << int(Shuffled) << seed;
+    }
+}
+
+// Where pivoting left every other triangle of a band round a thin tentacle, each corner on the
+// upper ring has two fans: its own faces above and one triangle of the band. A walk along the
+// holes that went on along the ring there filled a cap across the tube and another below it,
+// cutting the tube off; each hole is a triangle, and filling those gives the sphere back.
+void TestHoleClosing::bandOfTriangleHoles()
+{
+    QFETCH(int, segments);
+    QFETCH(int, ring);
+    QFETCH(int, order);
+    QFETCH(unsigned, seed);
+    const int rings = 12;
+    const TestMesh sphere = testing::uvSphere(rings, segments);
+    const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+    // A face as its corners from the smallest on, so a face and its fill compare equal.
+    const auto canonical = [](SkinFace f) {
+        std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+        return f;
+    };
+    std::set<SkinFace> removed;
+    for (int s = 0; s < segments; ++s)
+        removed.insert(canonical({at(ring, s), at(ring + 1, s + 1), at(ring, s + 1)}));
+    TestMesh cut = sphere;
+    std::erase_if(cut.faces, [&](const SkinFace &f) { return removed.count(canonical(f)) > 0; });
+    const auto inBand = [&](const SkinFace &f) {
+        return std::all_of(
+            f.begin(), f.end(), [&](int v) { return v >= at(ring, 0) && v < at(ring + 2, 0); });
+    };
+    if (order == BandFirst)
+        std::stable_partition(cut.faces.begin(), cut.faces.end(), inBand);
+    else if (order == BandLast)
+        std::stable_partition(cut.faces.begin(), cut.faces.end(), std::not_fn(inBand));
+    else {
+        std::mt19937 random(seed);
+        std::shuffle(cut.faces.begin(), cut.faces.end(), random);
+    }
+    QCOMPARE(cut.faces.size(), sphere.faces.size() - size_t(segments));
+    QCOMPARE(checkTopology(cut.points.size(), cut.faces).nonManifoldVertices, segments);
+
+    std::vector<Vec> normals;
+    for (const Vec &x : cut.points)
+        normals.push_back(x.normalized());
+    const auto onSphere = [](const Vec &a, const Vec &b, const Vec &c) {
+        return std::abs(((a + b + c) / 3).norm() - 1) < 0.04;
+    };
+    const auto toSphere = [](const Vec &x) { return Vec(x.normalized()); };
+    const size_t before = cut.faces.size();
+    const HoleStats stats = closeHoles(cut.points, cut.faces, 8, &normals, onSphere, toSphere);
+    QCOMPARE(stats.loops, segments);
+    QCOMPARE(stats.unclosed, 0);
+    QCOMPARE(stats.fans, 0);
+    QCOMPARE(cut.points.size(), sphere.points.size());
+    std::set<SkinFace> filled;
+    for (size_t f = before; f < cut.faces.size(); ++f)
+        filled.insert(canonical(cut.faces[f]));
+    QCOMPARE(filled, removed);
+    QVERIFY(isWatertight(cut.points, cut.faces));
+    QCOMPARE(checkTopology(cut.points.size(), cut.faces).components, 1);
 }
 
 // Two spheres through each other: every pair of crossing faces has a face of the second, so
