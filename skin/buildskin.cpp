@@ -297,6 +297,34 @@ double smallestAngleDegrees(const std::vector<Eigen::Vector3d> &points,
     return std::acos(cosine) * 180 / std::numbers::pi;
 }
 
+// Renumbers the vertices the faces use from 0 and drops the rest: the pieces removed and the
+// edges collapsed leave vertices no face uses, which the output would carry as isolated points.
+void dropUnusedVertices(std::vector<SkinSample> &samples,
+                        std::vector<Eigen::Vector3d> &points,
+                        std::vector<SkinFace> &faces)
+{
+    Q_ASSERT(samples.size() == points.size());
+    std::vector<int> remap(points.size(), -1);
+    for (const SkinFace &f : faces)
+        for (int v : f)
+            remap[size_t(v)] = 0;
+    size_t used = 0;
+    for (size_t v = 0; v < points.size(); ++v)
+        if (remap[v] == 0) {
+            remap[v] = int(used);
+            samples[used] = samples[v];
+            points[used] = points[v];
+            ++used;
+        }
+    if (used == points.size())
+        return;
+    samples.resize(used);
+    points.resize(used);
+    for (SkinFace &f : faces)
+        for (int &v : f)
+            v = remap[size_t(v)];
+}
+
 // Fills `mesh` (empty) with a surface; returns how many of its faces OpenMesh took.
 // `closedManifold`: the faces are known to form a closed 2-manifold (a faster way in).
 size_t fillOutput(SkinTriMesh &mesh,
@@ -334,6 +362,11 @@ SkinMesh buildSkin(const SkinInput &input,
               : std::clamp(options.alpha, 1e-3, 1.0);
     Surface surface;
     std::vector<Eigen::Vector3d> points;
+    const double smallestRadius
+        = std::min_element(input.balls.begin(),
+                           input.balls.end(),
+                           [](const SkinBall &a, const SkinBall &b) { return a.radius < b.radius; })
+              ->radius;
     if (options.preserveVolume && options.alphaHint <= 0 && !input.links.empty()) {
         // First guess of alpha from the solid's own volume (no mesh yet), so the mesh is
         // sampled close to the alpha it will end at. The mesh encloses 0.1 to 0.6% more than
@@ -421,11 +454,25 @@ SkinMesh buildSkin(const SkinInput &input,
         splitPinchedVertices(points, surface.faces, &origin);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
-        // A doubled triangle pinched onto the surface at its corners is a piece of its own once
-        // they are split, and encloses nothing.
-        removeTinyPieces(surface.faces, points.size(), 8);
+        // Once the pinches are split, what they held on goes: a doubled triangle (it encloses
+        // nothing), a bubble turned inside out in a crease (the jellyfish's frame 11 chained from
+        // frame 10: eight faces), a blob of a small ball's cap (creature 1467 of the independent
+        // radii at pose 1). Every piece of the solid holds a ball, so encloses more than half the
+        // smallest. Their vertices are samples of the solid no face uses now: how far the mesh
+        // passes from them is measured with the others (the bubble of creature 241 lined a pit a
+        // local radius deep).
+        std::vector<int> cutOff;
+        removeSmallPieces(points,
+                          surface.faces,
+                          0.5 * 4 / 3 * std::numbers::pi * std::pow(found * smallestRadius, 3),
+                          &cutOff);
+        for (int v : cutOff) {
+            surface.missed.push_back(surface.samples[size_t(v)]);
+            surface.missed.back().position = points[size_t(v)];
+        }
         // With each sheet on its own vertex, the slivers left in pockets there can go.
         collapseSlivers(points, surface.faces, kCollapseAngle);
+        dropUnusedVertices(surface.samples, points, surface.faces);
         // The verdict's topology first. Where it holds, the OpenMesh mesh is filled on a thread
         // of its own while the self-intersection search runs (the search spends a third of its
         // time on one core); it is the output if this pass's mesh is the one returned.

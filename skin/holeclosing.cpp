@@ -14,6 +14,7 @@
 #include <numeric>
 #include <span>
 #include <unordered_map>
+#include <utility>
 
 namespace nereid {
 
@@ -387,6 +388,45 @@ int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFa
     std::erase_if(faces,
                   [&](const SkinFace &f) { return size[size_t(pieces.find(f[0]))] < minFaces; });
     return removedPieces;
+}
+
+int removeSmallPieces(const std::vector<Vec> &points,
+                      std::vector<SkinFace> &faces,
+                      double minVolume,
+                      std::vector<int> *leftOut)
+{
+    UnionFind pieces(points.size());
+    for (const auto &f : faces) {
+        pieces.unite(f[0], f[1]);
+        pieces.unite(f[0], f[2]);
+    }
+    // Six times each piece's signed volume, at the piece's root.
+    std::vector<double> volume(points.size(), 0);
+    std::vector<char> small(points.size(), 0); // per root: a piece, small until summed
+    for (const auto &f : faces) {
+        const size_t root = size_t(pieces.find(f[0]));
+        volume[root] += points[size_t(f[0])].dot(points[size_t(f[1])].cross(points[size_t(f[2])]));
+        small[root] = 1;
+    }
+    int removed = 0;
+    for (size_t root = 0; root < points.size(); ++root) {
+        if (small[root] && std::abs(volume[root]) >= 6 * minVolume)
+            small[root] = 0;
+        removed += small[root];
+    }
+    if (removed == 0)
+        return 0;
+    const auto inSmall = [&](const SkinFace &f) { return small[size_t(pieces.find(f[0]))] != 0; };
+    if (leftOut) {
+        std::vector<char> listed(points.size(), 0);
+        for (const auto &f : faces)
+            if (inSmall(f))
+                for (int v : f)
+                    if (!std::exchange(listed[size_t(v)], 1))
+                        leftOut->push_back(v);
+    }
+    std::erase_if(faces, inSmall);
+    return removed;
 }
 
 HoleStats closeHoles(std::vector<Eigen::Vector3d> &points,

@@ -26,6 +26,15 @@ struct HoleStats
 // many went.
 int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces);
 
+// Drops pieces (through shared vertices) enclosing less than `minVolume` either way: what
+// splitting a pinch cut off, a bubble turned inside out in a crease or a blob of a ball's cap,
+// where every piece of the solid encloses more. Returns how many went; their vertices are
+// appended to `leftOut` if given.
+int removeSmallPieces(const std::vector<Eigen::Vector3d> &points,
+                      std::vector<SkinFace> &faces,
+                      double minVolume,
+                      std::vector<int> *leftOut = nullptr);
+
 // Closes every hole that ball pivoting left. Boundary loops are walked along the missing
 // directed edges, split at repeated (pinched) vertices into simple loops, and each is filled by
 // ear clipping: always the ear of smallest angle whose triangle faces the loop's outward side

@@ -128,8 +128,10 @@ TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &fa
     UnionFind pieces(vertexCount);
     for (size_t v = 0; v < vertexCount; ++v) {
         auto &l = link[v];
-        if (l.empty())
+        if (l.empty()) {
+            ++r.isolatedVertices;
             continue;
+        }
         if (l.size() < 3)
             ++r.twoFaceVertices;
         std::sort(l.begin(), l.end());

@@ -19,6 +19,7 @@ struct TopologyReport
     int degenerateFaces = 0;     // faces repeating a vertex
     int twoFaceVertices = 0;     // used vertices in fewer than three faces (a doubled triangle)
     int components = 0;          // connected pieces (through edges)
+    int isolatedVertices = 0;    // vertices no face uses (not counted as a fault of a manifold)
     bool isClosed() const { return boundaryEdges == 0; }
     // Each edge in exactly two faces with opposite directions (so orientation is consistent),
     // each vertex a single fan of at least three faces.

@@ -1,8 +1,9 @@
 // The skin of every built-in creature (resources/creatures) over its whole cycle: at frames
 // spread evenly over the document's range (at most kMaxFrames of them), the skin is
-// watertight (checked independently of its own flag) and encloses the target volume within
-// 0.1%. Frames are visited in order with the previous frame's alpha as the hint, as the editor
-// and `nereid-cli skin --frames` do. NEREID_SKIN_FRAME_STEP overrides the frame step.
+// watertight (checked independently of its own flag, in one piece for each of the solid's) and
+// encloses the target volume within 0.1%. Frames are visited in order with the previous frame's
+// alpha as the hint, as the editor and `nereid-cli skin --frames` do. NEREID_SKIN_FRAME_STEP
+// overrides the frame step.
 // On every other frame the further bounds are measured: every vertex, face centre and
 // dense point of the exact solid within 5% of the local radius of the other surface, and no
 // angle under 5 degrees. They do not hold on every frame yet (all but one or two): the count
@@ -16,6 +17,7 @@
 #include "skin/meshchecks.h"
 #include "skin/poseinput.h"
 #include "tests/skin/skindistance.h"
+#include "tests/skin/solidpieces.h"
 #include "tests/support/builtincreatures.h"
 
 #include <QElapsedTimer>
@@ -104,17 +106,22 @@ void TestExampleSkins::everyFrame()
         std::vector<Eigen::Vector3d> points;
         std::vector<SkinFace> meshFaces;
         meshArrays(m.mesh, &points, &meshFaces);
-        const bool closed
-            = meshFaces.size() >= 4 && checkTopology(points.size(), meshFaces).isClosedManifold();
+        const TopologyReport topology = checkTopology(points.size(), meshFaces);
+        const bool closed = meshFaces.size() >= 4 && topology.isClosedManifold()
+                            && topology.isolatedVertices == 0;
         const bool outward = enclosedVolume(points, meshFaces) > 0;
         const int crossings = countSelfIntersections(points, meshFaces, 10);
-        QVERIFY2(closed && outward && crossings == 0,
-                 qPrintable(QStringLiteral("frame %1: closed manifold %2, outward %3, %4 crossing "
-                                           "pairs")
+        const int pieces = testing::solidPieces(in, m.alpha);
+        QVERIFY2(closed && outward && crossings == 0 && topology.components == pieces,
+                 qPrintable(QStringLiteral("frame %1: closed manifold without isolated vertices "
+                                           "%2, outward %3, %4 crossing pairs, %5 pieces for the "
+                                           "solid's %6")
                                 .arg(frame)
                                 .arg(closed)
                                 .arg(outward)
-                                .arg(crossings)));
+                                .arg(crossings)
+                                .arg(topology.components)
+                                .arg(pieces)));
         QVERIFY2(m.watertight,
                  qPrintable(QStringLiteral("frame %1: flag says not watertight").arg(frame)));
         const double volumeError = std::abs(m.volume / m.targetVolume - 1);

@@ -6,7 +6,8 @@
 // is ear clipping's. Turning to the surface's tangent there cost meshes on the property test.)
 // It reports the hole's rim. A band of triangle-shaped holes whose corners on one ring are
 // pinched (each has its own faces and one of the band's) closes into the sphere again, hole by
-// hole. crossingsOf() over a list of faces finds the crossings of those.
+// hole. removeSmallPieces() drops a small piece either way out and keeps a cavity, a second
+// piece and the outer surface. crossingsOf() over a list of faces finds the crossings of those.
 
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
@@ -25,6 +26,8 @@
 
 using namespace nereid;
 using Vec = Eigen::Vector3d;
+
+Q_DECLARE_METATYPE(Eigen::Vector3d)
 
 namespace {
 
@@ -80,6 +83,8 @@ private slots:
     void capHole();
     void bandOfTriangleHoles_data();
     void bandOfTriangleHoles();
+    void smallPieces_data();
+    void smallPieces();
     void crossingsOfListedFaces();
 };
 
@@ -261,6 +266,48 @@ void TestHoleClosing::bandOfTriangleHoles()
     QCOMPARE(filled, removed);
     QVERIFY(isWatertight(cut.points, cut.faces));
     QCOMPARE(checkTopology(cut.points.size(), cut.faces).components, 1);
+}
+
+void TestHoleClosing::smallPieces_data()
+{
+    QTest::addColumn<Vec>("centre"); // of the small sphere beside the unit sphere
+    QTest::addColumn<double>("radius");
+    QTest::addColumn<bool>("inverted");
+    QTest::addColumn<bool>("removed");
+    // Pieces enclosing less than 0.01 go (a sphere of radius 0.134).
+    QTest::newRow("bubble inside") << Vec(0, 0.8, 0) << 0.05 << true << true;
+    QTest::newRow("bubble straddling the surface") << Vec(0.7, 0, 0) << 0.1 << true << true;
+    QTest::newRow("blob outside") << Vec(0, 1.05, 0) << 0.05 << false << true;
+    QTest::newRow("a cavity") << Vec(0, 0, 0) << 0.5 << true << false;
+    QTest::newRow("a second ball") << Vec(2, 0, 0) << 0.3 << false << false;
+}
+
+// What a split pinch cut off goes, either way out; a cavity and another piece of the solid stay,
+// and so does the unit sphere.
+void TestHoleClosing::smallPieces()
+{
+    QFETCH(Vec, centre);
+    QFETCH(double, radius);
+    QFETCH(bool, inverted);
+    QFETCH(bool, removed);
+    TestMesh m = testing::uvSphere(12, 24);
+    const TestMesh small = testing::uvSphere(6, 12);
+    const int offset = int(m.points.size());
+    for (const Vec &p : small.points)
+        m.points.push_back(centre + radius * p);
+    const size_t outer = m.faces.size();
+    for (SkinFace f : small.faces) {
+        for (int &v : f)
+            v += offset;
+        if (inverted)
+            std::swap(f[1], f[2]);
+        m.faces.push_back(f);
+    }
+    const size_t before = m.faces.size();
+    QCOMPARE(removeSmallPieces(m.points, m.faces, 0.01), removed ? 1 : 0);
+    QCOMPARE(m.faces.size(), removed ? outer : before);
+    const TestMesh sphere = testing::uvSphere(12, 24);
+    QVERIFY(std::equal(sphere.faces.begin(), sphere.faces.end(), m.faces.begin()));
 }
 
 // Two spheres through each other: every pair of crossing faces has a face of the second, so

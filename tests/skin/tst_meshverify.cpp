@@ -135,6 +135,10 @@ void TestMeshVerify::handmade()
     QVERIFY(isClosedManifold(p.size(), tetra));
     QVERIFY(verifyWatertight(p, tetra));
     QVERIFY(findSelfIntersections(p, tetra).empty());
+    // Points 4 and 5 are in no face: not a fault of the manifold, but counted.
+    QVERIFY(checkTopology(p.size(), tetra).isClosedManifold());
+    QCOMPARE(checkTopology(p.size(), tetra).isolatedVertices, 2);
+    QCOMPARE(checkTopology(4, tetra).isolatedVertices, 0);
     std::vector<SkinFace> inverted = tetra;
     for (auto &f : inverted)
         std::swap(f[1], f[2]);

@@ -4,13 +4,13 @@
 // within 0.1% of the target, a two-sided Hausdorff bound of 5% of the local radius against the
 // exact solid (analytic signed distance), no triangle angle under 5 degrees.
 // Asserted: every mesh is watertight (closed 2-manifold, outward, no self-intersections, by
-// these independent checks), its `watertight` flag says so, it meets the volume bound, and its
-// alpha is in (0, 1] (spec section 6). The Hausdorff bound and the angle bound are not met by
-// every mesh yet (99-100% meet every property): they are printed, and held to floors that
-// keep what has been reached — at least 97% of the meshes meet every property, no point is
-// further than 0.5 local radii from the other surface, and fewer than one triangle in 10 000
-// has an angle under 5 degrees. NEREID_SKIN_VERBOSE=2 says where the worst points of each
-// failing mesh lie.
+// these independent checks, in one piece for each of the solid's, every vertex in a face), its
+// `watertight` flag says so, it meets the volume bound, and its alpha is in (0, 1] (spec
+// section 6). The Hausdorff bound and the angle bound are not met by every mesh yet (99-100%
+// meet every property): they are printed, and held to floors that keep what has been reached —
+// at least 97% of the meshes meet every property, no point is further than 0.5 local radii from
+// the other surface, and fewer than one triangle in 10 000 has an angle under 5 degrees.
+// NEREID_SKIN_VERBOSE=2 says where the worst points of each failing mesh lie.
 // NEREID_SKIN_CREATURES overrides the creature count (200; 60 under ASan), NEREID_SKIN_FIRST the
 // first seed. splitPivoting runs the first 40 (12 under ASan) again with ball pivoting's slabs
 // forced on, held to the same guarantees and a floor of 65%. independentRadii runs 100 (30 under
@@ -22,6 +22,7 @@
 
 #include "tests/skin/creatures.h"
 #include "tests/skin/skindistance.h"
+#include "tests/skin/solidpieces.h"
 #include "tests/skin/testmeshes.h"
 
 #include <QtTest>
@@ -66,7 +67,9 @@ Verdict check(const SkinInput &in, const SkinMesh &m, std::array<int, 7> *histog
     std::vector<Vec> p;
     std::vector<SkinFace> f;
     meshArrays(m.mesh, &p, &f);
-    v.topology = f.size() >= 4 && checkTopology(p.size(), f).isClosedManifold();
+    const TopologyReport topology = checkTopology(p.size(), f);
+    v.topology = f.size() >= 4 && topology.isClosedManifold() && topology.isolatedVertices == 0
+                 && topology.components == testing::solidPieces(in, m.alpha);
     v.outward = enclosedVolume(p, f) > 0;
     v.intersections = countSelfIntersections(p, f, 1) == 0;
     v.volumeError = std::abs(m.volume / m.targetVolume - 1);

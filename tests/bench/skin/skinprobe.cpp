@@ -1,14 +1,15 @@
 // Prints the stages, timings and checks of one skin build: `skinprobe [octopus|FILE.nereid|SEED
 // SHAPE N] [resolution] [out.obj]` (a document is posed at frame PROBE_FRAME, default 0; a random
 // creature at its second pose of the property tests with PROBE_POSE=1, of their independentRadii
-// with PROBE_SPREAD=independent). A
-// diagnostic aid next to the benchmarks; PROBE_XYZN=path writes the skin's vertices and normals
-// for compare_open3d.py; PROBE_NEAR=1 lists the mesh vertices nearest the worst point of the
-// solid, with the primitives they lie on (PROBE_NEAR=2: nearest the worst point of the mesh);
-// PROBE_BALLS=1 prints the balls and links, and the primitives near each worst point by their
-// balls (two that share no ball there: a gap or tunnel between parts of the creature);
-// PROBE_REPEAT=N builds N times first and prints each build's timings. Prints when each
-// provisional mesh came and the pipeline's own stand-off of each and of the result.
+// with PROBE_SPREAD=independent). A diagnostic aid next to the benchmarks; PROBE_XYZN=path
+// writes the skin's vertices and normals for compare_open3d.py; PROBE_NEAR=1 lists the mesh
+// vertices nearest the worst point of the solid, with the primitives they lie on (PROBE_NEAR=2:
+// nearest the worst point of the mesh); PROBE_BALLS=1 prints the balls and links, and the
+// primitives near each worst point by their balls (two that share no ball there: a gap or tunnel
+// between parts of the creature); PROBE_REPEAT=N builds N times first and prints each build's
+// timings; PROBE_ONCE=1 keeps the first verified mesh (no passes that retry for the bounds, as
+// the editor's preview). Prints when each provisional mesh came and the pipeline's own stand-off
+// of each and of the result.
 
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
@@ -105,6 +106,9 @@ int main(int argc, char **argv)
     SkinOptions options;
     if (argc > arg)
         options.resolution = std::atof(argv[arg]);
+    // PROBE_ONCE=1: the first verified mesh, without the passes that retry for the bounds.
+    if (std::getenv("PROBE_ONCE"))
+        options.retryForBounds = false;
     if (std::getenv("PROBE_HINT"))
         options.alphaHint = std::atof(std::getenv("PROBE_HINT"));
     // PROBE_REPEAT=N: N builds first, each one's timings (the first in a process against the
