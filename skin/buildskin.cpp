@@ -362,11 +362,9 @@ SkinMesh buildSkin(const SkinInput &input,
               : std::clamp(options.alpha, 1e-3, 1.0);
     Surface surface;
     std::vector<Eigen::Vector3d> points;
-    const double smallestRadius
-        = std::min_element(input.balls.begin(),
-                           input.balls.end(),
-                           [](const SkinBall &a, const SkinBall &b) { return a.radius < b.radius; })
-              ->radius;
+    std::vector<Eigen::Vector3d> ballCentres;
+    for (const SkinBall &b : input.balls)
+        ballCentres.push_back(b.center);
     if (options.preserveVolume && options.alphaHint <= 0 && !input.links.empty()) {
         // First guess of alpha from the solid's own volume (no mesh yet), so the mesh is
         // sampled close to the alpha it will end at. The mesh encloses 0.1 to 0.6% more than
@@ -454,18 +452,15 @@ SkinMesh buildSkin(const SkinInput &input,
         splitPinchedVertices(points, surface.faces, &origin);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
-        // Once the pinches are split, what they held on goes: a doubled triangle (it encloses
-        // nothing), a bubble turned inside out in a crease (the jellyfish's frame 11 chained from
-        // frame 10: eight faces), a blob of a small ball's cap (creature 1467 of the independent
-        // radii at pose 1). Every piece of the solid holds a ball, so encloses more than half the
-        // smallest. Their vertices are samples of the solid no face uses now: how far the mesh
-        // passes from them is measured with the others (the bubble of creature 241 lined a pit a
-        // local radius deep).
+        // Once the pinches are split, what they held on goes: a doubled triangle, a bubble turned
+        // inside out in a crease (the jellyfish's frame 11 chained from frame 10: eight faces), a
+        // blob of a small ball's cap (creature 1467 of the independent radii at pose 1), a tent
+        // of six faces over a crease (the jellyfish's frame 3 at resolution 0.5). Each piece of
+        // the solid holds a ball's centre. Their vertices are samples of the solid no face uses
+        // now: how far the mesh passes from them is measured with the others (the bubble of
+        // creature 241 lined a pit a local radius deep).
         std::vector<int> cutOff;
-        removeSmallPieces(points,
-                          surface.faces,
-                          0.5 * 4 / 3 * std::numbers::pi * std::pow(found * smallestRadius, 3),
-                          &cutOff);
+        removeStrayPieces(points, surface.faces, ballCentres, &cutOff);
         for (int v : cutOff) {
             surface.missed.push_back(surface.samples[size_t(v)]);
             surface.missed.back().position = points[size_t(v)];

@@ -7,6 +7,8 @@
 #include "skin/unionfind.h"
 #include "skin/vertexedgemap.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -390,9 +392,26 @@ int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFa
     return removedPieces;
 }
 
-int removeSmallPieces(const std::vector<Vec> &points,
+// How many times the faces wind around p: 1 inside a closed outward surface, 0 outside, -1
+// inside one turned inside out (the solid angles of the faces seen from p, over 4 pi; Van
+// Oosterom and Strackee's formula).
+double windingNumber(const std::vector<Vec> &points, std::span<const SkinFace> faces, const Vec &p)
+{
+    double total = 0;
+    for (const SkinFace &f : faces) {
+        const Vec a = points[size_t(f[0])] - p, b = points[size_t(f[1])] - p,
+                  c = points[size_t(f[2])] - p;
+        const double la = a.norm(), lb = b.norm(), lc = c.norm();
+        total += 2
+                 * std::atan2(a.dot(b.cross(c)),
+                              la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+    }
+    return total / (4 * std::numbers::pi);
+}
+
+int removeStrayPieces(const std::vector<Vec> &points,
                       std::vector<SkinFace> &faces,
-                      double minVolume,
+                      const std::vector<Vec> &ballCentres,
                       std::vector<int> *leftOut)
 {
     UnionFind pieces(points.size());
@@ -400,32 +419,64 @@ int removeSmallPieces(const std::vector<Vec> &points,
         pieces.unite(f[0], f[1]);
         pieces.unite(f[0], f[2]);
     }
-    // Six times each piece's signed volume, at the piece's root.
-    std::vector<double> volume(points.size(), 0);
-    std::vector<char> small(points.size(), 0); // per root: a piece, small until summed
-    for (const auto &f : faces) {
-        const size_t root = size_t(pieces.find(f[0]));
-        volume[root] += points[size_t(f[0])].dot(points[size_t(f[1])].cross(points[size_t(f[2])]));
-        small[root] = 1;
-    }
+    // The faces sorted by piece, so each piece's are one run (the mesh keeps its order).
+    std::vector<int> pieceOf(faces.size());
+    for (size_t f = 0; f < faces.size(); ++f)
+        pieceOf[f] = pieces.find(faces[f][0]);
+    if (std::all_of(pieceOf.begin(), pieceOf.end(), [&](int r) { return r == pieceOf.front(); }))
+        return 0;
+    std::vector<int> order(faces.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int f, int g) {
+        return pieceOf[size_t(f)] < pieceOf[size_t(g)];
+    });
+    std::vector<SkinFace> sorted(faces.size());
+    for (size_t i = 0; i < order.size(); ++i)
+        sorted[i] = faces[size_t(order[i])];
+    struct Run
+    {
+        size_t begin, end;
+    };
+    std::vector<Run> runs;
+    for (size_t i = 0; i < sorted.size(); ++i)
+        if (i == 0 || pieceOf[size_t(order[i])] != pieceOf[size_t(order[i - 1])])
+            runs.push_back({i, i + 1});
+        else
+            runs.back().end = i + 1;
+    const auto largest = std::max_element(runs.begin(), runs.end(), [](const Run &a, const Run &b) {
+        return a.end - a.begin < b.end - b.begin;
+    });
+    std::vector<char> stray(points.size(), 0); // per root
     int removed = 0;
-    for (size_t root = 0; root < points.size(); ++root) {
-        if (small[root] && std::abs(volume[root]) >= 6 * minVolume)
-            small[root] = 0;
-        removed += small[root];
+    for (const Run &run : runs) {
+        if (&run == &*largest)
+            continue;
+        const std::span<const SkinFace> own(sorted.data() + run.begin, run.end - run.begin);
+        Eigen::AlignedBox3d box;
+        for (const SkinFace &f : own)
+            for (int v : f)
+                box.extend(points[size_t(v)]);
+        const bool holdsBall
+            = std::any_of(ballCentres.begin(), ballCentres.end(), [&](const Vec &c) {
+                  return box.contains(c) && windingNumber(points, own, c) > 0.5;
+              });
+        if (!holdsBall) {
+            stray[size_t(pieces.find(own.front()[0]))] = 1;
+            ++removed;
+        }
     }
     if (removed == 0)
         return 0;
-    const auto inSmall = [&](const SkinFace &f) { return small[size_t(pieces.find(f[0]))] != 0; };
+    const auto isStray = [&](const SkinFace &f) { return stray[size_t(pieces.find(f[0]))] != 0; };
     if (leftOut) {
         std::vector<char> listed(points.size(), 0);
         for (const auto &f : faces)
-            if (inSmall(f))
+            if (isStray(f))
                 for (int v : f)
                     if (!std::exchange(listed[size_t(v)], 1))
                         leftOut->push_back(v);
     }
-    std::erase_if(faces, inSmall);
+    std::erase_if(faces, isStray);
     return removed;
 }
 

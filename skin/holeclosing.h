@@ -26,13 +26,15 @@ struct HoleStats
 // many went.
 int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces);
 
-// Drops pieces (through shared vertices) enclosing less than `minVolume` either way: what
-// splitting a pinch cut off, a bubble turned inside out in a crease or a blob of a ball's cap,
-// where every piece of the solid encloses more. Returns how many went; their vertices are
+// Drops the pieces (through shared vertices) that hold none of `ballCentres`, the largest
+// piece aside: what splitting a pinch or a stray seed of pivoting left, a bubble turned inside
+// out in a crease, a blob of a ball's cap, a tent over a crease. Every piece of the solid holds
+// a ball, and its skin the ball's centre. (A cavity of the solid would go too: the editor's
+// rules leave no closed shell of balls in practice.) Returns how many went; their vertices are
 // appended to `leftOut` if given.
-int removeSmallPieces(const std::vector<Eigen::Vector3d> &points,
+int removeStrayPieces(const std::vector<Eigen::Vector3d> &points,
                       std::vector<SkinFace> &faces,
-                      double minVolume,
+                      const std::vector<Eigen::Vector3d> &ballCentres,
                       std::vector<int> *leftOut = nullptr);
 
 // Closes every hole that ball pivoting left. Boundary loops are walked along the missing

@@ -6,8 +6,8 @@
 // is ear clipping's. Turning to the surface's tangent there cost meshes on the property test.)
 // It reports the hole's rim. A band of triangle-shaped holes whose corners on one ring are
 // pinched (each has its own faces and one of the band's) closes into the sphere again, hole by
-// hole. removeSmallPieces() drops a small piece either way out and keeps a cavity, a second
-// piece and the outer surface. crossingsOf() over a list of faces finds the crossings of those.
+// hole. removeStrayPieces() drops a piece that holds no ball's centre and keeps one round a ball
+// and the largest. crossingsOf() over a list of faces finds the crossings of those.
 
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
@@ -83,8 +83,8 @@ private slots:
     void capHole();
     void bandOfTriangleHoles_data();
     void bandOfTriangleHoles();
-    void smallPieces_data();
-    void smallPieces();
+    void strayPieces_data();
+    void strayPieces();
     void crossingsOfListedFaces();
 };
 
@@ -268,27 +268,32 @@ void TestHoleClosing::bandOfTriangleHoles()
     QCOMPARE(checkTopology(cut.points.size(), cut.faces).components, 1);
 }
 
-void TestHoleClosing::smallPieces_data()
+void TestHoleClosing::strayPieces_data()
 {
     QTest::addColumn<Vec>("centre"); // of the small sphere beside the unit sphere
     QTest::addColumn<double>("radius");
     QTest::addColumn<bool>("inverted");
+    QTest::addColumn<bool>("withBall"); // a ball's centre is given at the small sphere's
     QTest::addColumn<bool>("removed");
-    // Pieces enclosing less than 0.01 go (a sphere of radius 0.134).
-    QTest::newRow("bubble inside") << Vec(0, 0.8, 0) << 0.05 << true << true;
-    QTest::newRow("bubble straddling the surface") << Vec(0.7, 0, 0) << 0.1 << true << true;
-    QTest::newRow("blob outside") << Vec(0, 1.05, 0) << 0.05 << false << true;
-    QTest::newRow("a cavity") << Vec(0, 0, 0) << 0.5 << true << false;
-    QTest::newRow("a second ball") << Vec(2, 0, 0) << 0.3 << false << false;
+    QTest::newRow("bubble inside") << Vec(0, 0.8, 0) << 0.05 << true << false << true;
+    QTest::newRow("bubble straddling the surface")
+        << Vec(0.7, 0, 0) << 0.1 << true << false << true;
+    QTest::newRow("blob outside") << Vec(0, 1.05, 0) << 0.05 << false << false << true;
+    QTest::newRow("a big piece without a ball") << Vec(2.5, 0, 0) << 0.8 << false << false << true;
+    QTest::newRow("a second ball") << Vec(2, 0, 0) << 0.3 << false << true << false;
+    QTest::newRow("a tiny second ball") << Vec(2, 0, 0) << 0.01 << false << true << false;
+    // Inside out, it holds the centre -1 times.
+    QTest::newRow("a second ball inside out") << Vec(2, 0, 0) << 0.3 << true << true << true;
 }
 
-// What a split pinch cut off goes, either way out; a cavity and another piece of the solid stay,
-// and so does the unit sphere.
-void TestHoleClosing::smallPieces()
+// A piece that holds no ball's centre goes, whatever its size and either way out; a piece
+// round a ball stays, and so does the largest (the unit sphere round the first ball), unchanged.
+void TestHoleClosing::strayPieces()
 {
     QFETCH(Vec, centre);
     QFETCH(double, radius);
     QFETCH(bool, inverted);
+    QFETCH(bool, withBall);
     QFETCH(bool, removed);
     TestMesh m = testing::uvSphere(12, 24);
     const TestMesh small = testing::uvSphere(6, 12);
@@ -303,9 +308,16 @@ void TestHoleClosing::smallPieces()
             std::swap(f[1], f[2]);
         m.faces.push_back(f);
     }
+    std::vector<Vec> balls{Vec(0, 0, 0), Vec(-0.5, 0.2, 0.1)};
+    if (withBall)
+        balls.push_back(centre);
     const size_t before = m.faces.size();
-    QCOMPARE(removeSmallPieces(m.points, m.faces, 0.01), removed ? 1 : 0);
+    std::vector<int> leftOut;
+    QCOMPARE(removeStrayPieces(m.points, m.faces, balls, &leftOut), removed ? 1 : 0);
     QCOMPARE(m.faces.size(), removed ? outer : before);
+    QCOMPARE(leftOut.size(), removed ? small.points.size() : size_t(0));
+    for (int v : leftOut)
+        QVERIFY(v >= offset);
     const TestMesh sphere = testing::uvSphere(12, 24);
     QVERIFY(std::equal(sphere.faces.begin(), sphere.faces.end(), m.faces.begin()));
 }
