@@ -542,7 +542,10 @@ SkinMesh buildSkin(const SkinInput &input,
         out.minAngle = minAngle;
         if (settled && (miss <= 1 || !options.retryForBounds))
             break;
-        if (lastPass || (!out.watertight && kept)) {
+        // A pass that fails the checks after a verified mesh ends the passes only where they do
+        // not retry for the bounds; otherwise the next tries a different sampling as after a miss
+        // (creature 368 at pose 1 ended with a miss of 0.27 local radii, its second pass failed).
+        if (lastPass || (!out.watertight && kept && !options.retryForBounds)) {
             if (kept
                 && (!out.watertight
                     || boundsMiss(keptStandOff, keptMinAngle, options.resolution) < miss)) {
