@@ -369,27 +369,15 @@ bool fillLoop(std::vector<Vec> &p,
     return true;
 }
 
-} // namespace
-
-int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces)
+// The pieces of a mesh: its vertices joined through shared faces.
+UnionFind facePieces(const std::vector<SkinFace> &faces, size_t vertexCount)
 {
     UnionFind pieces(vertexCount);
     for (const auto &f : faces) {
         pieces.unite(f[0], f[1]);
         pieces.unite(f[0], f[2]);
     }
-    std::vector<int> size(vertexCount, 0); // faces per piece, at the piece's root
-    for (const auto &f : faces)
-        ++size[size_t(pieces.find(f[0]))];
-    int removedPieces = 0;
-    for (const int n : size)
-        if (n > 0 && n < minFaces)
-            ++removedPieces;
-    if (removedPieces == 0)
-        return 0;
-    std::erase_if(faces,
-                  [&](const SkinFace &f) { return size[size_t(pieces.find(f[0]))] < minFaces; });
-    return removedPieces;
+    return pieces;
 }
 
 // How many times the faces wind around p: 1 inside a closed outward surface, 0 outside, -1
@@ -409,49 +397,45 @@ double windingNumber(const std::vector<Vec> &points, std::span<const SkinFace> f
     return total / (4 * std::numbers::pi);
 }
 
+} // namespace
+
+int removeTinyPieces(std::vector<SkinFace> &faces, size_t vertexCount, int minFaces)
+{
+    UnionFind pieces = facePieces(faces, vertexCount);
+    std::vector<int> size(vertexCount, 0); // faces per piece, at the piece's root
+    for (const auto &f : faces)
+        ++size[size_t(pieces.find(f[0]))];
+    int removedPieces = 0;
+    for (const int n : size)
+        if (n > 0 && n < minFaces)
+            ++removedPieces;
+    if (removedPieces == 0)
+        return 0;
+    std::erase_if(faces,
+                  [&](const SkinFace &f) { return size[size_t(pieces.find(f[0]))] < minFaces; });
+    return removedPieces;
+}
+
 int removeStrayPieces(const std::vector<Vec> &points,
                       std::vector<SkinFace> &faces,
                       const std::vector<Vec> &ballCentres,
                       std::vector<int> *leftOut)
 {
-    UnionFind pieces(points.size());
-    for (const auto &f : faces) {
-        pieces.unite(f[0], f[1]);
-        pieces.unite(f[0], f[2]);
-    }
-    // The faces sorted by piece, so each piece's are one run (the mesh keeps its order).
-    std::vector<int> pieceOf(faces.size());
-    for (size_t f = 0; f < faces.size(); ++f)
-        pieceOf[f] = pieces.find(faces[f][0]);
-    if (std::all_of(pieceOf.begin(), pieceOf.end(), [&](int r) { return r == pieceOf.front(); }))
+    UnionFind pieces = facePieces(faces, points.size());
+    std::vector<int> size(points.size(), 0); // faces per piece, at the piece's root
+    for (const auto &f : faces)
+        ++size[size_t(pieces.find(f[0]))];
+    const int largest = int(std::max_element(size.begin(), size.end()) - size.begin());
+    std::unordered_map<int, std::vector<SkinFace>> others; // the other pieces' faces
+    for (const auto &f : faces)
+        if (const int root = pieces.find(f[0]); root != largest)
+            others[root].push_back(f);
+    if (others.empty())
         return 0;
-    std::vector<int> order(faces.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int f, int g) {
-        return pieceOf[size_t(f)] < pieceOf[size_t(g)];
-    });
-    std::vector<SkinFace> sorted(faces.size());
-    for (size_t i = 0; i < order.size(); ++i)
-        sorted[i] = faces[size_t(order[i])];
-    struct Run
-    {
-        size_t begin, end;
-    };
-    std::vector<Run> runs;
-    for (size_t i = 0; i < sorted.size(); ++i)
-        if (i == 0 || pieceOf[size_t(order[i])] != pieceOf[size_t(order[i - 1])])
-            runs.push_back({i, i + 1});
-        else
-            runs.back().end = i + 1;
-    const auto largest = std::max_element(runs.begin(), runs.end(), [](const Run &a, const Run &b) {
-        return a.end - a.begin < b.end - b.begin;
-    });
     std::vector<char> stray(points.size(), 0); // per root
+    std::vector<char> listed(leftOut ? points.size() : 0, 0);
     int removed = 0;
-    for (const Run &run : runs) {
-        if (&run == &*largest)
-            continue;
-        const std::span<const SkinFace> own(sorted.data() + run.begin, run.end - run.begin);
+    for (const auto &[root, own] : others) {
         Eigen::AlignedBox3d box;
         for (const SkinFace &f : own)
             for (int v : f)
@@ -460,23 +444,18 @@ int removeStrayPieces(const std::vector<Vec> &points,
             = std::any_of(ballCentres.begin(), ballCentres.end(), [&](const Vec &c) {
                   return box.contains(c) && windingNumber(points, own, c) > 0.5;
               });
-        if (!holdsBall) {
-            stray[size_t(pieces.find(own.front()[0]))] = 1;
-            ++removed;
-        }
-    }
-    if (removed == 0)
-        return 0;
-    const auto isStray = [&](const SkinFace &f) { return stray[size_t(pieces.find(f[0]))] != 0; };
-    if (leftOut) {
-        std::vector<char> listed(points.size(), 0);
-        for (const auto &f : faces)
-            if (isStray(f))
+        if (holdsBall)
+            continue;
+        stray[size_t(root)] = 1;
+        ++removed;
+        if (leftOut)
+            for (const SkinFace &f : own)
                 for (int v : f)
                     if (!std::exchange(listed[size_t(v)], 1))
                         leftOut->push_back(v);
     }
-    std::erase_if(faces, isStray);
+    if (removed > 0)
+        std::erase_if(faces, [&](const SkinFace &f) { return stray[size_t(pieces.find(f[0]))]; });
     return removed;
 }
 
