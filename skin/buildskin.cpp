@@ -452,13 +452,13 @@ SkinMesh buildSkin(const SkinInput &input,
         splitPinchedVertices(points, surface.faces, &origin);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
-        // Once the pinches are split, what they held on goes: a doubled triangle, a bubble turned
-        // inside out in a crease (the jellyfish's frame 11 chained from frame 10: eight faces), a
-        // blob of a small ball's cap (creature 1467 of the independent radii at pose 1), a tent
-        // of six faces over a crease (the jellyfish's frame 3 at resolution 0.5). Each piece of
-        // the solid holds a ball's centre. Their vertices are samples of the solid no face uses
-        // now: how far the mesh passes from them is measured with the others (the bubble of
-        // creature 241 lined a pit a local radius deep).
+        // Once the pinches are split, the pieces they held on go, since each piece of the solid
+        // holds a ball's centre and these hold none: a doubled triangle, a bubble turned inside
+        // out in a crease (the jellyfish's frame 11 chained from frame 10: eight faces), a blob
+        // of a small ball's cap (creature 1467 of the independent radii at pose 1), a tent of six
+        // faces over a crease (the jellyfish's frame 3 at resolution 0.5). Their vertices are
+        // samples of the solid no face uses now: how far the mesh passes from them is measured
+        // with the others (the bubble of creature 241 lined a pit a local radius deep).
         std::vector<int> cutOff;
         removeStrayPieces(points, surface.faces, ballCentres, &cutOff);
         for (int v : cutOff) {
