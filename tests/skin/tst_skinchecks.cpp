@@ -16,6 +16,7 @@
 
 #include "tests/skin/creatures.h"
 #include "tests/skin/skindistance.h"
+#include "tests/skin/solidpieces.h"
 #include "tests/skin/testmeshes.h"
 
 #include <QTemporaryDir>
@@ -55,6 +56,8 @@ std::ostringstream &openMeshErrors()
 
 } // namespace
 
+Q_DECLARE_METATYPE(nereid::SkinInput)
+
 class TestSkinChecks : public QObject
 {
     Q_OBJECT
@@ -82,6 +85,8 @@ private slots:
     void coarserResolution_data();
     void coarserResolution();
     void bigBallsAmongTinyOnes();
+    void piecesOfTheSolid_data();
+    void piecesOfTheSolid();
     void coneSpacingAsSampled_data();
     void coneSpacingAsSampled();
     void finerBesideThinPrimitive_data();
@@ -633,6 +638,61 @@ void TestSkinChecks::bigBallsAmongTinyOnes()
     QVERIFY(m.watertight);
     QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3,
              qPrintable(QString::number(m.volume / m.targetVolume)));
+}
+
+void TestSkinChecks::piecesOfTheSolid_data()
+{
+    QTest::addColumn<SkinInput>("input");
+    QTest::addColumn<int>("pieces"); // of the solid at the alpha the build finds
+    const auto chain = [](SkinInput &in, const Eigen::Vector3d &from, std::vector<double> radii) {
+        Eigen::Vector3d centre = from;
+        for (size_t i = 0; i < radii.size(); ++i) {
+            if (i > 0) {
+                centre.x() += radii[i - 1] + radii[i];
+                in.links.push_back({int(in.balls.size()) - 1, int(in.balls.size())});
+            }
+            in.balls.push_back({centre, radii[i]});
+        }
+    };
+    SkinInput apart;
+    chain(apart, Eigen::Vector3d(0, 0, 0), {1.0, 0.6, 0.4});
+    chain(apart, Eigen::Vector3d(6, 0, 0), {0.5, 0.3});
+    QTest::newRow("two creatures apart") << apart << 2;
+    // A file may arrive with unlinked balls that overlap (spec section 5): one piece.
+    SkinInput overlapping;
+    chain(overlapping, Eigen::Vector3d(0, 0, 0), {1.0, 0.6, 0.4});
+    overlapping.balls.push_back({Eigen::Vector3d(1.2, 0.6, 0.2), 0.7});
+    QTest::newRow("an unlinked ball through a chain") << overlapping << 1;
+    SkinInput inside;
+    chain(inside, Eigen::Vector3d(0, 0, 0), {1.0, 0.6});
+    inside.balls.push_back({Eigen::Vector3d(0.1, 0.1, 0), 0.3});
+    QTest::newRow("a ball inside another") << inside << 1;
+    SkinInput beads;
+    chain(beads, Eigen::Vector3d(0, 0, 0), {0.8, 0.8, 0.8});
+    for (int k = 0; k < 4; ++k)
+        beads.balls.push_back({Eigen::Vector3d(0.5 * k, 3, 0), 0.1});
+    QTest::newRow("small beads beside a chain") << beads << 5;
+}
+
+// A skin has one piece for each piece of the solid: separate creatures stay separate, however
+// small, and overlapping balls that no link joins are one piece (stray pieces go, tests/skin's
+// solidPieces() counts the solid's).
+void TestSkinChecks::piecesOfTheSolid()
+{
+    QFETCH(SkinInput, input);
+    QFETCH(int, pieces);
+    const SkinMesh m = buildSkin(input, {});
+    QVERIFY(m.watertight);
+    QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3,
+             qPrintable(QString::number(m.volume / m.targetVolume)));
+    QCOMPARE(testing::solidPieces(input, m.alpha), pieces);
+    std::vector<Eigen::Vector3d> p;
+    std::vector<SkinFace> f;
+    meshArrays(m.mesh, &p, &f);
+    const TopologyReport topology = checkTopology(p.size(), f);
+    QVERIFY(topology.isClosedManifold());
+    QCOMPARE(topology.isolatedVertices, 0);
+    QCOMPARE(topology.components, pieces);
 }
 
 void TestSkinChecks::noPreserveVolume()
