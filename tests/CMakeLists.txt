@@ -18,6 +18,10 @@ function(nereid_add_test)
         # which every other test still makes.
         set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT
                              "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+        # One at a time on the display: two GUI tests side by side take the active window from
+        # each other, and a shortcut reaches only the active window (tst_animationgui's second
+        # Space went to the other test's window while its first played).
+        set_tests_properties(${T_NAME} PROPERTIES RESOURCE_LOCK display)
     endif()
     set_tests_properties(${T_NAME} PROPERTIES TIMEOUT 600)
     add_dependencies(nereid_tests ${T_NAME})
