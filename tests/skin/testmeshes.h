@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace nereid::testing {
@@ -55,6 +56,27 @@ inline TestMesh uvSphere(int rings, int segments)
         m.faces.push_back({at(rings - 1, s), south, at(rings - 1, s + 1)});
     }
     return m;
+}
+
+// Appends `piece` to `m`, each of its points p at shift + scale * p, turned inside out if
+// `inverted`; returns the index of its first point.
+inline int appendMesh(TestMesh &m,
+                      const TestMesh &piece,
+                      const Eigen::Vector3d &shift,
+                      double scale = 1,
+                      bool inverted = false)
+{
+    const int offset = int(m.points.size());
+    for (const Eigen::Vector3d &p : piece.points)
+        m.points.push_back(shift + scale * p);
+    for (SkinFace f : piece.faces) {
+        for (int &v : f)
+            v += offset;
+        if (inverted)
+            std::swap(f[1], f[2]);
+        m.faces.push_back(f);
+    }
+    return offset;
 }
 
 } // namespace nereid::testing

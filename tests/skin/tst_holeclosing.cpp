@@ -297,17 +297,8 @@ void TestHoleClosing::strayPieces()
     QFETCH(bool, removed);
     TestMesh m = testing::uvSphere(12, 24);
     const TestMesh small = testing::uvSphere(6, 12);
-    const int offset = int(m.points.size());
-    for (const Vec &p : small.points)
-        m.points.push_back(centre + radius * p);
     const size_t outer = m.faces.size();
-    for (SkinFace f : small.faces) {
-        for (int &v : f)
-            v += offset;
-        if (inverted)
-            std::swap(f[1], f[2]);
-        m.faces.push_back(f);
-    }
+    const int offset = testing::appendMesh(m, small, centre, radius, inverted);
     std::vector<Vec> balls{Vec(0, 0, 0), Vec(-0.5, 0.2, 0.1)};
     if (withBall)
         balls.push_back(centre);
@@ -328,16 +319,8 @@ void TestHoleClosing::strayPieces()
 void TestHoleClosing::crossingsOfListedFaces()
 {
     TestMesh both = testing::uvSphere(12, 24);
-    const TestMesh second = testing::uvSphere(12, 24);
-    const int offset = int(both.points.size());
-    for (const Vec &p : second.points)
-        both.points.push_back(p + Vec(1.2, 0, 0));
     const size_t firstOfSecond = both.faces.size();
-    for (SkinFace f : second.faces) {
-        for (int &v : f)
-            v += offset;
-        both.faces.push_back(f);
-    }
+    testing::appendMesh(both, testing::uvSphere(12, 24), Vec(1.2, 0, 0));
     std::vector<int> all, far;
     for (size_t f = firstOfSecond; f < both.faces.size(); ++f) {
         all.push_back(int(f));
