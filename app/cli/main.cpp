@@ -29,6 +29,9 @@ std::unique_ptr<QCoreApplication> makeApplication(int &argc, char **argv)
     nereid::keepFreedHeapForReuse();
     if (argc > 1 && std::strcmp(argv[1], "render") == 0 && nereid::renderDisplayAvailable())
         return std::make_unique<QGuiApplication>(argc, argv);
+    // Not for `render`, whose renderer runs threads of its own; the skin's threads then take
+    // their memory from the heap prepared above.
+    nereid::shareHeapAcrossThreads();
 #endif
     return std::make_unique<QCoreApplication>(argc, argv);
 }

@@ -6,4 +6,4 @@ target_link_libraries(bench_skin PRIVATE nereid_options nereid_skin nereid_views
 nereid_add_resources(bench_skin) # the built-in creatures
 
 add_executable(skinprobe skinprobe.cpp)
-target_link_libraries(skinprobe PRIVATE nereid_options nereid_skin)
+target_link_libraries(skinprobe PRIVATE nereid_options nereid_skin nereid_views)

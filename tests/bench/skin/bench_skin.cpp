@@ -326,10 +326,12 @@ BENCHMARK_CAPTURE(BM_BuildSkinPreview, manta, std::string("manta"))->Unit(benchm
 int main(int argc, char **argv)
 {
     benchmark::Initialize(&argc, argv);
-    // As the editor and the command line do; NEREID_BENCH_DEFAULT_HEAP=1 measures with glibc's
+    // As the command line does; NEREID_BENCH_DEFAULT_HEAP=1 measures with glibc's
     // default heap trimming.
-    if (qEnvironmentVariableIntValue("NEREID_BENCH_DEFAULT_HEAP") != 1)
+    if (qEnvironmentVariableIntValue("NEREID_BENCH_DEFAULT_HEAP") != 1) {
         nereid::keepFreedHeapForReuse();
+        nereid::shareHeapAcrossThreads();
+    }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

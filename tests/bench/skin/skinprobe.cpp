@@ -17,6 +17,8 @@
 #include "skin/poseinput.h"
 #include "skin/solid.h"
 
+#include "views/heapreuse.h"
+
 #include "model/documentio.h"
 #include "model/kinematics.h"
 
@@ -53,6 +55,8 @@ void printTimings(const SkinMesh &m)
 
 int main(int argc, char **argv)
 {
+    keepFreedHeapForReuse(); // as the command line does
+    shareHeapAcrossThreads();
     SkinInput in = testing::octopus();
     int arg = 1;
     const std::string first = argc > 1 ? argv[1] : "";
