@@ -50,6 +50,15 @@ constexpr double kRemeshAlphaChange = 0.03;
 constexpr double kPivotFactor = 1.3;
 // Samples below which a surface gets all of the passes (see below).
 constexpr std::size_t kSmallSurface = 10000;
+// Below this resolution a large surface (kSmallSurface samples or more at resolution 1) skips
+// the perturbed passes. There its pivoting ball, 0.39 / resolution local radii, is too big for
+// the valleys between thin cones whatever the sampling: on the jellyfish at 0.5 each of them
+// missed the bound (0.25-0.71 local radii against 0.2 at the first pass) at about 250 ms a pass,
+// its frames took 4-5 times as long as at resolution 1 and two ended 0.32 and 0.42 off; going
+// straight to a detail pass at resolution 1's spacing there, 9 of 10 sampled frames meet the
+// bound as before, in a third of the time. At 0.7 the perturbed passes mend the misses (without
+// them 3 of its 10 frames missed, against none).
+constexpr double kCoarsestPerturbed = 0.6;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
@@ -532,12 +541,20 @@ SkinMesh buildSkin(const SkinInput &input,
         // The last two passes only for a small surface, where they are cheap: a pass costs in
         // proportion to the samples, and on the jellyfish (20 000) a frame that missed on every
         // pass took 2 s.
-        const std::size_t passes = surface.samples.size() < kSmallSurface
+        const bool settled = out.watertight && (!moved || pass > 0);
+        // A large surface asked for coarser than kCoarsestPerturbed goes from a verified mesh
+        // that misses the bounds (once settled at its alpha) straight to the detail pass, which
+        // samples the primitives where it missed as finely as resolution 1 does.
+        const bool straightToDetail
+            = options.resolution < kCoarsestPerturbed && out.watertight && !missesByPass.empty()
+              && double(surface.samples.size())
+                     >= double(kSmallSurface) * options.resolution * options.resolution;
+        const std::size_t passes = straightToDetail ? (settled ? pass + 1 : pass + 2)
+                                   : surface.samples.size() < kSmallSurface
                                        ? kPassResolution.size()
                                        : kPassResolution.size() - 2;
         const bool beforeDetail = pass < kDetailPass && pass + 1 >= passes;
         const bool lastPass = pass == kDetailPass || (beforeDetail && missesByPass.empty());
-        const bool settled = out.watertight && (!moved || pass > 0);
         out.standOff = standOff;
         out.minAngle = minAngle;
         if (settled && (miss <= 1 || !options.retryForBounds))
@@ -578,7 +595,10 @@ SkinMesh buildSkin(const SkinInput &input,
         }
         if (beforeDetail) {
             for (const auto &misses : missesByPass)
-                sampleFinerNear(solid, misses);
+                sampleFinerNear(solid,
+                                misses,
+                                straightToDetail ? std::max(kDetailStep, 1 / options.resolution)
+                                                 : kDetailStep);
             pass = kDetailPass - 1;
         }
         ++out.remeshes;

@@ -103,7 +103,7 @@ double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, dou
     return coneSpacing((1 - t) * ra + t * rb, std::min(ra, rb), resolution);
 }
 
-void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misses)
+void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misses, double step)
 {
     std::vector<char> near(size_t(solid.primitiveCount()), 0);
     for (const Eigen::Vector3d &p : misses) {
@@ -115,7 +115,7 @@ void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misse
     }
     for (int prim = 0; prim < solid.primitiveCount(); ++prim)
         if (near[size_t(prim)])
-            solid.setDetail(prim, std::min(kMostDetail, kDetailStep * solid.detail(prim)));
+            solid.setDetail(prim, std::min(kMostDetail, step * solid.detail(prim)));
 }
 
 bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove)

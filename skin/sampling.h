@@ -78,7 +78,9 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
 inline constexpr double kDetailStep = 1.5;
 inline constexpr double kMostDetail = 2.25;
 inline constexpr double kDetailReach = 0.5;
-void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misses);
+void sampleFinerNear(SkinSolid &solid,
+                     const std::vector<Eigen::Vector3d> &misses,
+                     double step = kDetailStep);
 
 // Moves a sample onto the solid at the solid's current alpha, keeping its parameters (a ball
 // direction, a cone (t, azimuth), or a crease's two primitives: re-projected by Newton steps).

@@ -54,6 +54,8 @@ class TestExampleSkins : public QObject
 private slots:
     void everyFrame_data();
     void everyFrame();
+    void coarseResolution_data();
+    void coarseResolution();
 };
 
 void TestExampleSkins::everyFrame_data()
@@ -187,6 +189,49 @@ void TestExampleSkins::everyFrame()
           totalMs / std::max(1, frames),
           worstVolume,
           timer.elapsed() / 1000.0);
+}
+
+// At resolution 0.5 the jellyfish's bell, a web of thin cones, misses the scaled bound on every
+// sampling, whatever it is perturbed by: its skin goes from the first verified mesh (and one at
+// the alpha found) straight to a pass sampled as finely as resolution 1 where that one missed.
+// On frames 1 and 4 the perturbed passes had all missed, and the skin ended 0.42 and 0.32 local
+// radii off after six passes (5 more than now allowed).
+void TestExampleSkins::coarseResolution_data()
+{
+    QTest::addColumn<double>("frame");
+    QTest::newRow("frame 1") << 1.0;
+    QTest::newRow("frame 4") << 4.0;
+}
+
+void TestExampleSkins::coarseResolution()
+{
+    QFETCH(double, frame);
+    const LoadResult loaded = loadDocument(QStringLiteral(":/creatures/jellyfish.nereid"));
+    QVERIFY2(loaded.document, qPrintable(loaded.error));
+    const BallGraph &graph = loaded.document->graph;
+    const SkinInput in = skinInputFromPose(graph, evaluatePose(graph, frame));
+    SkinOptions options;
+    options.resolution = 0.5;
+    const SkinMesh m = buildSkin(in, options);
+    std::vector<Eigen::Vector3d> points;
+    std::vector<SkinFace> faces;
+    meshArrays(m.mesh, &points, &faces);
+    const TopologyReport topology = checkTopology(points.size(), faces);
+    QVERIFY(m.watertight);
+    QVERIFY(topology.isClosedManifold() && topology.isolatedVertices == 0);
+    QCOMPARE(topology.components, testing::solidPieces(in, m.alpha));
+    QCOMPARE(countSelfIntersections(points, faces, 10), 0);
+    QVERIFY(std::abs(m.volume / m.targetVolume - 1) < 1e-3);
+    QVERIFY2(m.remeshes <= 2, qPrintable(QString::number(m.remeshes)));
+    const SkinSolid solid(in, m.alpha);
+    const testing::SkinDistance d = testing::skinDistance(solid, points, faces);
+    const double bound = standOffBoundAt(options.resolution);
+    QVERIFY2(d.meshToSolid <= bound && d.solidToMesh <= bound,
+             qPrintable(QStringLiteral("%1 / %2 local radii, bound %3")
+                            .arg(d.meshToSolid)
+                            .arg(d.solidToMesh)
+                            .arg(bound)));
+    QVERIFY(angleStats(points, faces).minAngle >= kAngleBound);
 }
 
 QTEST_GUILESS_MAIN(TestExampleSkins)
