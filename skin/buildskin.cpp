@@ -2,6 +2,7 @@
 
 #include "skin/ballpivoting.h"
 #include "skin/coveredvertices.h"
+#include "skin/facegrid.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 #include "skin/meshrefine.h"
@@ -483,8 +484,10 @@ SkinMesh buildSkin(const SkinInput &input,
         out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
         forgetFilled();
         // How far it strays from the solid is measured beside the search too: its vertices and
-        // faces' centres off the solid and how far it passes from the solid beside its creases
-        // (where it may cut across a valley) on that thread, how far it passes from the samples
+        // faces' centres off the solid, how far it passes from the solid beside its creases
+        // (where it may cut across a valley) and from the wide ends of flaring cones (where thin
+        // cones leave a big ball together: the eel at resolution 0.5 met its bound on 4 of 10
+        // frames without that measure, 10 with it) on that thread, how far it passes from the samples
         // of the solid no face uses on this one, after the search, with its thinnest triangle.
         // Together they say how far it misses the bounds (boundsMiss(); the angle counts
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
@@ -494,12 +497,15 @@ SkinMesh buildSkin(const SkinInput &input,
         const double bound = standOffBoundAt(options.resolution);
         OffBound offThere{bound, {}}, offHere{bound, {}};
         const auto measureThere = [&](int threads) {
+            std::optional<FaceGrid> grid; // shared by the two measures beside the creases
             strays = worstCreaseGap(solid,
                                     surface.samples,
                                     points,
                                     surface.faces,
                                     worstStandOff(solid, points, surface.faces, threads, &offThere),
-                                    &offThere);
+                                    &offThere,
+                                    &grid);
+            strays = worstFlaringConeGap(solid, points, surface.faces, strays, &offThere, &grid);
         };
         const auto measureHere = [&] {
             missed = worstMissedSample(solid, surface.missed, points, surface.faces, &offHere);

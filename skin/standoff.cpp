@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 namespace nereid {
@@ -30,6 +31,12 @@ constexpr double kAlongCrease[] = {0.2, 0.4};
 constexpr double kAcrossCrease[] = {0.2, 0.4};
 // Newton steps that bring a point across the crease onto its primitive's surface.
 constexpr int kOntoSurfaceSteps = 2;
+
+// worstFlaringConeGap(): the cones it asks (larger radius over smaller), and its lattice on each,
+// along the axis and round it.
+constexpr double kFlaringRatio = 2;
+constexpr int kFlaringAlong = 8;
+constexpr int kFlaringRound = 24;
 
 } // namespace
 
@@ -128,8 +135,12 @@ double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces,
                       double floor,
-                      OffBound *off)
+                      OffBound *off,
+                      std::optional<FaceGrid> *sharedGrid)
 {
+    // The faces' grid, built when a point is first not near its vertex's faces.
+    std::optional<FaceGrid> ownGrid;
+    std::optional<FaceGrid> &grid = sharedGrid ? *sharedGrid : ownGrid;
     // Each vertex's faces (counting sort).
     std::vector<std::uint32_t> first(points.size() + 1, 0);
     for (const SkinFace &f : faces)
@@ -144,7 +155,6 @@ double worstCreaseGap(const SkinSolid &solid,
             for (int v : faces[f])
                 fan[fill[size_t(v)]++] = std::uint32_t(f);
     }
-    std::optional<FaceGrid> grid; // built when a point is first not near its vertex's faces
     double worst = floor;
     for (std::size_t v = 0; v < points.size() && v < samples.size(); ++v) {
         const SkinSample &s = samples[v];
@@ -209,6 +219,59 @@ double worstCreaseGap(const SkinSolid &solid,
                 ask(q, n);
             }
         }
+    }
+    return worst;
+}
+
+double worstFlaringConeGap(const SkinSolid &solid,
+                           const std::vector<Eigen::Vector3d> &points,
+                           const std::vector<SkinFace> &faces,
+                           double floor,
+                           OffBound *off,
+                           std::optional<FaceGrid> *sharedGrid)
+{
+    std::optional<FaceGrid> ownGrid; // built at the first flaring cone
+    std::optional<FaceGrid> &grid = sharedGrid ? *sharedGrid : ownGrid;
+    double worst = floor;
+    for (int prim = solid.ballCount(); prim < solid.primitiveCount(); ++prim) {
+        const auto [a, b] = solid.coneBalls(prim);
+        const double ra = solid.ball(a).radius, rb = solid.ball(b).radius;
+        if (std::max(ra, rb) < kFlaringRatio * std::min(ra, rb))
+            continue;
+        if (!grid)
+            grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
+        const Eigen::Vector3d u = solid.coneAxis(prim);
+        const Eigen::Vector3d any
+            = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+        const Eigen::Vector3d e1 = (any - any.dot(u) * u).normalized();
+        const Eigen::Vector3d e2 = u.cross(e1);
+        for (int i = 0; i < kFlaringAlong; ++i)
+            for (int k = 0; k < kFlaringRound; ++k) {
+                const double t = (i + 0.5) / kFlaringAlong;
+                // Only where the cone is wide against its local radius.
+                if ((1 - t) * ra + t * rb < kFlaringRatio * std::min(ra, rb))
+                    continue;
+                const double phi = 2 * std::numbers::pi * (k + 0.5 * (i % 2)) / kFlaringRound;
+                Eigen::Vector3d n;
+                const Eigen::Vector3d q
+                    = solid.conePoint(prim, t, std::cos(phi) * e1 + std::sin(phi) * e2, &n);
+                bool covered = false;
+                solid.forEachNear(q, [&](int other) {
+                    if (other != prim && !covered && solid.primitiveDistance(other, q) < 0)
+                        covered = true;
+                });
+                if (covered)
+                    continue;
+                double distance = 0;
+                if (grid->nearestFace(q, n, &distance) < 0)
+                    continue;
+                const double radius = solid.localRadius(q);
+                const double e
+                    = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
+                worst = std::max(worst, e);
+                if (off && e > off->bound)
+                    off->points.push_back(q);
+            }
     }
     return worst;
 }

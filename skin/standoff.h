@@ -1,11 +1,13 @@
 #pragma once
 
 #include "skin/ballpivoting.h"
+#include "skin/facegrid.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <vector>
 
 namespace nereid {
@@ -47,12 +49,26 @@ double worstMissedSample(const SkinSolid &solid,
 // surfaces, a fifth and two fifths of a spacing away, those no other primitive covers. Returns
 // `floor` where no point is further off than that (points the crease vertex's own faces pass
 // within it of are not searched further). With `off`, the points further off than its bound go
-// into it.
+// into it. `grid`: the faces' grid, built here if empty, for the next measure to share.
 double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinSample> &samples,
                       const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces,
                       double floor = 0,
-                      OffBound *off = nullptr);
+                      OffBound *off = nullptr,
+                      std::optional<FaceGrid> *grid = nullptr);
+
+// How far the mesh passes from the sides of the solid's flaring cones, at worst, in local radii:
+// the solid -> mesh side on a cone whose radii are kFlaringRatio or more apart, where the local
+// radius (the smaller one) is small against the surface near the wide end, and a mesh that cuts
+// a corner where thin cones leave a big ball together misses by many of it. Asked at a lattice
+// of points on each such cone's side that no other primitive covers. Returns `floor` where none
+// is further off. With `off`, the points further off than its bound go into it; `grid` as above.
+double worstFlaringConeGap(const SkinSolid &solid,
+                           const std::vector<Eigen::Vector3d> &points,
+                           const std::vector<SkinFace> &faces,
+                           double floor = 0,
+                           OffBound *off = nullptr,
+                           std::optional<FaceGrid> *grid = nullptr);
 
 } // namespace nereid

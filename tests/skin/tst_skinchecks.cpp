@@ -78,6 +78,8 @@ private slots:
     void missedSamples();
     void creaseGap_data();
     void creaseGap();
+    void flaringConeGap_data();
+    void flaringConeGap();
     void singleBall();
     void pairOfBalls_data();
     void pairOfBalls();
@@ -577,6 +579,96 @@ void TestSkinChecks::creaseGap()
         QVERIFY(std::abs(solid.distance(q)) < 1e-6);
         const double nearest = distanceToFaces(q, two.mesh.points, two.mesh.faces);
         QVERIFY2(nearest > 0.05 * 0.999, qPrintable(QString::number(nearest)));
+    }
+}
+
+// A mesh of a ball of radius 1 at the origin linked to one of radius r1 at (3, 0, 0), with every
+// vertex on the solid: rings round the x axis along its outline (the big ball's arc, the cone's
+// straight side, the small ball's arc), `segments` round each, faces outward.
+testing::TestMesh linkedPairMeshed(double r1, int segments)
+{
+    constexpr double r0 = 1, d = 3;
+    const double beta = std::asin((r0 - r1) / d); // the cone side's slope
+    std::vector<Eigen::Vector2d> outline;         // (x, distance from the axis), pole to pole
+    const double tangent = std::numbers::pi / 2 - beta;
+    for (int k = 0; k <= 40; ++k) {
+        const double a = std::numbers::pi - k * (std::numbers::pi - tangent) / 40;
+        outline.emplace_back(r0 * std::cos(a), r0 * std::sin(a));
+    }
+    const Eigen::Vector2d from = outline.back(), to(d + r1 * std::sin(beta), r1 * std::cos(beta));
+    for (int k = 1; k < 30; ++k)
+        outline.push_back(from + (to - from) * (k / 30.0));
+    for (int k = 0; k <= 20; ++k) {
+        const double a = tangent - k * tangent / 20;
+        outline.emplace_back(d + r1 * std::cos(a), r1 * std::sin(a));
+    }
+    testing::TestMesh m;
+    const int first = m.pointAt({outline.front().x(), 0, 0});
+    const int rings = int(outline.size()) - 2;
+    for (int i = 1; i <= rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const double phi = 2 * std::numbers::pi * j / segments;
+            const Eigen::Vector2d &o = outline[size_t(i)];
+            m.pointAt({o.x(), o.y() * std::cos(phi), o.y() * std::sin(phi)});
+        }
+    const int last = m.pointAt({outline.back().x(), 0, 0});
+    const auto at
+        = [&](int ring, int j) { return first + 1 + (ring - 1) * segments + j % segments; };
+    for (int j = 0; j < segments; ++j) {
+        m.faces.push_back({first, at(1, j + 1), at(1, j)});
+        for (int i = 1; i < rings; ++i) {
+            m.faces.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+            m.faces.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+        }
+        m.faces.push_back({last, at(rings, j), at(rings, j + 1)});
+    }
+    if (enclosedVolume(m.points, m.faces) < 0)
+        for (SkinFace &f : m.faces)
+            std::swap(f[1], f[2]);
+    return m;
+}
+
+void TestSkinChecks::flaringConeGap_data()
+{
+    QTest::addColumn<double>("r1");
+    QTest::addColumn<int>("segments");
+    QTest::newRow("radii 4 apart, 96 segments") << 0.25 << 96;
+    QTest::newRow("radii 4 apart, 8 segments") << 0.25 << 8;
+    QTest::newRow("radii 1.7 apart, 8 segments") << 0.6 << 8;
+}
+
+// worstFlaringConeGap() measures the wide end of a cone whose radii are 2 or more apart against
+// the mesh, in the cone's local radius (the smaller one). Round the wide end of a mesh of few
+// segments the faces cut the chords' sag under the side, 1 - cos(pi / segments) of its radius,
+// which is many local radii; finely meshed, the gap is small. A cone whose radii are nearer is
+// not asked, whatever the mesh: the floor comes back.
+void TestSkinChecks::flaringConeGap()
+{
+    QFETCH(double, r1);
+    QFETCH(int, segments);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d::Zero(), 1.0}, {Eigen::Vector3d(3, 0, 0), r1}};
+    in.links = {{0, 1}};
+    const SkinSolid solid(in, 1.0);
+    const testing::TestMesh m = linkedPairMeshed(r1, segments);
+    QVERIFY(verifyWatertight(m.points, m.faces, true));
+    OffBound off{0.05, {}};
+    const double gap = worstFlaringConeGap(solid, m.points, m.faces, 0.01, &off);
+    const double sag = (1 - std::cos(std::numbers::pi / segments)) / r1; // at radius 1
+    if (r1 * 2 > 1) {
+        QCOMPARE(gap, 0.01);
+    } else if (segments > 16) {
+        QVERIFY2(gap < 0.05, qPrintable(QString::number(gap)));
+    } else {
+        // The widest ring asked is a sixteenth of the way along, nearly 0.9 of radius 1 across.
+        QVERIFY2(gap > 0.5 * sag && gap <= 1.01 * sag,
+                 qPrintable(QStringLiteral("%1 against a sag of %2").arg(gap).arg(sag)));
+    }
+    // The points further off than the bound: on the solid, and that far from every face.
+    QCOMPARE(!off.points.empty(), gap > 0.05);
+    for (const Eigen::Vector3d &q : off.points) {
+        QVERIFY(std::abs(solid.distance(q)) < 1e-9);
+        QVERIFY(distanceToFaces(q, m.points, m.faces) > 0.05 * r1 * 0.999);
     }
 }
 
