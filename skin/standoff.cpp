@@ -38,6 +38,26 @@ constexpr double kFlaringRatio = 2;
 constexpr int kFlaringAlong = 8;
 constexpr int kFlaringRound = 24;
 
+// The solid -> mesh side at q, a point of the solid's surface with outward normal n: its distance
+// from the nearest face facing its way, in local radii, raises `worst`; past off's bound, q goes
+// into `off`.
+void measureAgainstFaces(const SkinSolid &solid,
+                         FaceGrid &grid,
+                         const Eigen::Vector3d &q,
+                         const Eigen::Vector3d &n,
+                         double &worst,
+                         OffBound *off)
+{
+    double distance = 0;
+    if (grid.nearestFace(q, n, &distance) < 0)
+        return;
+    const double radius = solid.localRadius(q);
+    const double e = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
+    worst = std::max(worst, e);
+    if (off && e > off->bound)
+        off->points.push_back(q);
+}
+
 } // namespace
 
 double worstStandOff(const SkinSolid &solid,
@@ -183,15 +203,7 @@ double worstCreaseGap(const SkinSolid &solid,
                 return;
             if (!grid)
                 grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
-            double distance = 0;
-            if (grid->nearestFace(q, n, &distance) < 0)
-                return;
-            const double radius = solid.localRadius(q);
-            const double e
-                = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
-            worst = std::max(worst, e);
-            if (off && e > off->bound)
-                off->points.push_back(q);
+            measureAgainstFaces(solid, *grid, q, n, worst, off);
         };
         Eigen::Vector3d normal[2];
         for (int k = 0; k < 2; ++k)
@@ -260,17 +272,8 @@ double worstFlaringConeGap(const SkinSolid &solid,
                     if (other != prim && !covered && solid.primitiveDistance(other, q) < 0)
                         covered = true;
                 });
-                if (covered)
-                    continue;
-                double distance = 0;
-                if (grid->nearestFace(q, n, &distance) < 0)
-                    continue;
-                const double radius = solid.localRadius(q);
-                const double e
-                    = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
-                worst = std::max(worst, e);
-                if (off && e > off->bound)
-                    off->points.push_back(q);
+                if (!covered)
+                    measureAgainstFaces(solid, *grid, q, n, worst, off);
             }
     }
     return worst;
