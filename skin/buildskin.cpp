@@ -351,11 +351,13 @@ size_t fillOutput(SkinTriMesh &mesh,
 } // namespace
 
 SkinMesh buildSkin(const SkinInput &input,
-                   const SkinOptions &options,
+                   const SkinOptions &asked,
                    const std::atomic<bool> *cancel,
                    const ProvisionalSkin &provisional)
 {
     const auto start = Clock::now();
+    SkinOptions options = asked;
+    options.resolution = std::max(asked.resolution, kCoarsestResolution);
     SkinMesh out;
     out.resolution = options.resolution;
     SkinSolid solid(input, 1.0);

@@ -23,13 +23,22 @@ struct SkinInput
     std::vector<std::pair<int, int>> links;
 };
 
+// The coarsest resolution the skin is built at: buildSkin() takes a coarser one asked for as this.
+// Spacing follows the local radius everywhere (0.3 of it at resolution 1), so below 0.5 the
+// pivoting ball is wider than three quarters of every ball's radius and a small ball gets a
+// handful of samples: arm tips were cut off (0.6-0.8 local radii at 0.3 and 0.4, no fewer faces
+// than at 0.5 and four times its time on the octopus), at 0.2 the octopus's skin enclosed 3% too
+// little at alpha 1, and at 0.1 no skin closed at all.
+inline constexpr double kCoarsestResolution = 0.5;
+
 // How to build the skin.
 struct SkinOptions
 {
-    bool preserveVolume = true;         // search alpha so the mesh volume equals sum 4/3 pi r^3
-    double resolution = 1.0;            // > 1 finer, < 1 coarser; samples scale with resolution^2
-    double alpha = 1.0;                 // shrink factor used when !preserveVolume
-    double alphaHint = 0.0;             // a previous frame's alpha (0: none); saves a re-mesh
+    bool preserveVolume = true; // search alpha so the mesh volume equals sum 4/3 pi r^3
+    double resolution
+        = 1.0;              // > 1 finer, < 1 coarser (to kCoarsestResolution); samples ~ its square
+    double alpha = 1.0;     // shrink factor used when !preserveVolume
+    double alphaHint = 0.0; // a previous frame's alpha (0: none); saves a re-mesh
     bool checkSelfIntersections = true; // part of the `watertight` verdict (costs a few ms)
     // Sample again while a verified mesh misses the bounds: strays from the solid by more
     // than 5% of the local radius (SkinMesh::standOff; more at a coarser resolution,

@@ -77,7 +77,7 @@ struct SkinMesh
     // Sent to buildSkin's `provisional` callback: a verified mesh that a further pass will try
     // to better, shown while the build goes on.
     bool provisional = false;
-    double resolution = 1; // SkinOptions::resolution it was built at
+    double resolution = 1; // the resolution it was built at (kCoarsestResolution at least)
     double ms = 0;         // total wall-clock time
     SkinTimings timings;
     int sampleCount = 0;

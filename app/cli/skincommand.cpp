@@ -96,6 +96,13 @@ CliOutput skinCommand(const QStringList &words)
                                              "found \"%1\"")
                                   .arg(resolutionText));
     }
+    CliOutput result;
+    if (options.resolution < kCoarsestResolution)
+        result.err += QStringLiteral("nereid-cli: --resolution %1 is coarser than the skin can be "
+                                     "closed at; building at %2\n")
+                          .arg(resolutionText)
+                          .arg(kCoarsestResolution)
+                          .toUtf8();
     if (!output.isEmpty()) {
         const QString suffix = QFileInfo(output).suffix().toLower();
         if (suffix != QLatin1String("obj") && suffix != QLatin1String("ply")
@@ -111,7 +118,6 @@ CliOutput skinCommand(const QStringList &words)
     const BallGraph &graph = loaded.document->graph;
     // The document's "skin": {"preserve_volume": false} turns the search off as the flag does.
     options.preserveVolume = preserveVolume && loaded.document->preserveVolume;
-    CliOutput result;
     if (range)
         result.out += "{\"frames\": [";
     for (std::size_t i = 0; i < frames.size(); ++i) {

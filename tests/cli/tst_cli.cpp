@@ -75,6 +75,8 @@ private Q_SLOTS:
     void skin();
     void skinFrames();
     void skinUsage();
+    void skinCoarsestResolution_data();
+    void skinCoarsestResolution();
     void skinFollowsDocumentPreserveVolume();
     void skinSameOnAnyThreadCount();
 };
@@ -373,6 +375,44 @@ void TestCli::skinUsage()
              1);
     const QString bad = write(dir, "bad.nereid", "{}");
     QCOMPARE(cli({QStringLiteral("skin"), bad}).exitCode, 2);
+}
+
+void TestCli::skinCoarsestResolution_data()
+{
+    QTest::addColumn<QString>("resolution");
+    QTest::addColumn<bool>("noted");
+    QTest::newRow("0.1") << QStringLiteral("0.1") << true;
+    QTest::newRow("0.3") << QStringLiteral("0.3") << true;
+    QTest::newRow("0.5") << QStringLiteral("0.5") << false;
+}
+
+// A resolution coarser than the skin can be closed at (skin/skininput.h) is built at the
+// coarsest one, with a note on stderr: a closed skin of the right volume, as at 0.5 itself. At
+// 0.1 the octopus used to give no skin at all ("watertight": false, 0 faces).
+void TestCli::skinCoarsestResolution()
+{
+    QFETCH(QString, resolution);
+    QFETCH(bool, noted);
+    const Run run = cli({QStringLiteral("skin"),
+                         QStringLiteral(":/creatures/octopus.nereid"),
+                         QStringLiteral("--resolution"),
+                         resolution});
+    QCOMPARE(run.exitCode, 0);
+    QCOMPARE(run.err.contains("building at 0.5"), noted);
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY(stats.value(QStringLiteral("watertight")).toBool());
+    const double volume = stats.value(QStringLiteral("volume")).toDouble();
+    const double target = stats.value(QStringLiteral("target_volume")).toDouble();
+    QVERIFY2(std::abs(volume / target - 1) < 1e-3, run.out.constData());
+    QCOMPARE(stats.value(QStringLiteral("faces")).toInt(),
+             2 * stats.value(QStringLiteral("vertices")).toInt() - 4);
+    // Coarser than the command accepts at all: a usage error.
+    QCOMPARE(cli({QStringLiteral("skin"),
+                  QStringLiteral(":/creatures/octopus.nereid"),
+                  QStringLiteral("--resolution"),
+                  QStringLiteral("0.05")})
+                 .exitCode,
+             1);
 }
 
 void TestCli::skinFollowsDocumentPreserveVolume()

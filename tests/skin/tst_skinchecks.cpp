@@ -86,6 +86,8 @@ private slots:
     void noPreserveVolume();
     void coarserResolution_data();
     void coarserResolution();
+    void coarsestResolution_data();
+    void coarsestResolution();
     void bigBallsAmongTinyOnes();
     void piecesOfTheSolid_data();
     void piecesOfTheSolid();
@@ -853,6 +855,32 @@ void TestSkinChecks::coarserResolution()
         }
         finer = faces;
     }
+}
+
+void TestSkinChecks::coarsestResolution_data()
+{
+    QTest::addColumn<double>("resolution");
+    QTest::newRow("0.1") << 0.1;
+    QTest::newRow("0.2") << 0.2;
+    QTest::newRow("0.4") << 0.4;
+}
+
+// Asked for coarser than kCoarsestResolution, the skin is the one built at it: closed and of the
+// right volume, where at 0.1 the octopus's used to have no faces and at 0.2 to enclose 3% too
+// little at alpha 1.
+void TestSkinChecks::coarsestResolution()
+{
+    QFETCH(double, resolution);
+    const SkinInput in = testing::octopus();
+    SkinOptions options;
+    options.resolution = resolution;
+    const SkinMesh m = buildSkin(in, options);
+    QVERIFY(m.watertight);
+    QVERIFY(isWatertight(m.mesh));
+    QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3, qPrintable(QString::number(m.volume)));
+    QCOMPARE(m.resolution, kCoarsestResolution);
+    options.resolution = kCoarsestResolution;
+    QCOMPARE(m.mesh.n_faces(), buildSkin(in, options).mesh.n_faces());
 }
 
 void TestSkinChecks::cancelled()
