@@ -489,8 +489,9 @@ SkinMesh buildSkin(const SkinInput &input,
         // faces' centres off the solid, how far it passes from the solid beside its creases
         // (where it may cut across a valley) and from the wide ends of flaring cones (where thin
         // cones leave a big ball together: the eel at resolution 0.5 met its bound on 4 of 10
-        // frames without that measure, 10 with it) on that thread, how far it passes from the samples
-        // of the solid no face uses on this one, after the search, with its thinnest triangle.
+        // frames without that measure, 10 with it) on that thread, how far it passes from the
+        // samples of the solid no face uses on this one, after the search, with its thinnest
+        // triangle.
         // Together they say how far it misses the bounds (boundsMiss(); the angle counts
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).

@@ -245,6 +245,8 @@ double worstFlaringConeGap(const SkinSolid &solid,
     std::optional<FaceGrid> ownGrid; // built at the first flaring cone
     std::optional<FaceGrid> &grid = sharedGrid ? *sharedGrid : ownGrid;
     double worst = floor;
+    if (faces.empty())
+        return worst;
     for (int prim = solid.ballCount(); prim < solid.primitiveCount(); ++prim) {
         const auto [a, b] = solid.coneBalls(prim);
         const double ra = solid.ball(a).radius, rb = solid.ball(b).radius;
@@ -257,12 +259,12 @@ double worstFlaringConeGap(const SkinSolid &solid,
             = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
         const Eigen::Vector3d e1 = (any - any.dot(u) * u).normalized();
         const Eigen::Vector3d e2 = u.cross(e1);
-        for (int i = 0; i < kFlaringAlong; ++i)
+        for (int i = 0; i < kFlaringAlong; ++i) {
+            const double t = (i + 0.5) / kFlaringAlong;
+            // Only where the cone is wide against its local radius.
+            if ((1 - t) * ra + t * rb < kFlaringRatio * std::min(ra, rb))
+                continue;
             for (int k = 0; k < kFlaringRound; ++k) {
-                const double t = (i + 0.5) / kFlaringAlong;
-                // Only where the cone is wide against its local radius.
-                if ((1 - t) * ra + t * rb < kFlaringRatio * std::min(ra, rb))
-                    continue;
                 const double phi = 2 * std::numbers::pi * (k + 0.5 * (i % 2)) / kFlaringRound;
                 Eigen::Vector3d n;
                 const Eigen::Vector3d q
@@ -275,6 +277,7 @@ double worstFlaringConeGap(const SkinSolid &solid,
                 if (!covered)
                     measureAgainstFaces(solid, *grid, q, n, worst, off);
             }
+        }
     }
     return worst;
 }

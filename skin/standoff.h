@@ -59,11 +59,12 @@ double worstCreaseGap(const SkinSolid &solid,
                       std::optional<FaceGrid> *grid = nullptr);
 
 // How far the mesh passes from the sides of the solid's flaring cones, at worst, in local radii:
-// the solid -> mesh side on a cone whose radii are kFlaringRatio or more apart, where the local
-// radius (the smaller one) is small against the surface near the wide end, and a mesh that cuts
-// a corner where thin cones leave a big ball together misses by many of it. Asked at a lattice
-// of points on each such cone's side that no other primitive covers. Returns `floor` where none
-// is further off. With `off`, the points further off than its bound go into it; `grid` as above.
+// the solid -> mesh side on a cone whose radii are 2 or more times apart, where the local radius
+// (the smaller one) is small against the surface near the wide end, and a mesh that cuts a
+// corner where thin cones leave a big ball together misses by many of it. Asked at a lattice of
+// points over the part of each such cone's side at least twice its smaller radius across, those
+// no other primitive covers. Returns `floor` where none is further off. With `off`, the points
+// further off than its bound go into it; `grid` as above.
 double worstFlaringConeGap(const SkinSolid &solid,
                            const std::vector<Eigen::Vector3d> &points,
                            const std::vector<SkinFace> &faces,
