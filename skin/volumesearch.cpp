@@ -11,6 +11,50 @@ namespace {
 // The volume of the balls alone is reached at alpha <= 1 (the hulls only add), and no creature
 // needs less than this.
 constexpr double kMinAlpha = 0.3;
+// searchLift() raises the lift at most this many times over.
+constexpr double kMostLiftScale = 16;
+
+// Where the mesh encloses too little even at the largest alpha (a lone ball at resolution 0.5,
+// 41 vertices: its chords cut off more than the samples' lift gives back, and the mesh came out
+// 0.34% short at alpha 1), the lifted samples are lifted further, all by one factor, found by
+// bisection: the volume grows with it. `eval(alpha)` places the samples and measures.
+template<typename Eval>
+AlphaSearch searchLift(std::vector<SkinSample> &samples,
+                       double target,
+                       double tolerance,
+                       double alpha,
+                       Eval &&eval,
+                       AlphaSearch r)
+{
+    std::vector<double> base(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i)
+        base[i] = samples[i].lift;
+    const auto at = [&](double scale) {
+        for (size_t i = 0; i < samples.size(); ++i)
+            samples[i].lift = base[i] * scale;
+        return eval(alpha);
+    };
+    double lo = 1, hi = 2;
+    double v = at(hi);
+    while (v < target && hi < kMostLiftScale) {
+        lo = hi;
+        hi *= 2;
+        v = at(hi);
+    }
+    r.alpha = alpha;
+    if (v < target) { // nothing lifted (or far too little): the largest lift tried
+        r.volume = v;
+        return r;
+    }
+    for (int it = 0; it < 60 && std::abs(v - target) > tolerance * target; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        v = at(mid);
+        (v < target ? lo : hi) = mid;
+    }
+    r.volume = v;
+    r.converged = std::abs(v - target) <= tolerance * target;
+    return r;
+}
 } // namespace
 
 double meshVolumeAt(SkinSolid &solid,
@@ -76,6 +120,8 @@ AlphaSearch searchAlpha(SkinSolid &solid,
             vlo = eval(lo);
         }
     }
+    if (vhi < target && hi >= maxAlpha) // short even at the largest alpha
+        return searchLift(samples, target, tolerance, maxAlpha, eval, r);
     if (vlo > target || vhi < target) { // cannot be reached in (0, maxAlpha]
         const bool useHi = std::abs(vhi - target) < std::abs(vlo - target);
         const double a = useHi ? hi : lo;

@@ -29,8 +29,9 @@ struct AlphaSearch
 // Binary search for the alpha at which the mesh (samples moved with their primitives, faces
 // fixed) encloses `target` within relative `tolerance`. Alpha is searched in
 // (0, min(maxAlpha, 1)]: the spec's range. The samples' lift (sampling.h) keeps the mesh from
-// being inscribed, so even a lone ball reaches its volume by alpha 1. Leaves the samples and
-// points at the alpha found.
+// being inscribed, so a lone ball reaches its volume by alpha 1; where a coarse mesh still falls
+// short there, the lifted samples' lift is raised by one factor until it does. Leaves the samples
+// (their lift too) and points at the alpha found.
 AlphaSearch searchAlpha(SkinSolid &solid,
                         std::vector<SkinSample> &samples,
                         const std::vector<SkinFace> &faces,

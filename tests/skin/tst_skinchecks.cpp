@@ -81,6 +81,8 @@ private slots:
     void flaringConeGap_data();
     void flaringConeGap();
     void singleBall();
+    void loneBallsKeepTheirVolume_data();
+    void loneBallsKeepTheirVolume();
     void pairOfBalls_data();
     void pairOfBalls();
     void noPreserveVolume();
@@ -686,6 +688,36 @@ void TestSkinChecks::singleBall()
     QVERIFY(std::abs(m.volume / m.targetVolume - 1) < 1e-3);
     QVERIFY(std::abs(enclosedVolume(m.mesh) - m.volume) < 1e-9);
     QVERIFY(isWatertight(m.mesh));
+}
+
+void TestSkinChecks::loneBallsKeepTheirVolume_data()
+{
+    QTest::addColumn<int>("balls"); // unlinked, 10 apart
+    QTest::addColumn<double>("resolution");
+    for (const double resolution : {0.5, 0.6, 0.7, 1.0})
+        for (const int balls : {1, 2})
+            QTest::addRow("%d ball(s), resolution %g", balls, resolution) << balls << resolution;
+}
+
+// A lone ball's coarse mesh, its chords cutting inside the sphere, still encloses the ball's
+// volume with alpha at most 1 (spec 6): at resolution 0.5 it came out 0.34% short at alpha 1
+// before the samples' lift was raised where alpha alone cannot reach it (volumesearch.h).
+void TestSkinChecks::loneBallsKeepTheirVolume()
+{
+    QFETCH(int, balls);
+    QFETCH(double, resolution);
+    SkinInput in;
+    for (int i = 0; i < balls; ++i)
+        in.balls.push_back({Eigen::Vector3d(10.0 * i, 0, 0), 1.0 - 0.5 * i});
+    SkinOptions options;
+    options.resolution = resolution;
+    const SkinMesh m = buildSkin(in, options);
+    QVERIFY(m.watertight);
+    QVERIFY(m.alpha > 0 && m.alpha <= 1);
+    QVERIFY2(std::abs(m.volume / m.targetVolume - 1) < 1e-3,
+             qPrintable(QString::number(m.volume / m.targetVolume - 1)));
+    QVERIFY(std::abs(enclosedVolume(m.mesh) - m.volume) < 1e-9 * m.targetVolume);
+    QCOMPARE(int(m.mesh.n_faces()), 2 * int(m.mesh.n_vertices()) - 4 * balls);
 }
 
 void TestSkinChecks::pairOfBalls_data()
