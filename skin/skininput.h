@@ -34,11 +34,10 @@ inline constexpr double kCoarsestResolution = 0.5;
 // How to build the skin.
 struct SkinOptions
 {
-    bool preserveVolume = true; // search alpha so the mesh volume equals sum 4/3 pi r^3
-    double resolution
-        = 1.0;              // > 1 finer, < 1 coarser (to kCoarsestResolution); samples ~ its square
-    double alpha = 1.0;     // shrink factor used when !preserveVolume
-    double alphaHint = 0.0; // a previous frame's alpha (0: none); saves a re-mesh
+    bool preserveVolume = true;         // search alpha so the mesh volume equals sum 4/3 pi r^3
+    double resolution = 1.0;            // > 1 finer, < 1 coarser (to kCoarsestResolution)
+    double alpha = 1.0;                 // shrink factor used when !preserveVolume
+    double alphaHint = 0.0;             // a previous frame's alpha (0: none); saves a re-mesh
     bool checkSelfIntersections = true; // part of the `watertight` verdict (costs a few ms)
     // Sample again while a verified mesh misses the bounds: strays from the solid by more
     // than 5% of the local radius (SkinMesh::standOff; more at a coarser resolution,
