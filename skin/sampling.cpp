@@ -29,13 +29,6 @@ bool isCancelled(const std::atomic<bool> *cancel)
     return cancel && cancel->load(std::memory_order_relaxed);
 }
 
-Eigen::Vector3d perpendicular(const Eigen::Vector3d &u)
-{
-    const Eigen::Vector3d a
-        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    return (a - a.dot(u) * u).normalized();
-}
-
 // Generatrix parameter t of the point of cone `prim`'s side nearest p, unclamped.
 double coneParameter(const SkinSolid &solid, int prim, const Eigen::Vector3d &p)
 {
@@ -90,6 +83,13 @@ double liftDistance(const SkinSolid &solid, const SkinSample &s)
 }
 
 } // namespace
+
+Eigen::Vector3d perpendicular(const Eigen::Vector3d &u)
+{
+    const Eigen::Vector3d a
+        = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    return (a - a.dot(u) * u).normalized();
+}
 
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution)
 {

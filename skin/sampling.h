@@ -120,6 +120,9 @@ std::optional<SkinSample> hopOutOfSolid(const SkinSolid &solid,
                                         double reach,
                                         double resolution);
 
+// A unit vector perpendicular to unit vector u (the first axis not nearly along it, made square).
+Eigen::Vector3d perpendicular(const Eigen::Vector3d &u);
+
 // Target spacing on primitive `prim` near point p (world units): a cone's as its lattice has it,
 // kConeChordFactor's bound and the primitive's detail() included.
 double spacingOn(const SkinSolid &solid, int prim, const Eigen::Vector3d &p, double resolution);

@@ -255,9 +255,7 @@ double worstFlaringConeGap(const SkinSolid &solid,
         if (!grid)
             grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
         const Eigen::Vector3d u = solid.coneAxis(prim);
-        const Eigen::Vector3d any
-            = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-        const Eigen::Vector3d e1 = (any - any.dot(u) * u).normalized();
+        const Eigen::Vector3d e1 = perpendicular(u);
         const Eigen::Vector3d e2 = u.cross(e1);
         for (int i = 0; i < kFlaringAlong; ++i) {
             const double t = (i + 0.5) / kFlaringAlong;
