@@ -488,7 +488,7 @@ private:
                     }
                 }
             }
-            if (bestFace < 0 || best <= m_maxDeviation * m_solid.localRadius(x))
+            if (bestFace < 0 || best <= m_maxDeviation * sampleRadius(m_solid, sample))
                 continue;
             touched.clear();
             if (insertPoint(bestFace, sample, touched))
@@ -822,7 +822,7 @@ private:
         // x (on the solid, uncovered) stands off the mesh more than any so far?
         const auto consider = [&](const SkinSample &sample) {
             const Vec &x = sample.position;
-            const double radius = m_solid.localRadius(x);
+            const double radius = sampleRadius(m_solid, sample);
             const auto near = [&](const SkinFace &u) {
                 return (nearestOnTriangle(
                             x, m_p[size_t(u[0])], m_p[size_t(u[1])], m_p[size_t(u[2])])

@@ -252,6 +252,22 @@ bool placeSample(const SkinSolid &solid, SkinSample &s)
     return false;
 }
 
+double sampleRadius(const SkinSolid &solid, const SkinSample &s)
+{
+    switch (s.kind) {
+    case SampleKind::Crease:
+        return std::min(solid.primitiveRadius(s.prim), solid.primitiveRadius(s.prim2));
+    case SampleKind::Corner:
+        return std::min({solid.primitiveRadius(s.prim),
+                         solid.primitiveRadius(s.prim2),
+                         solid.primitiveRadius(s.prim3)});
+    case SampleKind::Ball:
+    case SampleKind::Cone:
+        break;
+    }
+    return solid.localRadius(s.position);
+}
+
 bool isCovered(const SkinSolid &solid, const SkinSample &sample)
 {
     const double lift = liftDistance(solid, sample);

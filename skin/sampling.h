@@ -120,6 +120,11 @@ std::optional<SkinSample> hopOutOfSolid(const SkinSolid &solid,
                                         double reach,
                                         double resolution);
 
+// The local radius the point of sample s stands for: on a crease or a corner, the smallest of its
+// primitives' radii (points beside it on the thinnest have that one's, while the nearest
+// primitive at the crease itself may be either), elsewhere the solid's local radius there.
+double sampleRadius(const SkinSolid &solid, const SkinSample &s);
+
 // A unit vector perpendicular to unit vector u (the first axis not nearly along it, made square).
 Eigen::Vector3d perpendicular(const Eigen::Vector3d &u);
 

@@ -2,6 +2,7 @@
 
 #include "skin/facegrid.h"
 #include "skin/parallel.h"
+#include "skin/pointindex.h"
 #include "skin/trianglepoint.h"
 
 #include <Eigen/Geometry>
@@ -18,9 +19,10 @@ namespace nereid {
 namespace {
 // Points per thread.
 constexpr std::size_t kChunk = 8192;
-// Unused samples measured against the faces, at most (the octopus has 4, the
-// built-in creatures up to 19; the random creatures of the property tests up to 138).
+// Unused samples measured against the faces at a time (the octopus has 4, the built-in creatures
+// up to 19; the random creatures of the property tests up to 138), and at most.
 constexpr std::size_t kMostMissed = 64;
+constexpr std::size_t kMostMissedAsked = 4 * kMostMissed;
 
 // Where worstCreaseGap() asks, in spacings of the crease vertex: along the crease (either way;
 // the crease points are 0.7 spacings apart), and across it on each primitive's surface. Along
@@ -38,20 +40,19 @@ constexpr double kFlaringRatio = 2;
 constexpr int kFlaringAlong = 8;
 constexpr int kFlaringRound = 24;
 
-// The solid -> mesh side at q, a point of the solid's surface with outward normal n: its distance
-// from the nearest face facing its way, in local radii, raises `worst`; past off's bound, q goes
-// into `off`.
-void measureAgainstFaces(const SkinSolid &solid,
-                         FaceGrid &grid,
+// The solid -> mesh side at q, a point of the solid's surface with outward normal n and local
+// radius `radius`: its distance from the nearest face facing its way, in local radii, raises
+// `worst`; past off's bound, q goes into `off`.
+void measureAgainstFaces(FaceGrid &grid,
                          const Eigen::Vector3d &q,
                          const Eigen::Vector3d &n,
+                         double radius,
                          double &worst,
                          OffBound *off)
 {
     double distance = 0;
     if (grid.nearestFace(q, n, &distance) < 0)
         return;
-    const double radius = solid.localRadius(q);
     const double e = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
     worst = std::max(worst, e);
     if (off && e > off->bound)
@@ -118,34 +119,76 @@ double worstMissedSample(const SkinSolid &solid,
     });
     if (missed.empty() || faces.empty())
         return 0;
-    // The time below goes as samples times faces: at most kMostMissed of them, evenly taken.
-    if (missed.size() > kMostMissed) {
-        std::vector<SkinSample> some;
-        for (std::size_t k = 0; k < kMostMissed; ++k)
-            some.push_back(missed[k * missed.size() / kMostMissed]);
-        missed = std::move(some);
-    }
-    // They are few (a handful on the octopus): one pass over the faces, each against every
-    // sample for which its box may hold a nearer point than the nearest so far.
-    std::vector<double> best2(missed.size(), std::numeric_limits<double>::infinity());
-    for (const SkinFace &t : faces) {
-        const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
-                              &c = points[size_t(t[2])];
-        const Eigen::AlignedBox3d box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
-        for (std::size_t i = 0; i < missed.size(); ++i) {
-            const Eigen::Vector3d &p = missed[i].position;
-            if (box.squaredExteriorDistance(p) < best2[i])
-                best2[i] = std::min(best2[i], (nearestOnTriangle(p, a, b, c) - p).squaredNorm());
+    struct Asked
+    {
+        Eigen::Vector3d position;
+        double radius;     // the local radius there
+        double nearest2;   // squared distance to the nearest point of a face found so far
+        double upperBound; // nearest2's root in local radii
+    };
+    std::vector<Asked> asked;
+    asked.reserve(missed.size());
+    for (const SkinSample &s : missed)
+        asked.push_back({s.position,
+                         sampleRadius(solid, s),
+                         std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity()});
+    // Many: the time below goes as samples times faces, so they are asked furthest first by how
+    // far their nearest vertex is (a bound on the distance to the mesh), a batch at a time, until
+    // none left can be further than the worst so far or, collecting, than the bound. Taking a
+    // fixed share of them instead missed the worst in a cluster the detail pass sampled where
+    // pivoting passed over them all (creature 1306 of the independent radii: 86 missed, the
+    // worst at 0.19 local radii taken for 0.09).
+    if (asked.size() > kMostMissed) {
+        std::vector<char> used(points.size(), 0);
+        for (const SkinFace &f : faces)
+            for (int v : f)
+                used[size_t(v)] = 1;
+        std::vector<Eigen::Vector3d> corners;
+        for (std::size_t v = 0; v < points.size(); ++v)
+            if (used[v])
+                corners.push_back(points[v]);
+        const PointIndex index(corners);
+        for (Asked &a : asked) {
+            std::uint32_t nearest[1];
+            double d2[1];
+            if (index.nearest(a.position, 1, nearest, d2) == 1) {
+                a.nearest2 = d2[0];
+                a.upperBound = a.radius > 0 ? std::sqrt(d2[0]) / a.radius
+                                            : std::numeric_limits<double>::infinity();
+            }
         }
+        std::sort(asked.begin(), asked.end(), [](const Asked &a, const Asked &b) {
+            return a.upperBound > b.upperBound;
+        });
     }
     double worst = 0;
-    for (std::size_t i = 0; i < missed.size(); ++i) {
-        const double radius = solid.localRadius(missed[i].position);
-        const double e
-            = radius > 0 ? std::sqrt(best2[i]) / radius : std::numeric_limits<double>::infinity();
-        worst = std::max(worst, e);
-        if (off && e > off->bound)
-            off->points.push_back(missed[i].position);
+    for (std::size_t begin = 0; begin < asked.size() && begin < kMostMissedAsked;
+         begin += kMostMissed) {
+        const double enough = off ? std::min(worst, off->bound) : worst;
+        if (asked[begin].upperBound <= enough)
+            break;
+        const std::size_t end = std::min(asked.size(), begin + kMostMissed);
+        // One pass over the faces, each against every sample for which its box may hold a
+        // nearer point than the nearest so far.
+        for (const SkinFace &t : faces) {
+            const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
+                                  &c = points[size_t(t[2])];
+            const Eigen::AlignedBox3d box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
+            for (std::size_t i = begin; i < end; ++i) {
+                const Eigen::Vector3d &p = asked[i].position;
+                if (box.squaredExteriorDistance(p) < asked[i].nearest2)
+                    asked[i].nearest2 = std::min(asked[i].nearest2,
+                                                 (nearestOnTriangle(p, a, b, c) - p).squaredNorm());
+            }
+        }
+        for (std::size_t i = begin; i < end; ++i) {
+            const double e = asked[i].radius > 0 ? std::sqrt(asked[i].nearest2) / asked[i].radius
+                                                 : std::numeric_limits<double>::infinity();
+            worst = std::max(worst, e);
+            if (off && e > off->bound)
+                off->points.push_back(asked[i].position);
+        }
     }
     return worst;
 }
@@ -188,7 +231,7 @@ double worstCreaseGap(const SkinSolid &solid,
         // The mesh's distance from q, a point of the solid's surface with outward normal n,
         // unless another primitive covers q. The faces of v first: a point they pass within
         // `worst` of cannot make it worse.
-        const auto ask = [&](const Eigen::Vector3d &q, const Eigen::Vector3d &n) {
+        const auto ask = [&](const Eigen::Vector3d &q, const Eigen::Vector3d &n, double radius) {
             // Collecting, every point beyond the bound is wanted, not only the worst.
             const double enough = off ? std::min(worst, off->bound) : worst;
             const double enough2 = enough * least * enough * least;
@@ -203,7 +246,7 @@ double worstCreaseGap(const SkinSolid &solid,
                 return;
             if (!grid)
                 grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
-            measureAgainstFaces(solid, *grid, q, n, worst, off);
+            measureAgainstFaces(*grid, q, n, radius, worst, off);
         };
         Eigen::Vector3d normal[2];
         for (int k = 0; k < 2; ++k)
@@ -217,7 +260,7 @@ double worstCreaseGap(const SkinSolid &solid,
             for (const double sign : {-1.0, 1.0}) {
                 Eigen::Vector3d q = p + sign * step * s.spacing * tangent;
                 if (projectToCrease(solid, prims[0], prims[1], q, s.spacing))
-                    ask(q, valley);
+                    ask(q, valley, least);
             }
         for (int k = 0; k < 2; ++k) {
             // Away from the other primitive along this one's surface: out of it.
@@ -228,7 +271,7 @@ double worstCreaseGap(const SkinSolid &solid,
                 Eigen::Vector3d n = own;
                 for (int i = 0; i < kOntoSurfaceSteps; ++i)
                     q -= solid.primitiveDistance(prims[k], q, &n) * n;
-                ask(q, n);
+                ask(q, n, solid.localRadius(q));
             }
         }
     }
@@ -273,7 +316,7 @@ double worstFlaringConeGap(const SkinSolid &solid,
                         covered = true;
                 });
                 if (!covered)
-                    measureAgainstFaces(solid, *grid, q, n, worst, off);
+                    measureAgainstFaces(*grid, q, n, solid.localRadius(q), worst, off);
             }
         }
     }

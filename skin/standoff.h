@@ -32,18 +32,20 @@ double worstStandOff(const SkinSolid &solid,
                      OffBound *off = nullptr);
 
 // How far the mesh passes from samples of the solid's surface that it does not use, at worst, in
-// local radii (the other side of the bound, where the mesh may cut a crease or miss a
-// pit): each is placed on the solid at its current alpha, one that a neighbour covers there is
-// skipped, and of many, 64 evenly taken are asked. With `off`, those further off than its bound
-// go into it.
+// local radii (sampleRadius(); the other side of the bound, where the mesh may cut a
+// crease or miss a pit): each is placed on the solid at its current alpha, and one that a
+// neighbour covers there is skipped. Of many, those whose nearest vertex is furthest are asked
+// first, 64 at a time and at most 256, until no other can be further than the worst so far (or,
+// with `off`, than its bound). With `off`, those further off than its bound go into it.
 double worstMissedSample(const SkinSolid &solid,
                          std::vector<SkinSample> missed,
                          const std::vector<Eigen::Vector3d> &points,
                          const std::vector<SkinFace> &faces,
                          OffBound *off = nullptr);
 
-// How far the mesh passes from the solid beside its creases, at worst, in local radii: the
-// solid -> mesh side where misses cluster (within a third of a spacing of a crease between two
+// How far the mesh passes from the solid beside its creases, at worst, in local radii (on a
+// crease, the thinner primitive's radius, as beside it on that primitive): the solid -> mesh side
+// where misses cluster (within a third of a spacing of a crease between two
 // primitives, where the mesh cuts across the valley or past a pit). Asked at points of the solid
 // around each crease vertex the faces use: along the crease, and across it on both primitives'
 // surfaces, a fifth and two fifths of a spacing away, those no other primitive covers. Returns

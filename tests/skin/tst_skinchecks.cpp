@@ -76,6 +76,9 @@ private slots:
     void standOff_data();
     void standOff();
     void missedSamples();
+    void manyMissedSamples_data();
+    void manyMissedSamples();
+    void sampleRadiusOnCreases();
     void creaseGap_data();
     void creaseGap();
     void flaringConeGap_data();
@@ -457,6 +460,88 @@ void TestSkinChecks::missedSamples()
     QVERIFY(over.points.empty());
     QCOMPARE(worstMissedSample(solid, {covered}, sphere.points, sphere.faces), 0.0);
     QCOMPARE(worstMissedSample(solid, {}, sphere.points, sphere.faces), 0.0);
+}
+
+void TestSkinChecks::manyMissedSamples_data()
+{
+    QTest::addColumn<int>("count");
+    QTest::addColumn<int>("far"); // which of them stands off most
+    for (int count : {65, 300, 1000})
+        for (int far : {1, count / 2 + 1, count - 2})
+            QTest::addRow("%d samples, the far one %d", count, far) << count << far;
+}
+
+// Of many missed samples, the one that stands off most is found wherever it comes (taking a share
+// of them evenly would pass it over): samples on a ball of radius 2 beside the vertices of a
+// coarse UV sphere inscribed in it, all but one, which lies over the middle of a face. With a
+// bound between, the far one is the only one collected.
+void TestSkinChecks::manyMissedSamples()
+{
+    QFETCH(int, count);
+    QFETCH(int, far);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}};
+    const SkinSolid solid(in, 1.0);
+    const testing::TestMesh sphere = sphereOfRadius2(6);
+    const auto onBall = [&](const Eigen::Vector3d &direction) {
+        SkinSample s;
+        s.kind = SampleKind::Ball;
+        s.prim = 0;
+        s.dir = direction.normalized();
+        s.spacing = 0.5;
+        placeSample(solid, s);
+        return s;
+    };
+    std::vector<SkinSample> missed;
+    double nearWorst = 0;
+    for (int i = 0; i < count; ++i) {
+        const Eigen::Vector3d &vertex = sphere.points[size_t(i) % sphere.points.size()];
+        const Eigen::Vector3d nudge(
+            0.01 * std::sin(i), 0.01 * std::cos(3 * i), 0.01 * std::sin(7 * i));
+        missed.push_back(onBall(vertex + nudge));
+        nearWorst = std::max(
+            nearWorst, distanceToFaces(missed.back().position, sphere.points, sphere.faces) / 2);
+    }
+    const SkinFace &face = sphere.faces[sphere.faces.size() / 3];
+    missed[size_t(far)] = onBall(sphere.points[size_t(face[0])] + sphere.points[size_t(face[1])]
+                                 + sphere.points[size_t(face[2])]);
+    const double expected
+        = distanceToFaces(missed[size_t(far)].position, sphere.points, sphere.faces) / 2;
+    QVERIFY(expected > 3 * nearWorst);
+    QCOMPARE(worstMissedSample(solid, missed, sphere.points, sphere.faces), expected);
+    OffBound off{0.5 * (expected + nearWorst), {}};
+    QCOMPARE(worstMissedSample(solid, missed, sphere.points, sphere.faces, &off), expected);
+    QCOMPARE(off.points.size(), size_t(1));
+    QVERIFY(off.points.front().isApprox(missed[size_t(far)].position));
+}
+
+// On a crease or a corner a sample stands for the thinnest of its primitives' radii, as the points
+// beside it on that primitive do (the nearest primitive at the crease itself may be the other);
+// elsewhere for the solid's local radius.
+void TestSkinChecks::sampleRadiusOnCreases()
+{
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0},
+                {Eigen::Vector3d(2.5, 0, 0), 1.0},
+                {Eigen::Vector3d(1.6, 1.5, 0), 1.5}};
+    const SkinSolid solid(in, 0.9);
+    Eigen::Vector3d q(1.5, 0.8, 0.5);
+    QVERIFY(projectToCrease(solid, 0, 1, q, 2.0));
+    QCOMPARE(sampleRadius(solid, creaseSample(solid, 0, 1, q, 0.3)), 0.9);
+    QVERIFY(std::abs(solid.primitiveDistance(1, q)) < 1e-9);
+    Eigen::Vector3d corner(1.6, 0.9, 0.6);
+    QVERIFY(projectToCorner(solid, 0, 1, 2, corner, 2.0));
+    QCOMPARE(sampleRadius(solid, cornerSample(solid, 0, 1, 2, corner, 0.3)), 0.9);
+    Eigen::Vector3d crease02 = corner + Eigen::Vector3d(-0.3, 0.4, 0.3);
+    QVERIFY(projectToCrease(solid, 0, 2, crease02, 2.0));
+    QVERIFY(solid.coveringPrimitive(crease02, 0, 2) < 0);
+    QCOMPARE(sampleRadius(solid, creaseSample(solid, 0, 2, crease02, 0.3)), 0.9 * 1.5);
+    SkinSample onBall;
+    onBall.kind = SampleKind::Ball;
+    onBall.prim = 0;
+    onBall.dir = Eigen::Vector3d(-1, 0, 0);
+    placeSample(solid, onBall);
+    QCOMPARE(sampleRadius(solid, onBall), solid.localRadius(onBall.position));
 }
 
 namespace {
