@@ -63,6 +63,11 @@ constexpr double kCoarsestPerturbed = 0.6;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
+// A vertex collapsed away with them must lie within this share of the stand-off bound of the
+// faces that take its place: a crease vertex collapsed into its neighbour left the crease
+// bridged beside a corner, 0.056 local radii off (creature 1393 of the independent radii), and
+// on seeds 1300-1499 the first verified mesh came nearer the solid on 5 and further on none.
+constexpr double kCollapseKeepWithin = 0.4;
 
 // Samples, faces over the used samples only, and pass statistics.
 struct Surface
@@ -429,7 +434,12 @@ SkinMesh buildSkin(const SkinInput &input,
     // 0-399 669 -> 673 of 715. Finer from the first miss on instead traded as many away as it won
     // (the perturbed passes mend most misses of small creatures, and better).
     constexpr std::size_t kDetailPass = kPassResolution.size();
+    // A detail pass that still misses is followed by one more, finer again where it missed: the
+    // jellyfish's frame 1 at resolution 0.5 went from 0.23 local radii off (bound 0.2) to 0.08,
+    // and independent radii 1300-1699 meeting every bound 755 -> 760 of 800.
+    constexpr int kDetailPasses = 2;
     std::vector<std::vector<Eigen::Vector3d>> missesByPass;
+    int detailPasses = 0; // begun so far
     for (std::size_t pass = 0; pass <= kDetailPass; ++pass) {
         solid.setAlpha(alpha);
         const double passResolution
@@ -478,7 +488,12 @@ SkinMesh buildSkin(const SkinInput &input,
             surface.missed.back().position = points[size_t(v)];
         }
         // With each sheet on its own vertex, the slivers left in pockets there can go.
-        collapseSlivers(points, surface.faces, kCollapseAngle);
+        collapseSlivers(points, surface.faces, kCollapseAngle, [&](int v) {
+            SkinSample at = surface.samples[size_t(v)];
+            at.position = points[size_t(v)];
+            return kCollapseKeepWithin * standOffBoundAt(options.resolution)
+                   * sampleRadius(solid, at);
+        });
         dropUnusedVertices(surface.samples, points, surface.faces);
         // The verdict's topology first. Where it holds, the OpenMesh mesh is filled on a thread
         // of its own while the self-intersection search runs (the search spends a third of its
@@ -496,6 +511,7 @@ SkinMesh buildSkin(const SkinInput &input,
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
         // They also keep the points where the mesh misses the bound (for the detail pass).
+        const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
         double strays = 0, missed = 0, minAngle = 0;
         const double bound = standOffBoundAt(options.resolution);
         OffBound offThere{bound, {}}, offHere{bound, {}};
@@ -529,12 +545,24 @@ SkinMesh buildSkin(const SkinInput &input,
             measureHere();
         }
         double standOff = std::max(strays, missed);
+        if (debug)
+            qInfo(
+                "pass %zu: alpha %.5f, resolution %.3f, strays %.4f, missed %.4f (%zu), angle %.2f",
+                pass,
+                found,
+                passResolution,
+                strays,
+                missed,
+                surface.missed.size(),
+                minAngle);
         if (!out.watertight) {
             standOff = std::numeric_limits<double>::infinity();
             minAngle = 0;
         }
         const double miss = boundsMiss(standOff, minAngle, options.resolution);
-        if (out.watertight && miss > 1 && (!offThere.points.empty() || !offHere.points.empty())) {
+        const bool missedHere
+            = out.watertight && miss > 1 && (!offThere.points.empty() || !offHere.points.empty());
+        if (missedHere) {
             missesByPass.push_back(std::move(offThere.points));
             missesByPass.back().insert(
                 missesByPass.back().end(), offHere.points.begin(), offHere.points.end());
@@ -563,7 +591,11 @@ SkinMesh buildSkin(const SkinInput &input,
                                        ? kPassResolution.size()
                                        : kPassResolution.size() - 2;
         const bool beforeDetail = pass < kDetailPass && pass + 1 >= passes;
-        const bool lastPass = pass == kDetailPass || (beforeDetail && missesByPass.empty());
+        // A detail pass that still misses, with points to refine, may be followed by one more,
+        // finer again there.
+        const bool detailAgain = pass == kDetailPass && missedHere && detailPasses < kDetailPasses;
+        const bool lastPass
+            = (pass == kDetailPass && !detailAgain) || (beforeDetail && missesByPass.empty());
         out.standOff = standOff;
         out.minAngle = minAngle;
         if (settled && (miss <= 1 || !options.retryForBounds))
@@ -602,13 +634,18 @@ SkinMesh buildSkin(const SkinInput &input,
             keptStandOff = standOff;
             keptMinAngle = minAngle;
         }
-        if (beforeDetail) {
-            for (const auto &misses : missesByPass)
-                sampleFinerNear(solid,
-                                misses,
-                                straightToDetail ? std::max(kDetailStep, 1 / options.resolution)
-                                                 : kDetailStep);
+        const double detailStep
+            = straightToDetail ? std::max(kDetailStep, 1 / options.resolution) : kDetailStep;
+        if (beforeDetail || detailAgain) {
+            // Finer where every pass missed before the first detail pass, where it missed before
+            // the next.
+            if (detailAgain)
+                sampleFinerNear(solid, missesByPass.back(), detailStep);
+            else
+                for (const auto &misses : missesByPass)
+                    sampleFinerNear(solid, misses, detailStep);
             pass = kDetailPass - 1;
+            ++detailPasses;
         }
         ++out.remeshes;
         // The second pass re-meshes at a moved alpha; without that it would repeat this one.

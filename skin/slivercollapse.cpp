@@ -3,9 +3,11 @@
 #include "skin/facegrid.h"
 #include "skin/meshchecks.h"
 #include "skin/triangleangle.h"
+#include "skin/trianglepoint.h"
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace nereid {
 
@@ -18,9 +20,12 @@ constexpr SkinFace kRemoved{-1, -1, -1};
 class Collapser
 {
 public:
-    Collapser(const std::vector<Vec> &points, std::vector<SkinFace> &faces)
+    Collapser(const std::vector<Vec> &points,
+              std::vector<SkinFace> &faces,
+              const std::function<double(int)> &keepWithin)
         : m_p(points)
         , m_f(faces)
+        , m_keepWithin(keepWithin)
         , m_facesOf(points.size())
         , m_grid(points, faces, FaceGrid::typicalCell(points, faces))
     {
@@ -81,6 +86,20 @@ private:
         return std::find(t.begin(), t.end(), v) != t.end();
     }
 
+    // Does vertex u, taken out, lie within keepWithin(u) of `faces` (those taking its place)?
+    bool staysNear(int u, const std::vector<SkinFace> &faces) const
+    {
+        const Vec &p = m_p[size_t(u)];
+        double nearest2 = std::numeric_limits<double>::infinity();
+        for (const SkinFace &t : faces)
+            nearest2 = std::min(
+                nearest2,
+                (nearestOnTriangle(p, m_p[size_t(t[0])], m_p[size_t(t[1])], m_p[size_t(t[2])]) - p)
+                    .squaredNorm());
+        const double allowed = m_keepWithin(u);
+        return nearest2 <= allowed * allowed;
+    }
+
     // The vertices sharing a face with v.
     std::vector<int> neighbours(int v) const
     {
@@ -123,11 +142,11 @@ private:
         if (m_facesOf[size_t(v)].size() - 2 + moved.size() < 3)
             return false;
         // The moved faces with v for u: none turned over, none thinner than allowed (unless it
-        // already was), and crossing nothing.
+        // already was), crossing nothing, and passing within keepWithin(u) of u's point.
         double before = minAngle;
         for (int f : moved)
             before = std::min(before, thinnest(m_f[size_t(f)]));
-        std::vector<SkinFace> old;
+        std::vector<SkinFace> old, replaced;
         for (int f : moved) {
             SkinFace t = m_f[size_t(f)];
             old.push_back(t);
@@ -135,7 +154,10 @@ private:
             const Vec n = normal(t);
             if (!(n.dot(normal(old.back())) > 0) || thinnest(t) < before)
                 return false;
+            replaced.push_back(t);
         }
+        if (m_keepWithin && !staysNear(u, replaced))
+            return false;
         std::vector<SkinFace> goneFaces;
         for (int f : gone) {
             goneFaces.push_back(m_f[size_t(f)]);
@@ -254,6 +276,8 @@ private:
                 && std::find(fan.begin(), fan.end(), g) == fan.end())
                 return false; // the triangle is there already: a tetrahedron
         const SkinFace triangle{x, y, z};
+        if (m_keepWithin && !staysNear(w, {triangle}))
+            return false;
         Vec n = Vec::Zero();
         std::array<SkinFace, 3> old;
         for (size_t i = 0; i < 3; ++i) {
@@ -299,6 +323,7 @@ private:
 
     const std::vector<Vec> &m_p;
     std::vector<SkinFace> &m_f;
+    const std::function<double(int)> &m_keepWithin;
     std::vector<std::vector<int>> m_facesOf; ///< per vertex, the faces it lies in
     FaceGrid m_grid;                         ///< every face, for the crossing test of a collapse
 };
@@ -307,7 +332,8 @@ private:
 
 int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
                     std::vector<SkinFace> &faces,
-                    double minAngle)
+                    double minAngle,
+                    const std::function<double(int)> &keepWithin)
 {
     if (faces.empty())
         return 0;
@@ -318,7 +344,7 @@ int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
     });
     if (!any)
         return 0;
-    return Collapser(points, faces).run(minAngle);
+    return Collapser(points, faces, keepWithin).run(minAngle);
 }
 
 } // namespace nereid

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace nereid {
@@ -20,9 +21,12 @@ namespace nereid {
 // neighbours, and where that is a needle, its shortest edge is collapsed with it). For the
 // slivers pivoting and hole closing leave in pockets at pinched vertices, once
 // splitPinchedVertices() has given each sheet its own vertex. The collapsed vertices stay in
-// `points`, referenced by no face. Returns the number of slivers removed.
+// `points`, referenced by no face. With `keepWithin`, a vertex collapsed or taken out must lie
+// within keepWithin(vertex) of the faces that take its place (so the mesh keeps to the point of
+// the solid it stood for). Returns the number of slivers removed.
 int collapseSlivers(const std::vector<Eigen::Vector3d> &points,
                     std::vector<SkinFace> &faces,
-                    double minAngle);
+                    double minAngle,
+                    const std::function<double(int)> &keepWithin = {});
 
 } // namespace nereid

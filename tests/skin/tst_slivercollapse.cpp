@@ -2,7 +2,8 @@
 // and give back the mesh without them, still closed, manifold, outward and of the same volume;
 // a cap that no collapse may remove has its long edge flipped; a corner of three faces folded
 // into a pocket goes with the needle its removal leaves; on a tetrahedron, where any collapse or
-// flip would break the mesh, and on a mesh without slivers, nothing changes. (On skins,
+// flip would break the mesh, and on a mesh without slivers, nothing changes; a vertex that would
+// end further from the faces taking its place than it is allowed to stays. (On skins,
 // tst_skinproperties counts what is left under 5 degrees.)
 
 #include "skin/meshchecks.h"
@@ -119,6 +120,8 @@ private slots:
     void capsFlip();
     void foldedCornersGo_data();
     void foldedCornersGo();
+    void keepWithin_data();
+    void keepWithin();
     void tetrahedronStays();
     void fatMeshesStay();
 };
@@ -234,6 +237,47 @@ void TestSliverCollapse::foldedCornersGo()
     const double volume = enclosedVolume(m.points, m.faces);
     QVERIFY(std::abs(volume - 4.0 / 3.0) < 1e-9
             || std::abs(volume - enclosedVolume(moved.points, moved.faces)) < 1e-9);
+}
+
+void TestSliverCollapse::keepWithin_data()
+{
+    QTest::addColumn<double>("lift");
+    QTest::addColumn<double>("allowed"); // in lifts
+    QTest::addColumn<bool>("removed");
+    for (double lift : {0.001, -0.001, 0.004}) {
+        QTest::addRow("lift %+.3f, allowed 1.1 lifts", lift) << lift << 1.1 << true;
+        QTest::addRow("lift %+.3f, allowed 0.9 lifts", lift) << lift << 0.9 << false;
+    }
+}
+
+// The needles' point u stands `lift` off the face it split: the face that takes its place when
+// it goes. It may go only where keepWithin(u) allows that far, and no other vertex may go.
+void TestSliverCollapse::keepWithin()
+{
+    QFETCH(double, lift);
+    QFETCH(double, allowed);
+    QFETCH(bool, removed);
+    Mesh m = withPointNearCorner(octahedron(), 0, 0.02, lift);
+    const int u = int(m.points.size()) - 1;
+    const std::vector<SkinFace> before = m.faces;
+    int asked = 0;
+    const int count = collapseSlivers(m.points, m.faces, kFiveDegrees, [&](int v) {
+        ++asked;
+        return v == u ? allowed * std::abs(lift) : 0.0;
+    });
+    QVERIFY(asked > 0);
+    QVERIFY(checkTopology(m.points.size(), m.faces).isClosedManifold());
+    if (removed) {
+        QCOMPARE(count, 1);
+        QCOMPARE(m.faces.size(), std::size_t(8));
+        QVERIFY(std::abs(enclosedVolume(m.points, m.faces) - 4.0 / 3.0) < 1e-9);
+    } else {
+        // u stays (its needles may have an edge flipped instead).
+        QVERIFY(std::any_of(m.faces.begin(), m.faces.end(), [&](const SkinFace &f) {
+            return std::find(f.begin(), f.end(), u) != f.end();
+        }));
+        QCOMPARE(m.faces.size(), before.size());
+    }
 }
 
 void TestSliverCollapse::tetrahedronStays()
