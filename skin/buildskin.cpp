@@ -63,10 +63,11 @@ constexpr double kCoarsestPerturbed = 0.6;
 // Triangles thinner than this (the property tests want at least 5 degrees) are collapsed away
 // at the end where that keeps the mesh sound.
 constexpr double kCollapseAngle = 5 * std::numbers::pi / 180;
-// A vertex collapsed away with them must lie within this share of the stand-off bound of the
-// faces that take its place: a crease vertex collapsed into its neighbour left the crease
-// bridged beside a corner, 0.056 local radii off (creature 1393 of the independent radii), and
-// on seeds 1300-1499 the first verified mesh came nearer the solid on 5 and further on none.
+// They go first where each vertex taken out lies within this share of the stand-off bound of the
+// faces that take its place, then the rest: a crease vertex collapsed into its neighbour left the
+// crease bridged beside a corner, 0.056 local radii off (creature 1393 of the independent radii).
+// On seeds 1300-1499 the first verified mesh came nearer the solid on 4 and further on none, and
+// 8 were left under 5 degrees against 10 (against 14 with the first round alone).
 constexpr double kCollapseKeepWithin = 0.4;
 
 // Samples, faces over the used samples only, and pass statistics.
@@ -487,13 +488,15 @@ SkinMesh buildSkin(const SkinInput &input,
             surface.missed.push_back(surface.samples[size_t(v)]);
             surface.missed.back().position = points[size_t(v)];
         }
-        // With each sheet on its own vertex, the slivers left in pockets there can go.
+        // With each sheet on its own vertex, the slivers left in pockets there can go: first
+        // where the vertices taken out stay near the faces taking their place, then the rest.
         collapseSlivers(points, surface.faces, kCollapseAngle, [&](int v) {
             SkinSample at = surface.samples[size_t(v)];
             at.position = points[size_t(v)];
             return kCollapseKeepWithin * standOffBoundAt(options.resolution)
                    * sampleRadius(solid, at);
         });
+        collapseSlivers(points, surface.faces, kCollapseAngle);
         dropUnusedVertices(surface.samples, points, surface.faces);
         // The verdict's topology first. Where it holds, the OpenMesh mesh is filled on a thread
         // of its own while the self-intersection search runs (the search spends a third of its

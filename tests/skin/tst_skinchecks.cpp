@@ -424,6 +424,18 @@ double distanceToFaces(const Eigen::Vector3d &q,
                                .norm());
     return nearest;
 }
+
+// A sample on ball 0 in `direction`, placed on the solid.
+SkinSample sampleOnFirstBall(const SkinSolid &solid, const Eigen::Vector3d &direction)
+{
+    SkinSample s;
+    s.kind = SampleKind::Ball;
+    s.prim = 0;
+    s.dir = direction.normalized();
+    s.spacing = 0.5;
+    placeSample(solid, s);
+    return s;
+}
 } // namespace
 
 // worstMissedSample() is the largest distance from a sample no face uses to the mesh, in local
@@ -436,15 +448,8 @@ void TestSkinChecks::missedSamples()
     in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}, {Eigen::Vector3d(0, 0, -3.5), 2.0}};
     const SkinSolid solid(in, 1.0);
     const testing::TestMesh sphere = sphereOfRadius2(6);
-    const auto onBall = [&](const Eigen::Vector3d &direction) {
-        SkinSample s;
-        s.kind = SampleKind::Ball;
-        s.prim = 0;
-        s.dir = direction.normalized();
-        s.spacing = 0.5;
-        placeSample(solid, s);
-        return s;
-    };
+    const auto onBall
+        = [&](const Eigen::Vector3d &direction) { return sampleOnFirstBall(solid, direction); };
     const SkinSample free = onBall(Eigen::Vector3d(0.3, 0.2, 1.0));
     const SkinSample covered = onBall(Eigen::Vector3d(0.1, 0.1, -1.0));
     QVERIFY(isCovered(solid, covered));
@@ -483,15 +488,8 @@ void TestSkinChecks::manyMissedSamples()
     in.balls = {{Eigen::Vector3d(0, 0, 0), 2.0}};
     const SkinSolid solid(in, 1.0);
     const testing::TestMesh sphere = sphereOfRadius2(6);
-    const auto onBall = [&](const Eigen::Vector3d &direction) {
-        SkinSample s;
-        s.kind = SampleKind::Ball;
-        s.prim = 0;
-        s.dir = direction.normalized();
-        s.spacing = 0.5;
-        placeSample(solid, s);
-        return s;
-    };
+    const auto onBall
+        = [&](const Eigen::Vector3d &direction) { return sampleOnFirstBall(solid, direction); };
     std::vector<SkinSample> missed;
     double nearWorst = 0;
     for (int i = 0; i < count; ++i) {
