@@ -59,6 +59,23 @@ void measureAgainstFaces(FaceGrid &grid,
         off->points.push_back(q);
 }
 
+// The points the faces use, in order (a collapsed vertex stays in `points`, used by none).
+std::vector<Eigen::Vector3d> pointsInUse(const std::vector<Eigen::Vector3d> &points,
+                                         const std::vector<SkinFace> &faces,
+                                         std::size_t room = 0)
+{
+    std::vector<char> used(points.size(), 0);
+    for (const SkinFace &f : faces)
+        for (int v : f)
+            used[size_t(v)] = 1;
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(points.size() + room);
+    for (std::size_t v = 0; v < points.size(); ++v)
+        if (used[v])
+            out.push_back(points[v]);
+    return out;
+}
+
 } // namespace
 
 double worstStandOff(const SkinSolid &solid,
@@ -67,16 +84,8 @@ double worstStandOff(const SkinSolid &solid,
                      int threads,
                      OffBound *off)
 {
-    // The vertices the faces use (a collapsed one stays in `points`), then the faces' centres.
-    std::vector<char> used(points.size(), 0);
-    for (const SkinFace &f : faces)
-        for (int v : f)
-            used[size_t(v)] = 1;
-    std::vector<Eigen::Vector3d> asked;
-    asked.reserve(points.size() + faces.size());
-    for (std::size_t v = 0; v < points.size(); ++v)
-        if (used[v])
-            asked.push_back(points[v]);
+    // The vertices the faces use, then the faces' centres.
+    std::vector<Eigen::Vector3d> asked = pointsInUse(points, faces, faces.size());
     for (const SkinFace &f : faces)
         asked.push_back((points[size_t(f[0])] + points[size_t(f[1])] + points[size_t(f[2])]) / 3);
     const auto threadCount = static_cast<std::size_t>(skinThreads());
@@ -140,14 +149,7 @@ double worstMissedSample(const SkinSolid &solid,
     // pivoting passed over them all (creature 1306 of the independent radii: 86 missed, the
     // worst at 0.19 local radii taken for 0.09).
     if (asked.size() > kMostMissed) {
-        std::vector<char> used(points.size(), 0);
-        for (const SkinFace &f : faces)
-            for (int v : f)
-                used[size_t(v)] = 1;
-        std::vector<Eigen::Vector3d> corners;
-        for (std::size_t v = 0; v < points.size(); ++v)
-            if (used[v])
-                corners.push_back(points[v]);
+        const std::vector<Eigen::Vector3d> corners = pointsInUse(points, faces);
         const PointIndex index(corners);
         for (Asked &a : asked) {
             std::uint32_t nearest[1];
