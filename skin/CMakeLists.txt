@@ -17,6 +17,7 @@ add_library(nereid_skin STATIC
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h
     meshrefine.cpp meshrefine.h
+    meshrepair.cpp meshrepair.h
     slivercollapse.cpp slivercollapse.h
     triangleangle.h
     trimeshbuild.cpp trimeshbuild.h

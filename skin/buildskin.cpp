@@ -6,6 +6,7 @@
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 #include "skin/meshrefine.h"
+#include "skin/meshrepair.h"
 #include "skin/meshverify.h"
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
@@ -45,6 +46,8 @@ bool isCancelled(const std::atomic<bool> *cancel)
     return cancel && cancel->load(std::memory_order_relaxed);
 }
 
+// The volume search stops within this share of the target volume (the spec allows 0.1%).
+constexpr double kVolumeTolerance = 2e-4;
 // Remesh a verified mesh when the alpha search moved alpha by more than this (relative).
 constexpr double kRemeshAlphaChange = 0.03;
 // Ball radius of the pivoting, relative to the local sample spacing.
@@ -101,6 +104,26 @@ std::vector<int> facesAtRims(const std::vector<SkinFace> &faces,
             || marked[size_t(faces[f][2])])
             out.push_back(int(f));
     return out;
+}
+
+// Keeps the samples the faces use, renumbered in the order the faces first use them; the others
+// join the missed ones.
+void keepUsedSamples(Surface &s)
+{
+    std::vector<int> remap(s.samples.size(), -1);
+    std::vector<SkinSample> used;
+    for (auto &f : s.faces)
+        for (int &v : f) {
+            if (remap[size_t(v)] < 0) {
+                remap[size_t(v)] = int(used.size());
+                used.push_back(s.samples[size_t(v)]);
+            }
+            v = remap[size_t(v)];
+        }
+    for (size_t v = 0; v < remap.size(); ++v)
+        if (remap[v] < 0)
+            s.missed.push_back(s.samples[v]);
+    s.samples = std::move(used);
 }
 
 Surface meshSurface(SkinSolid &solid,
@@ -281,21 +304,7 @@ Surface meshSurface(SkinSolid &solid,
     t0 = Clock::now();
     s.holes = holes.loops;
     s.ok = holes.unclosed == 0;
-    // Keep only the samples the faces use.
-    std::vector<int> remap(s.samples.size(), -1);
-    std::vector<SkinSample> used;
-    for (auto &f : s.faces)
-        for (int &v : f) {
-            if (remap[size_t(v)] < 0) {
-                remap[size_t(v)] = int(used.size());
-                used.push_back(s.samples[size_t(v)]);
-            }
-            v = remap[size_t(v)];
-        }
-    for (size_t v = 0; v < remap.size(); ++v)
-        if (remap[v] < 0)
-            s.missed.push_back(s.samples[v]);
-    s.samples = std::move(used);
+    keepUsedSamples(s);
     t.closing += msSince(t0);
     return s;
 }
@@ -403,6 +412,7 @@ SkinMesh buildSkin(const SkinInput &input,
     double keptAlpha = alpha;
     double keptStandOff = std::numeric_limits<double>::infinity();
     double keptMinAngle = 0;
+    std::vector<Eigen::Vector3d> keptOff;
     // Completes `m` with a surface at alpha `a`: its figures and, unless `took` says it was
     // filled beside the checks, its OpenMesh mesh.
     const auto complete = [&](SkinMesh &m,
@@ -439,34 +449,43 @@ SkinMesh buildSkin(const SkinInput &input,
     // jellyfish's frame 1 at resolution 0.5 went from 0.23 local radii off (bound 0.2) to 0.08,
     // and independent radii 1300-1699 meeting every bound 755 -> 760 of 800.
     constexpr int kDetailPasses = 2;
+    // A mesh still beyond the bounds after the passes is mended where it misses up to this many
+    // times (refineWhereOff()).
+    constexpr int kMends = 2;
     std::vector<std::vector<Eigen::Vector3d>> missesByPass;
     int detailPasses = 0; // begun so far
-    for (std::size_t pass = 0; pass <= kDetailPass; ++pass) {
-        solid.setAlpha(alpha);
-        const double passResolution
-            = options.resolution * (pass < kDetailPass ? kPassResolution[pass] : 1.0);
-        // After a mesh that failed the checks, crossings are looked for over the whole mesh.
-        const bool searchEverywhere = pass > 0 && !out.watertight;
-        surface = meshSurface(solid, passResolution, out.timings, cancel, searchEverywhere);
-        if (isCancelled(cancel)) {
-            out.cancelled = true;
-            return out;
-        }
+    // The verdict on `surface` (sampled at `alpha`, meshed and refined): alpha found by the
+    // volume search, then the checks that make it a closed, unpinched, sliver-free manifold, and
+    // the measures of how far it misses the bounds. False if cancelled.
+    const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
+    double found = alpha, standOff = 0, minAngle = 0, miss = 0;
+    std::vector<Eigen::Vector3d> offPoints; // where the measures found it beyond the bound
+    // `mended`: the samples are where a mend left them, to be searched again only if the
+    // volume moved out of tolerance (placing them anew would take back the partial moves that
+    // uncovered vertices made, and the faces mended around them would cross).
+    const auto judge = [&](std::size_t pass, double passResolution, bool mended) -> bool {
         auto t0 = Clock::now();
         points.resize(surface.samples.size());
         for (size_t i = 0; i < surface.samples.size(); ++i)
             points[i] = surface.samples[i].position;
-        double found = alpha;
-        if (options.preserveVolume && !surface.faces.empty()) {
-            const AlphaSearch search = searchAlpha(
-                solid, surface.samples, surface.faces, out.targetVolume, points, 2e-4, 1.1, cancel);
+        found = alpha;
+        if (options.preserveVolume && !surface.faces.empty()
+            && !(mended
+                 && std::abs(enclosedVolume(points, surface.faces) - out.targetVolume)
+                        <= kVolumeTolerance * out.targetVolume)) {
+            const AlphaSearch search = searchAlpha(solid,
+                                                   surface.samples,
+                                                   surface.faces,
+                                                   out.targetVolume,
+                                                   points,
+                                                   kVolumeTolerance,
+                                                   1.1,
+                                                   cancel);
             found = search.alpha;
         }
         out.timings.volume += msSince(t0);
-        if (isCancelled(cancel)) {
-            out.cancelled = true;
-            return out;
-        }
+        if (isCancelled(cancel))
+            return false;
         t0 = Clock::now();
         // Vertices the search left inside the solid (a crease point a third primitive covers at
         // the smaller alpha) go out onto its surface.
@@ -514,8 +533,8 @@ SkinMesh buildSkin(const SkinInput &input,
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
         // They also keep the points where the mesh misses the bound (for the detail pass).
-        const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
-        double strays = 0, missed = 0, minAngle = 0;
+        double strays = 0, missed = 0;
+        minAngle = 0;
         const double bound = standOffBoundAt(options.resolution);
         OffBound offThere{bound, {}}, offHere{bound, {}};
         const auto measureThere = [&](int threads) {
@@ -547,7 +566,7 @@ SkinMesh buildSkin(const SkinInput &input,
             measureThere(0);
             measureHere();
         }
-        double standOff = std::max(strays, missed);
+        standOff = std::max(strays, missed);
         if (debug)
             qInfo(
                 "pass %zu: alpha %.5f, resolution %.3f, strays %.4f, missed %.4f (%zu), angle %.2f",
@@ -562,15 +581,31 @@ SkinMesh buildSkin(const SkinInput &input,
             standOff = std::numeric_limits<double>::infinity();
             minAngle = 0;
         }
-        const double miss = boundsMiss(standOff, minAngle, options.resolution);
-        const bool missedHere
-            = out.watertight && miss > 1 && (!offThere.points.empty() || !offHere.points.empty());
-        if (missedHere) {
-            missesByPass.push_back(std::move(offThere.points));
-            missesByPass.back().insert(
-                missesByPass.back().end(), offHere.points.begin(), offHere.points.end());
-        }
+        miss = boundsMiss(standOff, minAngle, options.resolution);
+        offPoints = std::move(offThere.points);
+        offPoints.insert(offPoints.end(), offHere.points.begin(), offHere.points.end());
         out.timings.checks += msSince(t0);
+        return true;
+    };
+    for (std::size_t pass = 0; pass <= kDetailPass; ++pass) {
+        solid.setAlpha(alpha);
+        const double passResolution
+            = options.resolution * (pass < kDetailPass ? kPassResolution[pass] : 1.0);
+        // After a mesh that failed the checks, crossings are looked for over the whole mesh.
+        const bool searchEverywhere = pass > 0 && !out.watertight;
+        surface = meshSurface(solid, passResolution, out.timings, cancel, searchEverywhere);
+        if (isCancelled(cancel)) {
+            out.cancelled = true;
+            return out;
+        }
+        if (!judge(pass, passResolution, false)) {
+            out.cancelled = true;
+            return out;
+        }
+        // Missed with points to show where (the detail pass samples finer there).
+        const bool missedHere = out.watertight && miss > 1 && !offPoints.empty();
+        if (missedHere)
+            missesByPass.push_back(offPoints);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better, or if it misses the bounds
         // (by the measures above): a slightly different sampling moves the samples off whatever
@@ -616,6 +651,8 @@ SkinMesh buildSkin(const SkinInput &input,
                 out.watertight = true;
                 out.standOff = keptStandOff;
                 out.minAngle = keptMinAngle;
+                miss = boundsMiss(keptStandOff, keptMinAngle, options.resolution);
+                offPoints = std::move(keptOff);
                 forgetFilled();
             }
             break;
@@ -636,6 +673,7 @@ SkinMesh buildSkin(const SkinInput &input,
             keptAlpha = alpha;
             keptStandOff = standOff;
             keptMinAngle = minAngle;
+            keptOff = offPoints;
         }
         const double detailStep
             = straightToDetail ? std::max(kDetailStep, 1 / options.resolution) : kDetailStep;
@@ -654,6 +692,51 @@ SkinMesh buildSkin(const SkinInput &input,
         // The second pass re-meshes at a moved alpha; without that it would repeat this one.
         if (pass == 0 && settled)
             ++pass;
+    }
+    // A verified mesh that still misses the bounds is mended where it misses, while each mend
+    // brings it nearer (kMends at most). The measures found the places; mending refines the
+    // mesh there in place, at the alpha found, for a fraction of a pass's time.
+    for (int mend = 0; mend < kMends && options.retryForBounds && out.watertight && miss > 1
+                       && !offPoints.empty();
+         ++mend) {
+        Surface before = surface;
+        std::vector<Eigen::Vector3d> beforePoints = points;
+        const double beforeMiss = miss;
+        const std::vector<Eigen::Vector3d> beforeOff = offPoints;
+        solid.setAlpha(alpha);
+        for (size_t i = 0; i < surface.samples.size(); ++i)
+            surface.samples[i].position = points[i];
+        const auto t0 = Clock::now();
+        const RefineStats mended = refineWhereOff(
+            solid, surface.samples, points, surface.faces, offPoints, options.resolution, cancel);
+        removeTinyPieces(surface.faces, points.size(), 8);
+        keepUsedSamples(surface);
+        out.timings.refinement += msSince(t0);
+        forgetFilled();
+        if (!judge(kDetailPass + 1 + size_t(mend), options.resolution, true)) {
+            out.cancelled = true;
+            return out;
+        }
+        if (debug)
+            qInfo("mend %d: at %zu points, inserted %d of %d, splits %d; miss %.3f -> %.3f",
+                  mend,
+                  beforeOff.size(),
+                  mended.inserted,
+                  mended.inserted + mended.leftOff,
+                  mended.splits,
+                  beforeMiss,
+                  out.watertight ? miss : std::numeric_limits<double>::infinity());
+        if (!out.watertight || miss >= beforeMiss) {
+            forgetFilled();
+            surface = std::move(before);
+            points = std::move(beforePoints);
+            out.watertight = true;
+            break;
+        }
+        alpha = found;
+        out.standOff = standOff;
+        out.minAngle = minAngle;
+        ++out.mends;
     }
     complete(out, surface, points, alpha, filled);
     return out;

@@ -66,6 +66,8 @@ struct SkinMesh
     // Extra sampling and pivoting passes: alpha moved too far, the checks failed, or the mesh
     // strayed from the solid by more than the bound below.
     int remeshes = 0;
+    // Mends of the last mesh where it still missed the bounds after them (refineWhereOff()).
+    int mends = 0;
     // How far a verified mesh strays from the solid by the pipeline's own measure, in local
     // radii: the largest distance of a vertex or a face's centre from the solid, or from the
     // mesh of a sample of the solid no face uses or of a point beside a crease (standoff.h);

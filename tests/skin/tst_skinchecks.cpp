@@ -8,6 +8,7 @@
 #include "skin/buildskin.h"
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
+#include "skin/meshrepair.h"
 #include "skin/meshverify.h"
 #include "skin/repulsion.h"
 #include "skin/sampling.h"
@@ -81,6 +82,8 @@ private slots:
     void sampleRadiusOnCreases();
     void creaseGap_data();
     void creaseGap();
+    void mendWhereOff_data();
+    void mendWhereOff();
     void flaringConeGap_data();
     void flaringConeGap();
     void singleBall();
@@ -667,6 +670,52 @@ void TestSkinChecks::creaseGap()
         const double nearest = distanceToFaces(q, two.mesh.points, two.mesh.faces);
         QVERIFY2(nearest > 0.05 * 0.999, qPrintable(QString::number(nearest)));
     }
+}
+
+void TestSkinChecks::mendWhereOff_data()
+{
+    QTest::addColumn<int>("segments");
+    QTest::addColumn<double>("push"); // the crease ring's, out from the axis
+    QTest::newRow("coarse, ring 0.08 out") << 24 << 0.08;
+    QTest::newRow("fine, ring 0.08 out") << 48 << 0.08;
+    QTest::newRow("fine, ring 0.15 out") << 48 << 0.15;
+}
+
+// refineWhereOff() mends a mesh where its measures found it beyond the bound: on two balls meshed
+// with their crease ring pushed out (a ridge bridging the valley), the points beside the crease
+// that the crease measure found beyond 0.05 (the balls' local radius is 1) come within it, and the
+// mesh stays a closed, oriented 2-manifold that does not cross itself. Given no points it leaves
+// the mesh as it was.
+void TestSkinChecks::mendWhereOff()
+{
+    QFETCH(int, segments);
+    QFETCH(double, push);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(-0.6, 0, 0), 1.0}, {Eigen::Vector3d(0.6, 0, 0), 1.0}};
+    const SkinSolid solid(in, 1.0);
+    const TwoBalls two = twoBallsMeshed(segments, 12, push);
+    OffBound off{0.05, {}};
+    const double before
+        = worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0, &off);
+    QVERIFY(!off.points.empty());
+
+    std::vector<SkinSample> samples = two.samples;
+    std::vector<Eigen::Vector3d> points = two.mesh.points;
+    std::vector<SkinFace> faces = two.mesh.faces;
+    refineWhereOff(solid, samples, points, faces, {}, 1.0);
+    QCOMPARE(points, two.mesh.points);
+    QCOMPARE(faces, two.mesh.faces);
+
+    const RefineStats stats = refineWhereOff(solid, samples, points, faces, off.points, 1.0);
+    QVERIFY(stats.splits + stats.inserted + stats.moves > 0);
+    QCOMPARE(samples.size(), points.size());
+    QVERIFY(verifyWatertight(points, faces, true));
+    double worst = 0;
+    for (const Eigen::Vector3d &q : off.points)
+        worst = std::max(worst, distanceToFaces(q, points, faces));
+    QVERIFY2(worst <= 0.05, qPrintable(QStringLiteral("%1 of %2").arg(worst).arg(before)));
+    const double after = worstCreaseGap(solid, samples, points, faces);
+    QVERIFY2(after < before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
 }
 
 // A mesh of a ball of radius 1 at the origin linked to one of radius r1 at (3, 0, 0), with every

@@ -1,0 +1,32 @@
+#pragma once
+
+#include "skin/ballpivoting.h"
+#include "skin/meshrefine.h"
+#include "skin/sampling.h"
+#include "skin/solid.h"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <vector>
+
+namespace nereid {
+
+// Mends a closed mesh where its measures found it beyond the bounds, at the points `off` (points
+// of the solid the mesh passes too far from, or points of the mesh too far from the solid), in
+// place of sampling and pivoting it all again: the mesh is refined finer around each point (its
+// vertices within a few spacings of one take half their spacing, so refinement splits the faces
+// there), and the solid's point nearest each goes into it. Refinement runs twice: the first run
+// splits, the second puts in the points no face was fine enough to take at first. As with
+// refineMesh() every step keeps the mesh a closed, oriented 2-manifold that does not cross
+// itself; `samples` and `points` are parallel (the samples at the solid's alpha), and new
+// vertices are appended to both. The new samples carry the shorter spacing too.
+RefineStats refineWhereOff(const SkinSolid &solid,
+                           std::vector<SkinSample> &samples,
+                           std::vector<Eigen::Vector3d> &points,
+                           std::vector<SkinFace> &faces,
+                           const std::vector<Eigen::Vector3d> &off,
+                           double resolution,
+                           const std::atomic<bool> *cancel = nullptr);
+
+} // namespace nereid
