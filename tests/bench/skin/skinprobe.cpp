@@ -142,13 +142,15 @@ int main(int argc, char **argv)
                 topo.nonManifoldVertices,
                 topo.components,
                 countSelfIntersections(p, f, 1000));
-    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d stand-off %.4f\n",
+    std::printf("alpha %.5f volume %.6f target %.6f err %.2e holes %d remeshes %d mends %d "
+                "stand-off %.4f\n",
                 m.alpha,
                 m.volume,
                 m.targetVolume,
                 m.volume / m.targetVolume - 1,
                 m.holesClosed,
                 m.remeshes,
+                m.mends,
                 m.standOff);
     printTimings(m);
     std::printf("min angle %.2f mean %.2f hist", angles.minAngle, angles.meanMinAngle);
