@@ -555,6 +555,14 @@ struct TwoBalls
     testing::TestMesh mesh;
     std::vector<SkinSample> samples;
 };
+// The two balls twoBallsMeshed() meshes.
+SkinInput twoOverlappingBalls()
+{
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(-0.6, 0, 0), 1.0}, {Eigen::Vector3d(0.6, 0, 0), 1.0}};
+    return in;
+}
+
 TwoBalls twoBallsMeshed(int segments, int rings, double push)
 {
     TwoBalls out;
@@ -647,9 +655,7 @@ void TestSkinChecks::creaseGap()
 {
     QFETCH(int, segments);
     QFETCH(double, push);
-    SkinInput in;
-    in.balls = {{Eigen::Vector3d(-0.6, 0, 0), 1.0}, {Eigen::Vector3d(0.6, 0, 0), 1.0}};
-    const SkinSolid solid(in, 1.0);
+    const SkinSolid solid(twoOverlappingBalls(), 1.0);
     const TwoBalls two = twoBallsMeshed(segments, 12, push);
     QVERIFY(verifyWatertight(two.mesh.points, two.mesh.faces, true));
     const double gap = worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces);
@@ -690,9 +696,7 @@ void TestSkinChecks::mendWhereOff()
 {
     QFETCH(int, segments);
     QFETCH(double, push);
-    SkinInput in;
-    in.balls = {{Eigen::Vector3d(-0.6, 0, 0), 1.0}, {Eigen::Vector3d(0.6, 0, 0), 1.0}};
-    const SkinSolid solid(in, 1.0);
+    const SkinSolid solid(twoOverlappingBalls(), 1.0);
     const TwoBalls two = twoBallsMeshed(segments, 12, push);
     OffBound off{0.05, {}};
     const double before
