@@ -85,6 +85,17 @@ struct Surface
     bool ok = true;
 };
 
+// A judged surface's figures (judge() in buildSkin()): the alpha its volume search found, how
+// far it misses the bounds by the build's measures (and boundsMiss() of that), and where.
+struct Verdict
+{
+    double found = 0;
+    double standOff = std::numeric_limits<double>::infinity();
+    double minAngle = 0;
+    double miss = std::numeric_limits<double>::infinity();
+    std::vector<Eigen::Vector3d> off; // the points the measures found beyond the bound
+};
+
 // The faces with a corner on a hole's rim or at a point hole closing put in (index >= first):
 // the faces hole closing made and pivoting's faces beside the holes. Where the mesh crosses
 // itself after closing, one of these is in each crossing pair (a hole's faces, or two of
@@ -409,10 +420,7 @@ SkinMesh buildSkin(const SkinInput &input,
         filled.reset();
     };
     std::vector<Eigen::Vector3d> keptPoints;
-    double keptAlpha = alpha;
-    double keptStandOff = std::numeric_limits<double>::infinity();
-    double keptMinAngle = 0;
-    std::vector<Eigen::Vector3d> keptOff;
+    Verdict keptVerdict; // of `kept`
     // Completes `m` with a surface at alpha `a`: its figures and, unless `took` says it was
     // filled beside the checks, its OpenMesh mesh.
     const auto complete = [&](SkinMesh &m,
@@ -464,8 +472,7 @@ SkinMesh buildSkin(const SkinInput &input,
     // volume search, then the checks that make it a closed, unpinched, sliver-free manifold, and
     // the measures of how far it misses the bounds. False if cancelled.
     const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
-    double found = alpha, standOff = 0, minAngle = 0, miss = 0;
-    std::vector<Eigen::Vector3d> offPoints; // where the measures found it beyond the bound
+    Verdict verdict;
     // `mended`: the samples are where a mend left them, to be searched again only if the
     // volume moved out of tolerance (placing them anew would take back the partial moves that
     // uncovered vertices made, and the faces mended around them would cross).
@@ -474,7 +481,7 @@ SkinMesh buildSkin(const SkinInput &input,
         points.resize(surface.samples.size());
         for (size_t i = 0; i < surface.samples.size(); ++i)
             points[i] = surface.samples[i].position;
-        found = alpha;
+        verdict.found = alpha;
         if (options.preserveVolume && !surface.faces.empty()
             && !(mended
                  && std::abs(enclosedVolume(points, surface.faces) - out.targetVolume)
@@ -487,7 +494,7 @@ SkinMesh buildSkin(const SkinInput &input,
                                                    kVolumeTolerance,
                                                    1.1,
                                                    cancel);
-            found = search.alpha;
+            verdict.found = search.alpha;
         }
         out.timings.volume += msSince(t0);
         if (isCancelled(cancel))
@@ -539,8 +546,7 @@ SkinMesh buildSkin(const SkinInput &input,
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
         // They also keep the points where the mesh misses the bound (for the detail pass).
-        double strays = 0, missed = 0;
-        minAngle = 0;
+        double strays = 0, missed = 0, minAngle = 0;
         const double bound = standOffBoundAt(options.resolution);
         OffBound offThere{bound, {}}, offHere{bound, {}};
         const auto measureThere = [&](int threads) {
@@ -572,12 +578,12 @@ SkinMesh buildSkin(const SkinInput &input,
             measureThere(0);
             measureHere();
         }
-        standOff = std::max(strays, missed);
+        double standOff = std::max(strays, missed);
         if (debug)
             qInfo(
                 "pass %zu: alpha %.5f, resolution %.3f, strays %.4f, missed %.4f (%zu), angle %.2f",
                 pass,
-                found,
+                verdict.found,
                 passResolution,
                 strays,
                 missed,
@@ -587,9 +593,11 @@ SkinMesh buildSkin(const SkinInput &input,
             standOff = std::numeric_limits<double>::infinity();
             minAngle = 0;
         }
-        miss = boundsMiss(standOff, minAngle, options.resolution);
-        offPoints = std::move(offThere.points);
-        offPoints.insert(offPoints.end(), offHere.points.begin(), offHere.points.end());
+        verdict.standOff = standOff;
+        verdict.minAngle = minAngle;
+        verdict.miss = boundsMiss(standOff, minAngle, options.resolution);
+        verdict.off = std::move(offThere.points);
+        verdict.off.insert(verdict.off.end(), offHere.points.begin(), offHere.points.end());
         out.timings.checks += msSince(t0);
         return true;
     };
@@ -600,17 +608,15 @@ SkinMesh buildSkin(const SkinInput &input,
     const auto mend = [&](std::size_t index, bool &kept) -> bool {
         Surface before = surface;
         std::vector<Eigen::Vector3d> beforePoints = points;
-        const double beforeMiss = miss, beforeFound = found, beforeStandOff = standOff,
-                     beforeMinAngle = minAngle;
-        const std::vector<Eigen::Vector3d> beforeOff = offPoints;
+        const Verdict beforeVerdict = verdict;
         const double sampledAt = alpha;
-        alpha = found;
-        solid.setAlpha(found);
+        alpha = verdict.found;
+        solid.setAlpha(verdict.found);
         for (size_t i = 0; i < surface.samples.size(); ++i)
             surface.samples[i].position = points[i];
         const auto t0 = Clock::now();
         const RefineStats mended = refineWhereOff(
-            solid, surface.samples, points, surface.faces, offPoints, options.resolution, cancel);
+            solid, surface.samples, points, surface.faces, verdict.off, options.resolution, cancel);
         removeTinyPieces(surface.faces, points.size(), 8);
         keepUsedSamples(surface);
         out.timings.refinement += msSince(t0);
@@ -621,13 +627,13 @@ SkinMesh buildSkin(const SkinInput &input,
             return false;
         if (debug)
             qInfo("mend: at %zu points, inserted %d of %d, splits %d; miss %.3f -> %.3f",
-                  beforeOff.size(),
+                  beforeVerdict.off.size(),
                   mended.inserted,
                   mended.inserted + mended.leftOff,
                   mended.splits,
-                  beforeMiss,
-                  out.watertight ? miss : std::numeric_limits<double>::infinity());
-        kept = out.watertight && miss < beforeMiss;
+                  beforeVerdict.miss,
+                  out.watertight ? verdict.miss : std::numeric_limits<double>::infinity());
+        kept = out.watertight && verdict.miss < beforeVerdict.miss;
         if (kept) {
             ++out.mends;
             return true;
@@ -635,11 +641,7 @@ SkinMesh buildSkin(const SkinInput &input,
         forgetFilled();
         surface = std::move(before);
         points = std::move(beforePoints);
-        found = beforeFound;
-        miss = beforeMiss;
-        standOff = beforeStandOff;
-        minAngle = beforeMinAngle;
-        offPoints = beforeOff;
+        verdict = beforeVerdict;
         out.watertight = true;
         return true;
     };
@@ -659,8 +661,8 @@ SkinMesh buildSkin(const SkinInput &input,
             return out;
         }
         // A first pass that misses by a little is mended before anything is sampled again.
-        if (pass == 0 && options.retryForBounds && out.watertight && miss > 1 && miss <= kNearMiss
-            && !offPoints.empty()) {
+        if (pass == 0 && options.retryForBounds && out.watertight && verdict.miss > 1
+            && verdict.miss <= kNearMiss && !verdict.off.empty()) {
             bool kept = false;
             if (!mend(kDetailPass + 1, kept)) {
                 out.cancelled = true;
@@ -668,16 +670,16 @@ SkinMesh buildSkin(const SkinInput &input,
             }
         }
         // Missed with points to show where (the detail pass samples finer there).
-        const bool missedHere = out.watertight && miss > 1 && !offPoints.empty();
+        const bool missedHere = out.watertight && verdict.miss > 1 && !verdict.off.empty();
         if (missedHere)
-            missesByPass.push_back(offPoints);
+            missesByPass.push_back(verdict.off);
         // Sample and pivot again at the alpha found if the mesh failed the checks, or if alpha
         // moved so far that samples drawn there fit the solid better, or if it misses the bounds
         // (by the measures above): a slightly different sampling moves the samples off whatever
         // configuration defeated this one. A verified mesh is never traded for an unverified
         // one, nor for one that misses the bounds further.
-        const bool moved = std::abs(found - alpha) > kRemeshAlphaChange * alpha;
-        alpha = found;
+        const bool moved = std::abs(verdict.found - alpha) > kRemeshAlphaChange * alpha;
+        alpha = verdict.found;
         // The last two passes only for a small surface, where they are cheap: a pass costs in
         // proportion to the samples, and on the jellyfish (20 000) a frame that missed on every
         // pass took 2 s.
@@ -699,30 +701,27 @@ SkinMesh buildSkin(const SkinInput &input,
         const bool detailAgain = pass == kDetailPass && missedHere && detailPasses < kDetailPasses;
         const bool lastPass
             = (pass == kDetailPass && !detailAgain) || (beforeDetail && missesByPass.empty());
-        out.standOff = standOff;
-        out.minAngle = minAngle;
-        if (settled && (miss <= 1 || !options.retryForBounds))
+        out.standOff = verdict.standOff;
+        out.minAngle = verdict.minAngle;
+        if (settled && (verdict.miss <= 1 || !options.retryForBounds))
             break;
         // A pass that fails the checks after a verified mesh ends the passes only where they do
         // not retry for the bounds; otherwise the next tries a different sampling as after a miss
         // (creature 368 at pose 1 ended with a miss of 0.27 local radii, its second pass failed).
         if (lastPass || (!out.watertight && kept && !options.retryForBounds)) {
-            if (kept
-                && (!out.watertight
-                    || boundsMiss(keptStandOff, keptMinAngle, options.resolution) < miss)) {
+            if (kept && (!out.watertight || keptVerdict.miss < verdict.miss)) {
                 surface = std::move(*kept);
                 points = std::move(keptPoints);
-                alpha = keptAlpha;
+                alpha = keptVerdict.found;
                 out.watertight = true;
-                out.standOff = keptStandOff;
-                out.minAngle = keptMinAngle;
-                miss = boundsMiss(keptStandOff, keptMinAngle, options.resolution);
-                offPoints = std::move(keptOff);
+                verdict = std::move(keptVerdict);
+                out.standOff = verdict.standOff;
+                out.minAngle = verdict.minAngle;
                 forgetFilled();
             }
             break;
         }
-        if (out.watertight && miss < boundsMiss(keptStandOff, keptMinAngle, options.resolution)) {
+        if (out.watertight && verdict.miss < keptVerdict.miss) {
             if (provisional) {
                 SkinMesh shown = out; // with this surface's OpenMesh mesh, where it was filled
                 shown.provisional = true;
@@ -735,10 +734,7 @@ SkinMesh buildSkin(const SkinInput &input,
             }
             kept = std::move(surface);
             keptPoints = points;
-            keptAlpha = alpha;
-            keptStandOff = standOff;
-            keptMinAngle = minAngle;
-            keptOff = offPoints;
+            keptVerdict = verdict;
         }
         const double detailStep
             = straightToDetail ? std::max(kDetailStep, 1 / options.resolution) : kDetailStep;
@@ -760,8 +756,8 @@ SkinMesh buildSkin(const SkinInput &input,
     }
     // A verified mesh that still misses the bounds is mended where it misses, while each mend
     // brings it nearer (kMends at most).
-    for (int round = 0; round < kMends && options.retryForBounds && out.watertight && miss > 1
-                        && !offPoints.empty();
+    for (int round = 0; round < kMends && options.retryForBounds && out.watertight
+                        && verdict.miss > 1 && !verdict.off.empty();
          ++round) {
         bool kept = false;
         if (!mend(kDetailPass + 1 + size_t(round), kept)) {
@@ -770,9 +766,9 @@ SkinMesh buildSkin(const SkinInput &input,
         }
         if (!kept)
             break;
-        alpha = found;
-        out.standOff = standOff;
-        out.minAngle = minAngle;
+        alpha = verdict.found;
+        out.standOff = verdict.standOff;
+        out.minAngle = verdict.minAngle;
     }
     complete(out, surface, points, alpha, filled);
     return out;
