@@ -504,7 +504,10 @@ SkinMesh buildSkin(const SkinInput &input,
         // the smaller alpha) go out onto its surface.
         uncoverVertices(solid, surface.samples, points, surface.faces, passResolution);
         std::vector<int> origin;
-        splitPinchedVertices(points, surface.faces, &origin);
+        std::vector<Eigen::Vector3d> normals(surface.samples.size());
+        for (size_t i = 0; i < normals.size(); ++i)
+            normals[i] = surface.samples[i].normal;
+        splitPinchedVertices(points, surface.faces, &origin, &normals);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
         // Once the pinches are split, the pieces they held on go, since each piece of the solid

@@ -568,7 +568,8 @@ std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> 
 
 int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
                          std::vector<SkinFace> &faces,
-                         std::vector<int> *origin)
+                         std::vector<int> *origin,
+                         const std::vector<Eigen::Vector3d> *normals)
 {
     struct Corner
     {
@@ -654,7 +655,13 @@ int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
                     centre += points[size_t(next(list[i]))] + points[size_t(prev(list[i]))];
                     n += 2;
                 }
-            const Vec moved = p + 0.05 * (centre / n - p);
+            Vec pull = 0.05 * (centre / n - p);
+            // Where the fan's edges are long against the surface's curvature (a coarse cap's
+            // round a thin cone's vertex), its centre lies well inside: a straight pull took a
+            // copy 0.085 local radii off the solid (creature 1405 of the independent radii).
+            if (normals)
+                pull -= pull.dot((*normals)[v]) * (*normals)[v];
+            const Vec moved = p + pull;
             int target = int(v);
             if (g > 0) {
                 target = int(points.size());

@@ -80,10 +80,12 @@ std::vector<std::pair<int, int>> crossingsOf(const std::vector<Eigen::Vector3d> 
 // Splits every vertex whose faces form several fans (a pinch, where two sheets of the surface
 // touch in one sample) into one vertex per fan, each pulled 5% of the way towards the centre of
 // its own fan so the sheets no longer touch (less, or not at all, where that pull would make a
-// face cross another). Appends the new vertices to `points` and their
-// original index to `origin` (if given); returns the number of vertices added.
+// face cross another). With `normals` (the surface's unit normal at each vertex), a pull keeps to
+// the vertex's tangent plane. Appends the new vertices to `points` and their original index to
+// `origin` (if given); returns the number of vertices added.
 int splitPinchedVertices(std::vector<Eigen::Vector3d> &points,
                          std::vector<SkinFace> &faces,
-                         std::vector<int> *origin = nullptr);
+                         std::vector<int> *origin = nullptr,
+                         const std::vector<Eigen::Vector3d> *normals = nullptr);
 
 } // namespace nereid

@@ -1,7 +1,8 @@
 // splitPinchedVertices() on meshes whose answer is known: two octahedra touching tip to tip (a
 // pinch), a sphere with a doubled triangle pinched onto three of its vertices, and a pinch with
 // a sliver of another sheet right where one copy is pulled to. Each copy of a pinched vertex goes
-// 5% of the way towards the middle of its own fan, and less where that would cross a face.
+// 5% of the way towards the middle of its own fan (in the surface's tangent plane, where its
+// normal is given), and less where that would cross a face.
 
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
@@ -107,6 +108,40 @@ private slots:
         QVERIFY(origin[0] == a || origin[0] == b);
         QVERIFY((m.points[size_t(a)] - turn * Vec(-0.05, 0, 0)).norm() < 1e-12);
         QVERIFY((m.points[size_t(b)] - turn * (0.05 * d)).norm() < 1e-12);
+    }
+
+    // The same two octahedra with the surface's normal at the shared tip given, at `angle` from
+    // the axis in the xy plane: each copy's pull keeps to the tangent plane there (a straight pull
+    // into a fan of long edges would leave the surface), its part along the normal dropped.
+    void pullsInTheTangentPlane_data()
+    {
+        QTest::addColumn<double>("angle");
+        for (double angle : {90.0, 60.0, 45.0, 20.0})
+            QTest::addRow("normal %g degrees from the axis", angle) << angle;
+    }
+    void pullsInTheTangentPlane()
+    {
+        QFETCH(double, angle);
+        const double t = angle * std::numbers::pi / 180;
+        const Vec n(std::cos(t), std::sin(t), 0);
+        TestMesh m;
+        addOctahedron(m, Vec(-1, 0, 0), Eigen::Matrix3d::Identity());
+        addOctahedron(m, Vec(1, 0, 0), Eigen::Matrix3d::Identity());
+        std::vector<Vec> normals(m.points.size(), Vec::UnitZ());
+        normals[size_t(m.pointAt(Vec::Zero()))] = n;
+
+        QCOMPARE(splitPinchedVertices(m.points, m.faces, nullptr, &normals), 1);
+        QVERIFY(checkTopology(m.points.size(), m.faces).isClosedManifold());
+        QVERIFY(findSelfIntersections(m.points, m.faces).empty());
+        const int a = cornerNear(m, 0, 8, Vec::Zero());
+        const int b = cornerNear(m, 8, 16, Vec::Zero());
+        QVERIFY(a >= 0 && b >= 0 && a != b);
+        for (const auto &[copy, straight] :
+             {std::pair{a, Vec(-0.05, 0, 0)}, {b, Vec(0.05, 0, 0)}}) {
+            const Vec moved = m.points[size_t(copy)];
+            QVERIFY(std::abs(moved.dot(n)) < 1e-12);
+            QVERIFY((moved - (straight - straight.dot(n) * n)).norm() < 1e-12);
+        }
     }
 
     // A doubled triangle (a flat piece, both sides) on three vertices of a sphere far apart: each

@@ -107,6 +107,8 @@ private slots:
     void finerWhereMissed();
     void noLiftedSampleOverSeam_data();
     void noLiftedSampleOverSeam();
+    void pinchCopiesStayOnTheSolid_data();
+    void pinchCopiesStayOnTheSolid();
     void cancelled();
     void provisionalMeshes();
     void exportFormats_data();
@@ -1310,6 +1312,42 @@ void TestSkinChecks::noLiftedSampleOverSeam()
         QCOMPARE(overSeam(), 0);
         QVERIFY(checked > 100);
     }
+}
+
+void TestSkinChecks::pinchCopiesStayOnTheSolid_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<int>("shape");
+    QTest::addColumn<int>("balls");
+    // A tiny ball on a big one (0.12 against 1.78): a vertex of the cone between them pinched
+    // against the big cap's long faces, its copy pulled 0.085 of the cone's radius off the solid.
+    QTest::newRow("tiny ball on a big one") << 2405 << 1 << 5;
+    // A cone 0.22 -> 1.38: the same beside its wide end, 0.057.
+    QTest::newRow("flaring cone") << 2375 << 3 << 14;
+}
+
+// Where two sheets of the mesh touch in one vertex, each keeps its own copy, pulled a little into
+// its own fan. A fan of long edges round a thin cone's vertex has its centre well inside the
+// solid; the pull keeps to the surface's tangent plane, so the mesh stays within the issue's
+// bound of the solid (measured here by the tests' own exact distance).
+void TestSkinChecks::pinchCopiesStayOnTheSolid()
+{
+    QFETCH(int, seed);
+    QFETCH(int, shape);
+    QFETCH(int, balls);
+    const std::optional<SkinInput> in
+        = testing::evaluate(testing::randomCreature(std::uint64_t(seed),
+                                                    testing::CreatureShape(shape),
+                                                    balls,
+                                                    testing::RadiusSpread::Independent));
+    QVERIFY(in);
+    const SkinMesh m = buildSkin(*in, {});
+    QVERIFY(m.watertight);
+    std::vector<Eigen::Vector3d> points;
+    std::vector<SkinFace> faces;
+    meshArrays(m.mesh, &points, &faces);
+    const testing::SkinDistance d = testing::skinDistance(SkinSolid(*in, m.alpha), points, faces);
+    QVERIFY2(d.meshToSolid <= 0.05, qPrintable(QString::number(d.meshToSolid)));
 }
 
 void TestSkinChecks::exportFormats_data()
