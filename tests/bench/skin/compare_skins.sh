@@ -4,8 +4,10 @@
 #
 #     tests/bench/skin/compare_skins.sh build/h-skins [octopus fish ...]
 #
-# Needs python3-open3d and blender (Debian packages). Nereid's figures are one cold build (no
-# alpha hint) as `nereid-cli skin` does it; see bench_skin for the warm, hinted figure.
+# Needs python3-open3d and blender (Debian packages). Nereid's figures are the first build in a
+# fresh process (no alpha hint) as `nereid-cli skin` does it, and the best of it and three more
+# in that process ("best of 4"); Open3D's the first call and the best of three. See bench_skin
+# for the warm, hinted figure.
 set -e
 BUILD=${1:?usage: compare_skins.sh BUILD_DIR [CREATURE...]}
 shift
@@ -17,7 +19,12 @@ CREATURES=${*:-octopus fish eel jellyfish manta}
 for c in $CREATURES; do
     doc=$ROOT/resources/creatures/$c.nereid
     echo "== $c"
-    PROBE_XYZN=$TMP/$c.xyzn "$BUILD/tests/bench/skin/skinprobe" "$doc" | tee "$TMP/$c.probe"
+    PROBE_REPEAT=3 PROBE_XYZN=$TMP/$c.xyzn "$BUILD/tests/bench/skin/skinprobe" "$doc" \
+        > "$TMP/$c.probe"
+    sed -n '4,$p' "$TMP/$c.probe"
+    awk '/^ms /{ if (n == 0) first = $2; if (n == 0 || $2 < best) best = $2; n++ }
+         END { printf "nereid: %.1f ms first, %.1f ms best of %d\n", first, best, n }' \
+        "$TMP/$c.probe"
     target=$(sed -n 's/.* target \([0-9.]*\) .*/\1/p' "$TMP/$c.probe")
     /usr/bin/python3 "$HERE/compare_open3d.py" "$TMP/$c.xyzn" "$target"
     "$BUILD/app/cli/nereid-cli" pose "$doc" > "$TMP/$c-pose.json"
