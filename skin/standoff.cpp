@@ -31,6 +31,11 @@ constexpr std::size_t kMostMissedAsked = 4 * kMostMissed;
 // made no difference).
 constexpr double kAlongCrease[] = {0.2, 0.4};
 constexpr double kAcrossCrease[] = {0.2, 0.4};
+// And beside the crease half way to the next crease point, either way: the notches between two
+// crease vertices lie there (independent radii 0-99 and 1300-1699, meshes meeting every bound:
+// 964 -> 969 of 1000, none lost; both across steps there, 967; at 0.2 across, 965).
+constexpr double kBesideAlong = 0.35;
+constexpr double kBesideAcross = 0.3;
 // Newton steps that bring a point across the crease onto its primitive's surface.
 constexpr int kOntoSurfaceSteps = 2;
 
@@ -268,13 +273,17 @@ double worstCreaseGap(const SkinSolid &solid,
             // Away from the other primitive along this one's surface: out of it.
             const Eigen::Vector3d &own = normal[k], &other = normal[1 - k];
             const Eigen::Vector3d away = (other - other.dot(own) * own).normalized();
-            for (const double step : kAcrossCrease) {
-                Eigen::Vector3d q = p + step * s.spacing * away;
+            const auto askOnSurface = [&](Eigen::Vector3d q) {
                 Eigen::Vector3d n = own;
                 for (int i = 0; i < kOntoSurfaceSteps; ++i)
                     q -= solid.primitiveDistance(prims[k], q, &n) * n;
                 ask(q, n, solid.localRadius(q));
-            }
+            };
+            for (const double step : kAcrossCrease)
+                askOnSurface(p + step * s.spacing * away);
+            for (const double sign : {-1.0, 1.0})
+                askOnSurface(p + kBesideAcross * s.spacing * away
+                             + sign * kBesideAlong * s.spacing * tangent);
         }
     }
     return worst;

@@ -107,8 +107,8 @@ private slots:
     void finerWhereMissed();
     void noLiftedSampleOverSeam_data();
     void noLiftedSampleOverSeam();
-    void pinchCopiesStayOnTheSolid_data();
-    void pinchCopiesStayOnTheSolid();
+    void mendedMisses_data();
+    void mendedMisses();
     void cancelled();
     void provisionalMeshes();
     void exportFormats_data();
@@ -1314,27 +1314,33 @@ void TestSkinChecks::noLiftedSampleOverSeam()
     }
 }
 
-void TestSkinChecks::pinchCopiesStayOnTheSolid_data()
+void TestSkinChecks::mendedMisses_data()
 {
     QTest::addColumn<int>("seed");
     QTest::addColumn<int>("shape");
     QTest::addColumn<int>("balls");
-    // A tiny ball on a big one (0.12 against 1.78): a vertex of the cone between them pinched
-    // against the big cap's long faces, its copy pulled 0.085 of the cone's radius off the solid.
-    QTest::newRow("tiny ball on a big one") << 2405 << 1 << 5;
+    QTest::addColumn<bool>("meshToSolid"); // the side that missed (else solid -> mesh)
+    // Where two sheets of the mesh touch in one vertex, each keeps its own copy, pulled a little
+    // into its own fan. A fan of long edges round a thin cone's vertex has its centre well inside
+    // the solid, and the pull keeps to the surface's tangent plane. A tiny ball on a big one
+    // (0.12 against 1.78): a copy was pulled 0.085 local radii off the solid.
+    QTest::newRow("pinch: tiny ball on a big one") << 2405 << 1 << 5 << true;
     // A cone 0.22 -> 1.38: the same beside its wide end, 0.057.
-    QTest::newRow("flaring cone") << 2375 << 3 << 14;
+    QTest::newRow("pinch: flaring cone") << 2375 << 3 << 14 << true;
+    // worstCreaseGap() asks beside a crease half way between its vertices too, where the mesh
+    // bridged a notch unseen by the build: 0.065 and 0.051 local radii.
+    QTest::newRow("crease notch between vertices") << 1025 << 1 << 16 << false;
+    QTest::newRow("crease notch beside a ball's seam") << 2354 << 2 << 6 << false;
 }
 
-// Where two sheets of the mesh touch in one vertex, each keeps its own copy, pulled a little into
-// its own fan. A fan of long edges round a thin cone's vertex has its centre well inside the
-// solid; the pull keeps to the surface's tangent plane, so the mesh stays within the issue's
-// bound of the solid (measured here by the tests' own exact distance).
-void TestSkinChecks::pinchCopiesStayOnTheSolid()
+// Creatures with independent radii whose mesh missed the bound on one side, by a
+// mechanism since mended: that side now meets it, measured by the tests' own exact distance.
+void TestSkinChecks::mendedMisses()
 {
     QFETCH(int, seed);
     QFETCH(int, shape);
     QFETCH(int, balls);
+    QFETCH(bool, meshToSolid);
     const std::optional<SkinInput> in
         = testing::evaluate(testing::randomCreature(std::uint64_t(seed),
                                                     testing::CreatureShape(shape),
@@ -1347,7 +1353,8 @@ void TestSkinChecks::pinchCopiesStayOnTheSolid()
     std::vector<SkinFace> faces;
     meshArrays(m.mesh, &points, &faces);
     const testing::SkinDistance d = testing::skinDistance(SkinSolid(*in, m.alpha), points, faces);
-    QVERIFY2(d.meshToSolid <= 0.05, qPrintable(QString::number(d.meshToSolid)));
+    const double side = meshToSolid ? d.meshToSolid : d.solidToMesh;
+    QVERIFY2(side <= 0.05, qPrintable(QString::number(side)));
 }
 
 void TestSkinChecks::exportFormats_data()
