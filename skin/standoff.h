@@ -45,14 +45,14 @@ double worstMissedSample(const SkinSolid &solid,
 
 // How far the mesh passes from the solid beside its creases, at worst, in local radii (on a
 // crease, the thinner primitive's radius, as beside it on that primitive): the solid -> mesh side
-// where misses cluster (within a third of a spacing of a crease between two
-// primitives, where the mesh cuts across the valley or past a pit). Asked at points of the solid
-// around each crease vertex the faces use: along the crease, across it on both primitives'
-// surfaces, a fifth and two fifths of a spacing away, and beside it half way to the next crease
-// point either way, those no other primitive covers. Returns
-// `floor` where no point is further off than that (points the crease vertex's own faces pass
-// within it of are not searched further). With `off`, the points further off than its bound go
-// into it. `grid`: the faces' grid, built here if empty, for the next measure to share.
+// where misses cluster (within a third of a spacing of a crease between two primitives, where the
+// mesh cuts across the valley or past a pit). Asked at points of the solid around each crease
+// vertex the faces use: along the crease, across it on both primitives' surfaces, a fifth and two
+// fifths of a spacing away, and beside it half way to the next crease point either way, those no
+// other primitive covers. Returns `floor` where no point is further off than that (points the
+// crease vertex's own faces pass within it of are not searched further). With `off`, the points
+// further off than its bound go into it. `grid`: the faces' grid, built here if empty, for the
+// next measure to share.
 double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinSample> &samples,
                       const std::vector<Eigen::Vector3d> &points,
