@@ -137,6 +137,15 @@ void keepUsedSamples(Surface &s)
     s.samples = std::move(used);
 }
 
+// The samples' outward normals, in their order.
+std::vector<Eigen::Vector3d> normalsOf(const std::vector<SkinSample> &samples)
+{
+    std::vector<Eigen::Vector3d> normals(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i)
+        normals[i] = samples[i].normal;
+    return normals;
+}
+
 Surface meshSurface(SkinSolid &solid,
                     double resolution,
                     SkinTimings &t,
@@ -185,9 +194,7 @@ Surface meshSurface(SkinSolid &solid,
               r.components,
               countSelfIntersections(points, s.faces));
     }
-    std::vector<Eigen::Vector3d> normals(s.samples.size());
-    for (size_t i = 0; i < s.samples.size(); ++i)
-        normals[i] = s.samples[i].normal;
+    std::vector<Eigen::Vector3d> normals = normalsOf(s.samples);
     const auto fits
         = [&](const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, const Eigen::Vector3d &p2) {
               const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
@@ -368,10 +375,7 @@ size_t fillOutput(SkinTriMesh &mesh,
                   const std::vector<Eigen::Vector3d> &points,
                   bool closedManifold)
 {
-    std::vector<Eigen::Vector3d> normals(points.size());
-    for (size_t i = 0; i < points.size(); ++i)
-        normals[i] = surface.samples[i].normal;
-    return fillTriMesh(mesh, points, normals, surface.faces, closedManifold);
+    return fillTriMesh(mesh, points, normalsOf(surface.samples), surface.faces, closedManifold);
 }
 
 } // namespace
@@ -504,9 +508,7 @@ SkinMesh buildSkin(const SkinInput &input,
         // the smaller alpha) go out onto its surface.
         uncoverVertices(solid, surface.samples, points, surface.faces, passResolution);
         std::vector<int> origin;
-        std::vector<Eigen::Vector3d> normals(surface.samples.size());
-        for (size_t i = 0; i < normals.size(); ++i)
-            normals[i] = surface.samples[i].normal;
+        const std::vector<Eigen::Vector3d> normals = normalsOf(surface.samples);
         splitPinchedVertices(points, surface.faces, &origin, &normals);
         for (int o : origin)
             surface.samples.push_back(surface.samples[size_t(o)]);
@@ -606,9 +608,10 @@ SkinMesh buildSkin(const SkinInput &input,
     };
     // Mends `surface` where the measures found it beyond the bounds (refineWhereOff()), at the
     // alpha the search found for it, and judges it again: the mesh refines in place there for a
-    // fraction of a pass's time. It is kept (`kept`) if it verifies and misses by less, and taken
-    // back otherwise. False if cancelled.
-    const auto mend = [&](std::size_t index, bool &kept) -> bool {
+    // fraction of a pass's time. It is kept if it verifies and misses by less, and taken back
+    // otherwise.
+    enum class Mend { Kept, TakenBack, Cancelled };
+    const auto mend = [&](std::size_t index) {
         Surface before = surface;
         std::vector<Eigen::Vector3d> beforePoints = points;
         const Verdict beforeVerdict = verdict;
@@ -627,7 +630,7 @@ SkinMesh buildSkin(const SkinInput &input,
         const bool judged = judge(index, options.resolution, true);
         alpha = sampledAt;
         if (!judged)
-            return false;
+            return Mend::Cancelled;
         if (debug)
             qInfo("mend: at %zu points, inserted %d of %d, splits %d; miss %.3f -> %.3f",
                   beforeVerdict.off.size(),
@@ -636,17 +639,16 @@ SkinMesh buildSkin(const SkinInput &input,
                   mended.splits,
                   beforeVerdict.miss,
                   out.watertight ? verdict.miss : std::numeric_limits<double>::infinity());
-        kept = out.watertight && verdict.miss < beforeVerdict.miss;
-        if (kept) {
+        if (out.watertight && verdict.miss < beforeVerdict.miss) {
             ++out.mends;
-            return true;
+            return Mend::Kept;
         }
         forgetFilled();
         surface = std::move(before);
         points = std::move(beforePoints);
         verdict = beforeVerdict;
         out.watertight = true;
-        return true;
+        return Mend::TakenBack;
     };
     for (std::size_t pass = 0; pass <= kDetailPass; ++pass) {
         solid.setAlpha(alpha);
@@ -665,12 +667,10 @@ SkinMesh buildSkin(const SkinInput &input,
         }
         // A first pass that misses by a little is mended before anything is sampled again.
         if (pass == 0 && options.retryForBounds && out.watertight && verdict.miss > 1
-            && verdict.miss <= kNearMiss && !verdict.off.empty()) {
-            bool kept = false;
-            if (!mend(kDetailPass + 1, kept)) {
-                out.cancelled = true;
-                return out;
-            }
+            && verdict.miss <= kNearMiss && !verdict.off.empty()
+            && mend(kDetailPass + 1) == Mend::Cancelled) {
+            out.cancelled = true;
+            return out;
         }
         // Missed with points to show where (the detail pass samples finer there).
         const bool missedHere = out.watertight && verdict.miss > 1 && !verdict.off.empty();
@@ -762,12 +762,12 @@ SkinMesh buildSkin(const SkinInput &input,
     for (int round = 0; round < kMends && options.retryForBounds && out.watertight
                         && verdict.miss > 1 && !verdict.off.empty();
          ++round) {
-        bool kept = false;
-        if (!mend(kDetailPass + 1 + size_t(round), kept)) {
+        const Mend outcome = mend(kDetailPass + 1 + size_t(round));
+        if (outcome == Mend::Cancelled) {
             out.cancelled = true;
             return out;
         }
-        if (!kept)
+        if (outcome == Mend::TakenBack)
             break;
         alpha = verdict.found;
         out.standOff = verdict.standOff;

@@ -16,12 +16,13 @@ ROOT=$HERE/../../..
 TMP=${TMPDIR:-/tmp}/nereid-compare
 mkdir -p "$TMP"
 CREATURES=${*:-octopus fish eel jellyfish manta}
+WARM=3 # builds before the one probed, in the same process
 for c in $CREATURES; do
     doc=$ROOT/resources/creatures/$c.nereid
     echo "== $c"
-    PROBE_REPEAT=3 PROBE_XYZN=$TMP/$c.xyzn "$BUILD/tests/bench/skin/skinprobe" "$doc" \
+    PROBE_REPEAT=$WARM PROBE_XYZN=$TMP/$c.xyzn "$BUILD/tests/bench/skin/skinprobe" "$doc" \
         > "$TMP/$c.probe"
-    sed -n '4,$p' "$TMP/$c.probe"
+    sed -n "$((WARM + 1)),\$p" "$TMP/$c.probe" # past the first builds' timing lines
     awk '/^ms /{ if (n == 0) first = $2; if (n == 0 || $2 < best) best = $2; n++ }
          END { printf "nereid: %.1f ms first, %.1f ms best of %d\n", first, best, n }' \
         "$TMP/$c.probe"
