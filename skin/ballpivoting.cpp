@@ -167,6 +167,39 @@ public:
         m_stats.pivots += other.m_stats.pivots;
     }
 
+    // Takes over the faces of an open mesh over the samples: their edges without a twin become
+    // the front, to be pivoted on by the next run() (into the holes, over the unused samples).
+    void takeOver(const std::vector<SkinFace> &faces)
+    {
+        for (const SkinFace &f : faces)
+            addFace(f[0], f[1], f[2]);
+        for (const SkinFace &f : faces)
+            for (int i = 0; i < 3; ++i) {
+                const int a = f[size_t(i)], b = f[size_t((i + 1) % 3)], c = f[size_t((i + 2) % 3)];
+                if (m_meshEdges.contains(b, a))
+                    continue;
+                const Vec &pa = m_points[size_t(a)];
+                const Vec &pb = m_points[size_t(b)];
+                const Vec &pc = m_points[size_t(c)];
+                // Where no ball of the edge's radius holds the face, one above its centre.
+                const Vec n = (pb - pa).cross(pc - pa);
+                Vec center = (pa + pb + pc) / 3 + 0.5 * rho(a, b) * n.normalized();
+                ballCenter(pa, pb, pc, rho(a, b), &center);
+                addFrontEdge(a, b, c, center);
+            }
+        m_takenOver = m_faces.size();
+    }
+
+    // The faces made since takeOver().
+    std::vector<SkinFace> madeFaces(PivotStats *stats, const std::atomic<bool> *cancel)
+    {
+        std::vector<SkinFace> all = run(stats, cancel);
+        if (all.size() < m_takenOver)
+            return {};
+        all.erase(all.begin(), all.begin() + long(m_takenOver));
+        return all;
+    }
+
     // Drops the region restriction and queues every edge of the front again.
     void reopen()
     {
@@ -477,6 +510,7 @@ private:
     size_t m_head = 0;                        // next entry of m_queue
     PivotStats m_stats;
     std::vector<int> m_seedNeighbours; // trySeed()'s scratch list
+    size_t m_takenOver = 0;            // faces takeOver() took
 };
 
 } // namespace
@@ -532,6 +566,22 @@ std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
     }
     whole.reopen();
     return whole.run(stats, cancel);
+}
+
+std::vector<SkinFace> pivotIntoHoles(const std::vector<SkinSample> &samples,
+                                     const std::vector<Vec> &points,
+                                     const NeighbourLists &neighbours,
+                                     const SkinSolid &solid,
+                                     double radiusFactor,
+                                     const std::vector<SkinFace> &faces,
+                                     PivotStats *stats,
+                                     const std::atomic<bool> *cancel)
+{
+    if (samples.size() < 3 || neighbours.start.size() != samples.size() + 1)
+        return {};
+    Pivoter pivoter(samples, points, neighbours, solid, radiusFactor);
+    pivoter.takeOver(faces);
+    return pivoter.madeFaces(stats, cancel);
 }
 
 } // namespace nereid

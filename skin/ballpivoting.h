@@ -41,4 +41,19 @@ std::vector<SkinFace> pivotBall(const std::vector<SkinSample> &samples,
                                 PivotStats *stats = nullptr,
                                 const std::atomic<bool> *cancel = nullptr);
 
+// Ball pivoting on from an open mesh: `faces`, over some of the samples, with holes cut in it
+// (where a mesh was taken out to be made again). The front starts as their edges without a twin,
+// and the balls roll on from there into the holes over the samples no face uses, which may seed
+// pieces of their own too; pivots and seeds look among the `neighbours` of the samples they start
+// from only, so those of the samples far from the holes may be left empty. Returns the faces made
+// (not `faces`), or nothing if cancelled.
+std::vector<SkinFace> pivotIntoHoles(const std::vector<SkinSample> &samples,
+                                     const std::vector<Eigen::Vector3d> &points,
+                                     const NeighbourLists &neighbours,
+                                     const SkinSolid &solid,
+                                     double radiusFactor,
+                                     const std::vector<SkinFace> &faces,
+                                     PivotStats *stats = nullptr,
+                                     const std::atomic<bool> *cancel = nullptr);
+
 } // namespace nereid

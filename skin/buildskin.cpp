@@ -146,22 +146,22 @@ std::vector<Eigen::Vector3d> normalsOf(const std::vector<SkinSample> &samples)
     return normals;
 }
 
-Surface meshSurface(SkinSolid &solid,
-                    double resolution,
-                    SkinTimings &t,
-                    const std::atomic<bool> *cancel,
-                    bool searchEverywhere = false)
+// Meshes the samples of `s` (at the solid's alpha): pivots the ball over them, closes the holes
+// it leaves, opens again and closes where the filled holes cut through the mesh, and refines
+// the mesh where it is coarse or off the solid. With `kept` faces (a mesh over some of the
+// samples, with holes cut in it), the balls pivot on from their open edges into the holes, and
+// only the samples near those are looked among; `s.faces` is then `kept` and the faces made.
+// `searchEverywhere`: crossings are looked for over the whole mesh after the holes are closed,
+// not only beside them.
+void meshSamples(SkinSolid &solid,
+                 Surface &s,
+                 double resolution,
+                 SkinTimings &t,
+                 const std::atomic<bool> *cancel,
+                 bool searchEverywhere,
+                 const std::vector<SkinFace> &kept = {})
 {
-    Surface s;
     auto t0 = Clock::now();
-    s.samples = sampleSurface(solid, resolution, cancel);
-    t.sampling += msSince(t0);
-    if (isCancelled(cancel))
-        return s;
-    t0 = Clock::now();
-    relaxSamples(solid, s.samples, kRepulsionRounds);
-    t.repulsion += msSince(t0);
-    t0 = Clock::now();
     std::vector<Eigen::Vector3d> points(s.samples.size());
     for (size_t i = 0; i < s.samples.size(); ++i)
         points[i] = s.samples[i].position;
@@ -172,11 +172,19 @@ Surface meshSurface(SkinSolid &solid,
     runSideBySide([&] { sampleIndex.emplace(points); },
                   [&] { neighbours = pivotNeighbours(s.samples, points, kPivotFactor); });
     PivotStats pivotStats;
-    s.faces = pivotBall(s.samples, points, neighbours, solid, kPivotFactor, &pivotStats, cancel);
+    if (kept.empty()) {
+        s.faces
+            = pivotBall(s.samples, points, neighbours, solid, kPivotFactor, &pivotStats, cancel);
+    } else {
+        s.faces = kept;
+        const std::vector<SkinFace> made = pivotIntoHoles(
+            s.samples, points, neighbours, solid, kPivotFactor, kept, &pivotStats, cancel);
+        s.faces.insert(s.faces.end(), made.begin(), made.end());
+    }
     neighbours = {};
     t.pivoting += msSince(t0);
     if (isCancelled(cancel))
-        return s;
+        return;
     t0 = Clock::now();
     const bool debug = qEnvironmentVariableIsSet("NEREID_SKIN_DEBUG");
     if (debug) {
@@ -259,6 +267,8 @@ Surface meshSurface(SkinSolid &solid,
         std::vector<std::pair<int, int>> crossings;
         if (round > 0)
             crossings = crossingsOf(points, s.faces, firstNew, &*sampleIndex);
+        else if (!kept.empty())
+            crossings = crossingsOf(points, s.faces, kept.size(), &*sampleIndex);
         else if (searchEverywhere)
             crossings = findSelfIntersections(points, s.faces, 100000);
         else
@@ -324,6 +334,25 @@ Surface meshSurface(SkinSolid &solid,
     s.ok = holes.unclosed == 0;
     keepUsedSamples(s);
     t.closing += msSince(t0);
+}
+
+// Samples the solid's surface at its alpha, spreads the samples out and meshes them.
+Surface meshSurface(SkinSolid &solid,
+                    double resolution,
+                    SkinTimings &t,
+                    const std::atomic<bool> *cancel,
+                    bool searchEverywhere = false)
+{
+    Surface s;
+    auto t0 = Clock::now();
+    s.samples = sampleSurface(solid, resolution, cancel);
+    t.sampling += msSince(t0);
+    if (isCancelled(cancel))
+        return s;
+    t0 = Clock::now();
+    relaxSamples(solid, s.samples, kRepulsionRounds);
+    t.repulsion += msSince(t0);
+    meshSamples(solid, s, resolution, t, cancel, searchEverywhere);
     return s;
 }
 
@@ -462,8 +491,13 @@ SkinMesh buildSkin(const SkinInput &input,
     // and independent radii 1300-1699 meeting every bound 755 -> 760 of 800.
     constexpr int kDetailPasses = 2;
     // A mesh still beyond the bounds after the passes is mended where it misses up to this many
-    // times (refineWhereOff()).
-    constexpr int kMends = 2;
+    // times: each time meshed again round the points where it misses (a patch) and, if that
+    // does not bring it nearer, refined there (refineWhereOff()). Meshes meeting every bound, of
+    // the creatures with independent radii: seeds 1300-1699 773 -> 784 of 800 and 0-99 196 -> 199
+    // of 200, against refining alone twice; and of 15 creatures of 60 balls each, 5 -> 11
+    // (refining first, then a patch: 10; patches alone: 7; two rounds instead of four: 1300-1499
+    // 395 -> 393 of 400).
+    constexpr int kMends = 4;
     // A first pass that misses the bounds by at most this factor is mended before any other
     // pass: the eel's first pass misses by 0.6% (0.0503 local radii), and a mend took it from
     // 245 to 126 ms, 0.021 / 0.024 local radii off, where sampling again at 1.08 met the bound
@@ -606,12 +640,16 @@ SkinMesh buildSkin(const SkinInput &input,
         out.timings.checks += msSince(t0);
         return true;
     };
-    // Mends `surface` where the measures found it beyond the bounds (refineWhereOff()), at the
-    // alpha the search found for it, and judges it again: the mesh refines in place there for a
-    // fraction of a pass's time. It is kept if it verifies and misses by less, and taken back
-    // otherwise.
+    // Mends `surface` where the measures found it beyond the bounds, at the alpha the search
+    // found for it, and judges it again. Refining, the mesh refines in place there
+    // (refineWhereOff()) for a fraction of a pass's time. Patching, holes are cut round those
+    // points and meshed again over samples drawn finer there (cutPatches(), pivotIntoHoles()):
+    // the rest of the mesh stays as it is, where a pass would sample it all again and, on a
+    // large creature, miss somewhere else. The mend is kept if it verifies and misses by less,
+    // and taken back otherwise.
     enum class Mend { Kept, TakenBack, Cancelled };
-    const auto mend = [&](std::size_t index) {
+    enum class MendBy { Refining, Patching };
+    const auto mend = [&](std::size_t index, MendBy by) {
         Surface before = surface;
         std::vector<Eigen::Vector3d> beforePoints = points;
         const Verdict beforeVerdict = verdict;
@@ -621,18 +659,51 @@ SkinMesh buildSkin(const SkinInput &input,
         for (size_t i = 0; i < surface.samples.size(); ++i)
             surface.samples[i].position = points[i];
         const auto t0 = Clock::now();
-        const RefineStats mended = refineWhereOff(
-            solid, surface.samples, points, surface.faces, verdict.off, options.resolution, cancel);
-        removeTinyPieces(surface.faces, points.size(), 8);
-        keepUsedSamples(surface);
-        out.timings.refinement += msSince(t0);
+        RefineStats mended;
+        if (by == MendBy::Refining) {
+            mended = refineWhereOff(solid,
+                                    surface.samples,
+                                    points,
+                                    surface.faces,
+                                    verdict.off,
+                                    options.resolution,
+                                    cancel);
+            removeTinyPieces(surface.faces, points.size(), 8);
+            keepUsedSamples(surface);
+            out.timings.refinement += msSince(t0);
+        } else {
+            PatchCut cut = cutPatches(solid,
+                                      surface.samples,
+                                      points,
+                                      surface.faces,
+                                      verdict.off,
+                                      options.resolution,
+                                      cancel);
+            out.timings.sampling += msSince(t0);
+            if (isCancelled(cancel)) {
+                alpha = sampledAt;
+                return Mend::Cancelled;
+            }
+            Surface patched;
+            patched.samples = surface.samples;
+            patched.samples.insert(patched.samples.end(), cut.fresh.begin(), cut.fresh.end());
+            patched.missed = surface.missed;
+            if (debug)
+                qInfo("patch: kept %zu of %zu faces, %zu fresh samples",
+                      cut.kept.size(),
+                      surface.faces.size(),
+                      cut.fresh.size());
+            meshSamples(solid, patched, options.resolution, out.timings, cancel, false, cut.kept);
+            surface = std::move(patched);
+        }
         forgetFilled();
         const bool judged = judge(index, options.resolution, true);
         alpha = sampledAt;
         if (!judged)
             return Mend::Cancelled;
         if (debug)
-            qInfo("mend: at %zu points, inserted %d of %d, splits %d; miss %.3f -> %.3f",
+            qInfo("mend by %s: at %zu points, inserted %d of %d, splits %d; miss %.3f -> %.3f",
+                  by == MendBy::Refining ? "refining" : "patching",
                   beforeVerdict.off.size(),
                   mended.inserted,
                   mended.inserted + mended.leftOff,
@@ -668,7 +739,7 @@ SkinMesh buildSkin(const SkinInput &input,
         // A first pass that misses by a little is mended before anything is sampled again.
         if (pass == 0 && options.retryForBounds && out.watertight && verdict.miss > 1
             && verdict.miss <= kNearMiss && !verdict.off.empty()
-            && mend(kDetailPass + 1) == Mend::Cancelled) {
+            && mend(kDetailPass + 1, MendBy::Refining) == Mend::Cancelled) {
             out.cancelled = true;
             return out;
         }
@@ -762,7 +833,9 @@ SkinMesh buildSkin(const SkinInput &input,
     for (int round = 0; round < kMends && options.retryForBounds && out.watertight
                         && verdict.miss > 1 && !verdict.off.empty();
          ++round) {
-        const Mend outcome = mend(kDetailPass + 1 + size_t(round));
+        Mend outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching);
+        if (outcome == Mend::TakenBack)
+            outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Refining);
         if (outcome == Mend::Cancelled) {
             out.cancelled = true;
             return out;

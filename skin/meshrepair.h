@@ -29,4 +29,23 @@ RefineStats refineWhereOff(const SkinSolid &solid,
                            double resolution,
                            const std::atomic<bool> *cancel = nullptr);
 
+// Holes cut round points beyond the bounds, to be meshed again (pivotIntoHoles()), and the
+// samples to mesh them over.
+struct PatchCut
+{
+    std::vector<SkinFace> kept;    // the faces outside the holes
+    std::vector<SkinSample> fresh; // samples of the solid inside the holes
+};
+// Cuts a hole round each point of `off`: the faces with a corner within kPatchReach of its
+// spacings of one go. The solid is sampled again, finer near the points (sampleFinerNear(),
+// taken back after), and the samples inside the holes (nearer a vertex cut out than any kept)
+// and clear of the faces kept are the fresh ones. `samples` and `points` as for refineWhereOff(); empty if cancelled.
+PatchCut cutPatches(SkinSolid &solid,
+                    const std::vector<SkinSample> &samples,
+                    const std::vector<Eigen::Vector3d> &points,
+                    const std::vector<SkinFace> &faces,
+                    const std::vector<Eigen::Vector3d> &off,
+                    double resolution,
+                    const std::atomic<bool> *cancel = nullptr);
+
 } // namespace nereid

@@ -5,7 +5,9 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "skin/ballpivoting.h"
 #include "skin/buildskin.h"
+#include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
 #include "skin/meshrepair.h"
@@ -84,6 +86,10 @@ private slots:
     void creaseGap();
     void mendWhereOff_data();
     void mendWhereOff();
+    void pivotIntoHoles_data();
+    void pivotIntoHoles();
+    void patchWhereOff_data();
+    void patchWhereOff();
     void flaringConeGap_data();
     void flaringConeGap();
     void singleBall();
@@ -724,6 +730,132 @@ void TestSkinChecks::mendWhereOff()
     QVERIFY2(after < before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
 }
 
+void TestSkinChecks::pivotIntoHoles_data()
+{
+    QTest::addColumn<std::vector<Eigen::Vector3d>>("centres"); // of the holes, on the ball
+    QTest::addColumn<double>("reach"); // faces with a corner this near a centre are cut
+    const Eigen::Vector3d top(0, 0, 1), side(1, 0, 0);
+    QTest::newRow("small hole at the top") << std::vector<Eigen::Vector3d>{top} << 0.3;
+    QTest::newRow("wide hole at the side") << std::vector<Eigen::Vector3d>{side} << 0.9;
+    QTest::newRow("two holes, opposite") << std::vector<Eigen::Vector3d>{side, -side} << 0.5;
+    QTest::newRow("two holes that meet")
+        << std::vector<Eigen::Vector3d>{top, Eigen::Vector3d(0.6, 0, 0.8)} << 0.45;
+}
+
+// pivotIntoHoles() pivots on from the rims of holes cut in a closed mesh of a ball's samples:
+// over the same samples it closes them again, every sample used, so the faces are as many as
+// before (2 V - 4 of a closed mesh of V vertices), and the mesh is a closed, oriented
+// 2-manifold that does not cross itself.
+void TestSkinChecks::pivotIntoHoles()
+{
+    QFETCH(std::vector<Eigen::Vector3d>, centres);
+    QFETCH(double, reach);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d::Zero(), 1.0}};
+    const SkinSolid solid(in, 1.0);
+    std::vector<SkinSample> samples = sampleSurface(solid, 1.0);
+    relaxSamples(solid, samples, kRepulsionRounds);
+    std::vector<Eigen::Vector3d> points;
+    for (const SkinSample &sample : samples)
+        points.push_back(sample.position);
+    const NeighbourLists neighbours = pivotNeighbours(samples, points, 1.3);
+    const std::vector<SkinFace> whole = pivotBall(samples, points, neighbours, solid, 1.3);
+    QVERIFY(verifyWatertight(points, whole, true));
+    QCOMPARE(whole.size(), 2 * points.size() - 4);
+
+    std::vector<SkinFace> kept;
+    for (const SkinFace &f : whole)
+        if (std::none_of(centres.begin(), centres.end(), [&](const Eigen::Vector3d &c) {
+                return std::any_of(f.begin(), f.end(), [&](int v) {
+                    return (points[size_t(v)] - c).norm() < reach;
+                });
+            }))
+            kept.push_back(f);
+    QVERIFY(kept.size() + 10 < whole.size());
+    QVERIFY(!verifyWatertight(points, kept, false));
+    const std::vector<SkinFace> made
+        = nereid::pivotIntoHoles(samples, points, neighbours, solid, 1.3, kept);
+    std::vector<SkinFace> faces = kept;
+    faces.insert(faces.end(), made.begin(), made.end());
+    QVERIFY(verifyWatertight(points, faces, true));
+    QCOMPARE(faces.size(), whole.size());
+}
+
+void TestSkinChecks::patchWhereOff_data()
+{
+    mendWhereOff_data();
+}
+
+// cutPatches() and pivotIntoHoles() mend a mesh where its measures found it beyond the bound, by
+// meshing it again there: on two balls meshed with their crease ring pushed out (as for
+// mendWhereOff()), holes are cut round the points beside the crease that the crease measure
+// found beyond 0.05, and the balls pivot into them over fresh samples of the solid, which lie in
+// the holes only, half their spacing clear of the faces kept. The faces that no corner puts near
+// a point stay as they were; holes the pivoting leaves are closed as after a pass, and the
+// surface is closed again. (Where the new faces cross, the build opens and closes them again as
+// after a pass, and its judge decides whether the patch brought the mesh nearer the solid: the
+// mendedMisses() rows.)
+void TestSkinChecks::patchWhereOff()
+{
+    QFETCH(int, segments);
+    QFETCH(double, push);
+    SkinSolid solid(twoOverlappingBalls(), 1.0);
+    TwoBalls two = twoBallsMeshed(segments, 12, push);
+    for (SkinSample &sample : two.samples) // the solid's normals (the crease ring's: its own)
+        sample.normal
+            = sample.kind == SampleKind::Crease
+                  ? Eigen::Vector3d(0, sample.position.y(), sample.position.z()).normalized()
+                  : sample.dir;
+    OffBound off{0.05, {}};
+    worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0, &off);
+    QVERIFY(!off.points.empty());
+
+    const PatchCut cut
+        = cutPatches(solid, two.samples, two.mesh.points, two.mesh.faces, off.points, 1.0);
+    QVERIFY(!cut.fresh.empty());
+    QVERIFY(cut.kept.size() < two.mesh.faces.size());
+    for (const SkinFace &f : cut.kept) // each kept face was there
+        QVERIFY(std::find(two.mesh.faces.begin(), two.mesh.faces.end(), f) != two.mesh.faces.end());
+    // The fresh samples lie on the solid (lifted a little) in the holes: the mesh's vertex
+    // nearest each is one no kept face uses.
+    std::vector<char> keptVertex(two.mesh.points.size(), 0);
+    for (const SkinFace &f : cut.kept)
+        for (int v : f)
+            keptVertex[size_t(v)] = 1;
+    for (const SkinSample &sample : cut.fresh) {
+        QVERIFY(std::abs(solid.distance(sample.position)) < 0.02);
+        size_t nearest = 0;
+        for (size_t v = 1; v < two.mesh.points.size(); ++v)
+            if ((two.mesh.points[v] - sample.position).squaredNorm()
+                < (two.mesh.points[nearest] - sample.position).squaredNorm())
+                nearest = v;
+        QVERIFY(!keptVertex[nearest]);
+        QVERIFY(distanceToFaces(sample.position, two.mesh.points, cut.kept)
+                >= 0.5 * sample.spacing);
+    }
+
+    std::vector<SkinSample> samples = two.samples;
+    samples.insert(samples.end(), cut.fresh.begin(), cut.fresh.end());
+    std::vector<Eigen::Vector3d> points, normals;
+    for (const SkinSample &sample : samples) {
+        points.push_back(sample.position);
+        normals.push_back(sample.normal);
+    }
+    const std::vector<SkinFace> made = nereid::pivotIntoHoles(
+        samples, points, pivotNeighbours(samples, points, 1.3), solid, 1.3, cut.kept);
+    QVERIFY(!made.empty());
+    std::vector<SkinFace> faces = cut.kept;
+    faces.insert(faces.end(), made.begin(), made.end());
+    // A stuck hole is closed round a centre put on the nearer ball's surface (off the other).
+    const auto onNearerBall = [](const Eigen::Vector3d &p) {
+        const Eigen::Vector3d centre(p.x() < 0 ? -0.6 : 0.6, 0, 0);
+        return Eigen::Vector3d(centre + (p - centre).normalized());
+    };
+    const HoleStats holes = closeHoles(points, faces, 8, &normals, {}, onNearerBall);
+    QCOMPARE(holes.unclosed, 0);
+    QCOMPARE(checkTopology(points.size(), faces).boundaryEdges, 0);
+}
+
 // A mesh of a ball of radius 1 at the origin linked to one of radius r1 at (3, 0, 0), with every
 // vertex on the solid: rings round the x axis along its outline (the big ball's arc, the cone's
 // straight side, the small ball's arc), `segments` round each, faces outward.
@@ -1331,6 +1463,12 @@ void TestSkinChecks::mendedMisses_data()
     // bridged a notch unseen by the build: 0.065 and 0.051 local radii.
     QTest::newRow("crease notch between vertices") << 1025 << 1 << 16 << false;
     QTest::newRow("crease notch beside a ball's seam") << 2354 << 2 << 6 << false;
+    // A mesh still beyond the bounds after the passes is meshed again round where it misses
+    // (cutPatches(), pivotIntoHoles()) before it is refined there: 0.081, 0.063 and 0.099 local
+    // radii before.
+    QTest::newRow("patch: pit among three cones") << 2455 << 3 << 16 << true;
+    QTest::newRow("patch: beside a flaring cone") << 2659 << 3 << 12 << true;
+    QTest::newRow("patch: crease of a thin cone") << 1097 << 1 << 10 << false;
 }
 
 // Creatures with independent radii whose mesh missed the bound on one side, by a
