@@ -493,11 +493,15 @@ SkinMesh buildSkin(const SkinInput &input,
     // A mesh still beyond the bounds after the passes is mended where it misses up to this many
     // times: each time meshed again round the points where it misses (a patch) and, if that
     // does not bring it nearer, refined there (refineWhereOff()). Meshes meeting every bound, of
-    // the creatures with independent radii: seeds 1300-1699 773 -> 784 of 800 and 0-99 196 -> 199
-    // of 200, against refining alone twice; and of 15 creatures of 60 balls each, 5 -> 11
-    // (refining first, then a patch: 10; patches alone: 7; two rounds instead of four: 1300-1499
-    // 395 -> 393 of 400).
+    // the creatures with independent radii: seeds 1300-1699 773 -> 785 of 800 and 0-99 196 -> 198
+    // of 200, against refining alone twice; and of 15 creatures of 60 balls each, 5 -> 11. (With
+    // the fresh samples chosen by their distance alone, refining first and then a patch met 10;
+    // patches alone 7; two rounds instead of four, 1300-1499 395 -> 393 of 400.)
     constexpr int kMends = 4;
+    // Where neither brings it nearer, a patch with holes this many times as wide: 1300-1699
+    // 785 -> 788 of 800, 0-99 198 of 200 either way, the 60-ball creatures 11 -> 12 of 15 (0.6
+    // times as wide: 11).
+    constexpr double kWiderPatch = 1.5;
     // A first pass that misses the bounds by at most this factor is mended before any other
     // pass: the eel's first pass misses by 0.6% (0.0503 local radii), and a mend took it from
     // 245 to 126 ms, 0.021 / 0.024 local radii off, where sampling again at 1.08 met the bound
@@ -649,7 +653,7 @@ SkinMesh buildSkin(const SkinInput &input,
     // and taken back otherwise.
     enum class Mend { Kept, TakenBack, Cancelled };
     enum class MendBy { Refining, Patching };
-    const auto mend = [&](std::size_t index, MendBy by) {
+    const auto mend = [&](std::size_t index, MendBy by, double reachFactor = 1) {
         Surface before = surface;
         std::vector<Eigen::Vector3d> beforePoints = points;
         const Verdict beforeVerdict = verdict;
@@ -678,7 +682,8 @@ SkinMesh buildSkin(const SkinInput &input,
                                       surface.faces,
                                       verdict.off,
                                       options.resolution,
-                                      cancel);
+                                      cancel,
+                                      reachFactor);
             out.timings.sampling += msSince(t0);
             if (isCancelled(cancel)) {
                 alpha = sampledAt;
@@ -836,6 +841,8 @@ SkinMesh buildSkin(const SkinInput &input,
         Mend outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching);
         if (outcome == Mend::TakenBack)
             outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Refining);
+        if (outcome == Mend::TakenBack)
+            outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching, kWiderPatch);
         if (outcome == Mend::Cancelled) {
             out.cancelled = true;
             return out;

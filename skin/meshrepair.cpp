@@ -74,7 +74,8 @@ PatchCut cutPatches(SkinSolid &solid,
                     const std::vector<SkinFace> &faces,
                     const std::vector<Eigen::Vector3d> &off,
                     double resolution,
-                    const std::atomic<bool> *cancel)
+                    const std::atomic<bool> *cancel,
+                    double reachFactor)
 {
     PatchCut out;
     if (off.empty() || faces.empty())
@@ -83,7 +84,7 @@ PatchCut cutPatches(SkinSolid &solid,
     const auto withinReach = [&](const Eigen::Vector3d &p, double spacing) {
         std::uint32_t nearest[1];
         double d2[1];
-        const double reach = kPatchReach * spacing;
+        const double reach = kPatchReach * reachFactor * spacing;
         return index.nearest(p, 1, nearest, d2) == 1 && d2[0] < reach * reach;
     };
     std::vector<char> cut(points.size(), 0);

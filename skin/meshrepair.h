@@ -37,7 +37,7 @@ struct PatchCut
     std::vector<SkinSample> fresh; // samples of the solid inside the holes
 };
 // Cuts a hole round each point of `off`: the faces with a corner within kPatchReach of its
-// spacings of one go. The solid is sampled again, finer near the points (sampleFinerNear(),
+// spacings of one go (times `reachFactor`). The solid is sampled again, finer near the points (sampleFinerNear(),
 // taken back after), and the samples inside the holes (nearer a vertex cut out than any kept)
 // and clear of the faces kept are the fresh ones. `samples` and `points` as for refineWhereOff(); empty if cancelled.
 PatchCut cutPatches(SkinSolid &solid,
@@ -46,6 +46,7 @@ PatchCut cutPatches(SkinSolid &solid,
                     const std::vector<SkinFace> &faces,
                     const std::vector<Eigen::Vector3d> &off,
                     double resolution,
-                    const std::atomic<bool> *cancel = nullptr);
+                    const std::atomic<bool> *cancel = nullptr,
+                    double reachFactor = 1);
 
 } // namespace nereid
