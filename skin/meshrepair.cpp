@@ -78,8 +78,10 @@ PatchCut cutPatches(SkinSolid &solid,
                     double reachFactor)
 {
     PatchCut out;
-    if (off.empty() || faces.empty())
+    if (off.empty() || faces.empty()) {
+        out.kept = faces;
         return out;
+    }
     const PointIndex index(off);
     const auto withinReach = [&](const Eigen::Vector3d &p, double spacing) {
         std::uint32_t nearest[1];

@@ -794,7 +794,7 @@ void TestSkinChecks::patchWhereOff_data()
 // a point stay as they were; holes the pivoting leaves are closed as after a pass, and the
 // surface is closed again. (Where the new faces cross, the build opens and closes them again as
 // after a pass, and its judge decides whether the patch brought the mesh nearer the solid: the
-// mendedMisses() rows.)
+// mendedMisses() rows.) Given no points, every face is kept.
 void TestSkinChecks::patchWhereOff()
 {
     QFETCH(int, segments);
@@ -810,6 +810,9 @@ void TestSkinChecks::patchWhereOff()
     worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0, &off);
     QVERIFY(!off.points.empty());
 
+    const PatchCut none = cutPatches(solid, two.samples, two.mesh.points, two.mesh.faces, {}, 1.0);
+    QCOMPARE(none.kept, two.mesh.faces);
+    QVERIFY(none.fresh.empty());
     const PatchCut cut
         = cutPatches(solid, two.samples, two.mesh.points, two.mesh.faces, off.points, 1.0);
     QVERIFY(!cut.fresh.empty());
