@@ -42,10 +42,12 @@ namespace {
 constexpr int kDefaultCreatures = 60;
 constexpr int kSplitCreatures = 12;
 constexpr int kIndependentCreatures = 30;
+constexpr int kLargeCreatures = 3; // about 16 s a mesh there
 #else
 constexpr int kDefaultCreatures = 200;
 constexpr int kSplitCreatures = 40;
 constexpr int kIndependentCreatures = 100;
+constexpr int kLargeCreatures = 6; // of 40 balls, about 1.4 s a mesh
 #endif
 
 struct Verdict
@@ -105,16 +107,18 @@ struct Summary
     std::array<int, 7> histogram{};
 };
 
-// Skins creatures first .. first + count - 1 at two poses each and checks every mesh.
+// Skins creatures first .. first + count - 1 at two poses each and checks every mesh; each has
+// `balls` balls, or 4 + i % 13 if that is 0.
 Summary runCreatures(int first,
                      int count,
-                     testing::RadiusSpread spread = testing::RadiusSpread::NearParent)
+                     testing::RadiusSpread spread = testing::RadiusSpread::NearParent,
+                     int balls = 0)
 {
     Summary sum;
     for (int i = first; i < first + count; ++i) {
         const auto shape = testing::CreatureShape(i % 4);
-        const testing::Creature cr
-            = testing::randomCreature(std::uint64_t(1000 + i), shape, 4 + i % 13, spread);
+        const testing::Creature cr = testing::randomCreature(
+            std::uint64_t(1000 + i), shape, balls > 0 ? balls : 4 + i % 13, spread);
         std::vector<testing::Creature> poses{cr};
         for (int k = 0; k < 8 && poses.size() < 2; ++k)
             if (auto other = testing::reposed(cr, std::uint64_t(77 * i + k), 30))
@@ -207,6 +211,7 @@ private slots:
     void randomCreatures();
     void independentRadii();
     void splitPivoting();
+    void largeCreatures();
 };
 
 // The exact point-to-mesh distance the solid -> mesh side relies on: against every face, for
@@ -404,6 +409,36 @@ void TestSkinProperties::splitPivoting()
     QCOMPARE(sum.watertight, sum.meshes);
     QVERIFY(sum.meshes - sum.failures >= 0.65 * sum.meshes);
     QVERIFY(sum.worstMesh <= 0.5 && sum.worstSolid <= 0.5);
+}
+
+// Creatures of 40 balls with independent radii, larger than the others: surfaces that miss the
+// bounds at several places in a pass. Every mesh must hold what every mesh holds, and at least
+// half meet the bounds too (the build mends them in patches: 4 of these 6 meet them, 2 of the
+// first 3 that AddressSanitizer's run skins; at 30 balls 38 of 40 builds did, at 60 12 of 15).
+// Their second pose is rarely clear of collisions, so most have one.
+void TestSkinProperties::largeCreatures()
+{
+    const int count = qEnvironmentVariableIsSet("NEREID_SKIN_CREATURES")
+                          ? qEnvironmentVariableIntValue("NEREID_SKIN_CREATURES")
+                          : kLargeCreatures;
+    const Summary sum = runCreatures(3000, count, testing::RadiusSpread::Independent, 40);
+    qInfo("large creatures: %d meshes, watertight %d, meeting every property %d, worst Hausdorff "
+          "%.4f / %.4f, smallest angle %.2f deg, %.0f ms a mesh",
+          sum.meshes,
+          sum.watertight,
+          sum.meshes - sum.failures,
+          sum.worstMesh,
+          sum.worstSolid,
+          sum.minAngle,
+          sum.totalMs / std::max(1, sum.meshes));
+    QCOMPARE(sum.unposed, 0);
+    QCOMPARE(sum.lies, 0);
+    QCOMPARE(sum.volumeMisses, 0);
+    QCOMPARE(sum.alphaOutOfRange, 0);
+    QCOMPARE(sum.watertight, sum.meshes);
+    QVERIFY(sum.meshes >= count);
+    QVERIFY(sum.meshes - sum.failures >= 0.5 * sum.meshes);
+    QVERIFY(sum.worstMesh <= 0.3 && sum.worstSolid <= 0.3);
 }
 
 QTEST_GUILESS_MAIN(TestSkinProperties)
