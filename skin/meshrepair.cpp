@@ -99,13 +99,10 @@ PatchCut cutPatches(SkinSolid &solid,
             for (int v : f)
                 keptVertex[size_t(v)] = 1;
         }
-    std::vector<double> detail(size_t(solid.primitiveCount()));
-    for (int prim = 0; prim < solid.primitiveCount(); ++prim)
-        detail[size_t(prim)] = solid.detail(prim);
+    std::vector<float> details = solid.details();
     sampleFinerNear(solid, off);
     std::vector<SkinSample> fresh = sampleSurface(solid, resolution, cancel);
-    for (int prim = 0; prim < solid.primitiveCount(); ++prim)
-        solid.setDetail(prim, detail[size_t(prim)]);
+    solid.setDetails(std::move(details));
     if (cancel && cancel->load(std::memory_order_relaxed))
         return {};
     relaxSamples(solid, fresh, kRepulsionRounds);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace nereid {
@@ -32,6 +33,9 @@ public:
         return m_detail.empty() ? 1.0 : double(m_detail[size_t(prim)]);
     }
     void setDetail(int prim, double detail);
+    // Every primitive's detail at once, to be given back by setDetails() (empty while all are 1).
+    const std::vector<float> &details() const { return m_detail; }
+    void setDetails(std::vector<float> details) { m_detail = std::move(details); }
     int ballCount() const { return int(m_balls.size()); }
     bool isCone(int prim) const { return prim >= ballCount(); }
     // The two balls of a cone primitive (or the ball twice).
