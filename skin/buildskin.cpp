@@ -573,53 +573,54 @@ SkinMesh buildSkin(const SkinInput &input,
         });
         collapseSlivers(points, surface.faces, kCollapseAngle);
         dropUnusedVertices(surface.samples, points, surface.faces);
-        // The verdict's topology first. Where it holds, the OpenMesh mesh is filled on a thread
-        // of its own while the self-intersection search runs (the search spends a third of its
-        // time on one core); it is the output if this pass's mesh is the one returned.
-        out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
-        forgetFilled();
-        // How far it strays from the solid is measured beside the search too: its vertices and
-        // faces' centres off the solid, how far it passes from the solid beside its creases
-        // (where it may cut across a valley) and from the wide ends of flaring cones (where thin
-        // cones leave a big ball together: the eel at resolution 0.5 met its bound on 4 of 10
-        // frames without that measure, 10 with it) on that thread, how far it passes from the
-        // samples of the solid no face uses on this one, after the search, with its thinnest
-        // triangle.
+        // The verdict's topology first. Where it holds, how far the mesh misses the issue's
+        // bounds: its vertices and faces' centres off the solid (on every core); then, handed
+        // out to the cores as they come free, the self-intersection search, after it how far the
+        // mesh passes from the samples of the solid no face uses and its thinnest triangle, the
+        // OpenMesh mesh (the output if this pass's mesh is the one returned), and in parts how
+        // far the mesh passes from the solid beside its creases (where it may cut across a
+        // valley); last, how far it passes from the wide ends of flaring cones (where thin cones
+        // leave a big ball together: the eel at resolution 0.5 met its bound on 4 of 10 frames
+        // without that measure, 10 with it).
         // Together they say how far it misses the bounds (boundsMiss(); the angle counts
         // too since with it seeds 300-1299 meeting both went 1 776 -> 1 779 of 1 792, none left
         // under 5 degrees where a cap of 0.7 was, and independent radii 0-399 662 -> 669 of 715).
         // They also keep the points where the mesh misses the bound (for the detail pass).
+        out.watertight = surface.ok && verifyWatertight(points, surface.faces, false);
+        forgetFilled();
         double strays = 0, missed = 0, minAngle = 0;
         const double bound = standOffBoundAt(options.resolution);
         OffBound offThere{bound, {}}, offHere{bound, {}};
-        const auto measureThere = [&](int threads) {
+        if (out.watertight) {
+            strays = worstStandOff(solid, points, surface.faces, &offThere);
             std::optional<FaceGrid> grid; // shared by the two measures beside the creases
-            strays = worstCreaseGap(solid,
-                                    surface.samples,
-                                    points,
-                                    surface.faces,
-                                    worstStandOff(solid, points, surface.faces, threads, &offThere),
-                                    &offThere,
-                                    &grid);
+            CreaseGapMeasure creases(solid, surface.samples, points, surface.faces, &grid);
+            const std::size_t parts = creases.partCount();
+            std::vector<double> creaseGap(parts, strays);
+            std::vector<OffBound> creaseOff(parts, OffBound{bound, {}});
+            const bool search = options.checkSelfIntersections;
+            parallelTasks(2 + parts, [&](std::size_t task, int) {
+                if (task == 0) {
+                    if (search)
+                        out.watertight = findSelfIntersections(points, surface.faces, 1).empty();
+                    missed
+                        = worstMissedSample(solid, surface.missed, points, surface.faces, &offHere);
+                    minAngle = smallestAngleDegrees(points, surface.faces);
+                } else if (task == 1) {
+                    if (search)
+                        filled = fillOutput(out.mesh, surface, points, true);
+                } else {
+                    const std::size_t part = task - 2;
+                    creaseGap[part] = creases.measure(part, strays, &creaseOff[part]);
+                }
+            });
+            for (std::size_t part = 0; part < parts; ++part) {
+                strays = std::max(strays, creaseGap[part]);
+                offThere.points.insert(offThere.points.end(),
+                                       creaseOff[part].points.begin(),
+                                       creaseOff[part].points.end());
+            }
             strays = worstFlaringConeGap(solid, points, surface.faces, strays, &offThere, &grid);
-        };
-        const auto measureHere = [&] {
-            missed = worstMissedSample(solid, surface.missed, points, surface.faces, &offHere);
-            minAngle = smallestAngleDegrees(points, surface.faces);
-        };
-        if (out.watertight && options.checkSelfIntersections) {
-            runSideBySide(
-                [&] {
-                    filled = fillOutput(out.mesh, surface, points, true);
-                    measureThere(1);
-                },
-                [&] {
-                    out.watertight = findSelfIntersections(points, surface.faces, 1).empty();
-                    measureHere();
-                });
-        } else if (out.watertight) {
-            measureThere(0);
-            measureHere();
         }
         double standOff = std::max(strays, missed);
         if (debug)

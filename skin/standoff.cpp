@@ -24,18 +24,20 @@ constexpr std::size_t kChunk = 8192;
 constexpr std::size_t kMostMissed = 64;
 constexpr std::size_t kMostMissedAsked = 4 * kMostMissed;
 
-// Where worstCreaseGap() asks, in spacings of the crease vertex: along the crease (either way;
-// the crease points are 0.7 spacings apart), and across it on each primitive's surface. Along
-// the crease it catches most (independent radii 0-199, meshes meeting every bound: 319 of 355
-// without the measure, 326 with one point each way at 0.35, 334 with these two; across alone
-// made no difference).
-constexpr double kAlongCrease[] = {0.2, 0.4};
+// Where worstCreaseGap() asks, in spacings of the crease vertex: along the crease in steps of
+// kWalkStep, at least kLeastWalk either way and on to the next crease vertex, at most kMostWalk
+// (the crease points are sampled 0.7 spacings apart, but a mesh may keep fewer of them), and at
+// each step across it on each primitive's surface. Asked only 0.2 and 0.4 along either way and
+// across at the vertex and half way to the next crease point, it left gaps between sparse crease
+// vertices unseen: meshes meeting every bound went 788 -> 794 of 800 with the walk (independent
+// radii 1300-1699), 198 -> 199 of 200 (0-99), and 195 -> 197 of 197 (the built-in creatures'
+// frames from scratch); the 60-ball creatures 12 -> 9 of 15 (their mends go other ways).
+constexpr double kWalkStep = 0.2;
+constexpr double kLeastWalk = 0.4;
+constexpr double kMostWalk = 3;
 constexpr double kAcrossCrease[] = {0.2, 0.4};
-// And beside the crease half way to the next crease point, either way: the notches between two
-// crease vertices lie there (independent radii 0-99 and 1300-1699, meshes meeting every bound:
-// 964 -> 969 of 1000, none lost; both across steps there, 967; at 0.2 across, 965).
-constexpr double kBesideAlong = 0.35;
-constexpr double kBesideAcross = 0.3;
+// Crease vertices per part of CreaseGapMeasure.
+constexpr std::size_t kCreasePart = 128;
 // Newton steps that bring a point across the crease onto its primitive's surface.
 constexpr int kOntoSurfaceSteps = 2;
 
@@ -86,7 +88,6 @@ std::vector<Eigen::Vector3d> pointsInUse(const std::vector<Eigen::Vector3d> &poi
 double worstStandOff(const SkinSolid &solid,
                      const std::vector<Eigen::Vector3d> &points,
                      const std::vector<SkinFace> &faces,
-                     int threads,
                      OffBound *off)
 {
     // The vertices the faces use, then the faces' centres.
@@ -96,10 +97,7 @@ double worstStandOff(const SkinSolid &solid,
     const auto threadCount = static_cast<std::size_t>(skinThreads());
     std::vector<double> worst(threadCount, 0.0);
     std::vector<std::vector<Eigen::Vector3d>> beyond(threadCount);
-    // With `threads` set, chunks of at least that share of the points: no more chunks than that.
-    const std::size_t least
-        = threads > 0 ? std::max(kChunk, asked.size() / std::size_t(threads)) : kChunk;
-    parallelChunks(asked.size(), least, [&](std::size_t begin, std::size_t end, int chunk) {
+    parallelChunks(asked.size(), kChunk, [&](std::size_t begin, std::size_t end, int chunk) {
         double w = 0;
         for (std::size_t i = begin; i < end; ++i) {
             double radius = 0;
@@ -206,54 +204,132 @@ double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinFace> &faces,
                       double floor,
                       OffBound *off,
-                      std::optional<FaceGrid> *sharedGrid)
+                      std::optional<FaceGrid> *grid)
 {
-    // The faces' grid, built when a point is first not near its vertex's faces.
-    std::optional<FaceGrid> ownGrid;
-    std::optional<FaceGrid> &grid = sharedGrid ? *sharedGrid : ownGrid;
+    CreaseGapMeasure measure(solid, samples, points, faces, grid);
+    double worst = floor;
+    for (std::size_t part = 0; part < measure.partCount(); ++part)
+        worst = measure.measure(part, worst, off);
+    return worst;
+}
+
+CreaseGapMeasure::CreaseGapMeasure(const SkinSolid &solid,
+                                   const std::vector<SkinSample> &samples,
+                                   const std::vector<Eigen::Vector3d> &points,
+                                   const std::vector<SkinFace> &faces,
+                                   std::optional<FaceGrid> *grid)
+    : m_solid(solid)
+    , m_samples(samples)
+    , m_points(points)
+    , m_faces(faces)
+    , m_grid(grid ? *grid : m_ownGrid)
+{
     // Each vertex's faces (counting sort).
-    std::vector<std::uint32_t> first(points.size() + 1, 0);
+    m_first.assign(points.size() + 1, 0);
     for (const SkinFace &f : faces)
         for (int v : f)
-            ++first[size_t(v) + 1];
+            ++m_first[size_t(v) + 1];
     for (std::size_t v = 0; v < points.size(); ++v)
-        first[v + 1] += first[v];
-    std::vector<std::uint32_t> fan(first.back());
-    {
-        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-        for (std::size_t f = 0; f < faces.size(); ++f)
-            for (int v : faces[f])
-                fan[fill[size_t(v)]++] = std::uint32_t(f);
-    }
-    double worst = floor;
+        m_first[v + 1] += m_first[v];
+    m_fan.resize(m_first.back());
+    std::vector<std::uint32_t> fill(m_first.begin(), m_first.end() - 1);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+        for (int v : faces[f])
+            m_fan[fill[size_t(v)]++] = std::uint32_t(f);
     for (std::size_t v = 0; v < points.size() && v < samples.size(); ++v) {
         const SkinSample &s = samples[v];
-        if (first[v] == first[v + 1] || s.kind != SampleKind::Crease)
-            continue;
+        if (m_first[v] != m_first[v + 1] && s.kind == SampleKind::Crease)
+            m_creaseVertices.emplace_back(
+                (std::uint64_t(std::uint32_t(std::min(s.prim, s.prim2))) << 32)
+                    | std::uint32_t(std::max(s.prim, s.prim2)),
+                std::uint32_t(v));
+    }
+    std::sort(m_creaseVertices.begin(), m_creaseVertices.end());
+}
+
+std::size_t CreaseGapMeasure::partCount() const
+{
+    return (m_creaseVertices.size() + kCreasePart - 1) / kCreasePart;
+}
+
+bool CreaseGapMeasure::nearestFace(const Eigen::Vector3d &q,
+                                   const Eigen::Vector3d &n,
+                                   double *distance)
+{
+    const std::lock_guard<std::mutex> lock(m_gridLock);
+    if (!m_grid)
+        m_grid.emplace(m_points, m_faces, FaceGrid::typicalCell(m_points, m_faces));
+    return m_grid->nearestFace(q, n, distance) >= 0;
+}
+
+double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
+{
+    const SkinSolid &solid = m_solid;
+    const std::vector<Eigen::Vector3d> &points = m_points;
+    double worst = floor;
+    const auto begin = m_creaseVertices.begin() + long(part * kCreasePart);
+    const auto end = m_creaseVertices.begin()
+                     + long(std::min(m_creaseVertices.size(), (part + 1) * kCreasePart));
+    for (auto it = begin; it != end; ++it) {
+        const std::size_t v = it->second;
+        const SkinSample &s = m_samples[v];
+        const auto sameCrease
+            = std::equal_range(m_creaseVertices.begin(),
+                               m_creaseVertices.end(),
+                               std::pair<std::uint64_t, std::uint32_t>{it->first, 0},
+                               [](const auto &x, const auto &y) { return x.first < y.first; });
+        // Is q nearer another crease vertex of these primitives than v?
+        const auto nearerAnother = [&](const Eigen::Vector3d &q) {
+            const double own = (q - points[v]).squaredNorm();
+            return std::any_of(sameCrease.first, sameCrease.second, [&](const auto &other) {
+                return other.second != v && (q - points[other.second]).squaredNorm() < own;
+            });
+        };
         const Eigen::Vector3d &p = points[v];
         const int prims[2] = {s.prim, s.prim2};
         // The local radius beside the crease is at least the smaller primitive's.
         const double least
             = std::min(solid.primitiveRadius(prims[0]), solid.primitiveRadius(prims[1]));
-        // The mesh's distance from q, a point of the solid's surface with outward normal n,
-        // unless another primitive covers q. The faces of v first: a point they pass within
-        // `worst` of cannot make it worse.
+        // The mesh's distance from q, a point of the solid's surface with outward normal n, in
+        // `radius` (the local radius at q where 0), unless another primitive covers q. The
+        // faces of v first: a point they pass within `worst` of cannot make it worse.
         const auto ask = [&](const Eigen::Vector3d &q, const Eigen::Vector3d &n, double radius) {
             // Collecting, every point beyond the bound is wanted, not only the worst.
             const double enough = off ? std::min(worst, off->bound) : worst;
             const double enough2 = enough * least * enough * least;
-            for (std::uint32_t k = first[v]; k < first[v + 1]; ++k) {
-                const SkinFace &t = faces[fan[k]];
+            for (std::uint32_t k = m_first[v]; k < m_first[v + 1]; ++k) {
+                const SkinFace &t = m_faces[m_fan[k]];
                 const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
                                       &c = points[size_t(t[2])];
                 if ((nearestOnTriangle(q, a, b, c) - q).squaredNorm() <= enough2)
                     return;
             }
-            if (solid.distance(q) < -1e-9 * s.spacing)
+            double local = 0;
+            if (solid.distance(q, &local) < -1e-9 * s.spacing)
                 return;
-            if (!grid)
-                grid.emplace(points, faces, FaceGrid::typicalCell(points, faces));
-            measureAgainstFaces(*grid, q, n, radius, worst, off);
+            double distance = 0;
+            if (!nearestFace(q, n, &distance))
+                return;
+            const double r = radius > 0 ? radius : local;
+            const double e = r > 0 ? distance / r : std::numeric_limits<double>::infinity();
+            worst = std::max(worst, e);
+            if (off && e > off->bound)
+                off->points.push_back(q);
+        };
+        // At x on the crease (the two primitives' outward normals there in n): across it on
+        // each primitive's surface, away from the other primitive (out of it).
+        const auto askAcross = [&](const Eigen::Vector3d &x, const Eigen::Vector3d(&n)[2]) {
+            for (int k = 0; k < 2; ++k) {
+                const Eigen::Vector3d &own = n[k], &other = n[1 - k];
+                const Eigen::Vector3d away = (other - other.dot(own) * own).normalized();
+                for (const double step : kAcrossCrease) {
+                    Eigen::Vector3d q = x + step * s.spacing * away;
+                    Eigen::Vector3d normal = own;
+                    for (int i = 0; i < kOntoSurfaceSteps; ++i)
+                        q -= solid.primitiveDistance(prims[k], q, &normal) * normal;
+                    ask(q, normal, 0);
+                }
+            }
         };
         Eigen::Vector3d normal[2];
         for (int k = 0; k < 2; ++k)
@@ -261,29 +337,29 @@ double worstCreaseGap(const SkinSolid &solid,
         const Eigen::Vector3d along = normal[0].cross(normal[1]); // the crease's direction
         if (along.norm() < 1e-6)
             continue; // the two surfaces are tangent here: no valley
-        const Eigen::Vector3d tangent = along.normalized();
-        const Eigen::Vector3d valley = (normal[0] + normal[1]).normalized();
-        for (const double step : kAlongCrease)
-            for (const double sign : {-1.0, 1.0}) {
-                Eigen::Vector3d q = p + sign * step * s.spacing * tangent;
-                if (projectToCrease(solid, prims[0], prims[1], q, s.spacing))
-                    ask(q, valley, least);
+        askAcross(p, normal);
+        // Along the crease either way, in steps, until the point is nearer another crease
+        // vertex of the same two primitives (whose walk goes on from there), another primitive
+        // covers it, or the walk has gone kMostWalk spacings.
+        for (const double sign : {-1.0, 1.0}) {
+            Eigen::Vector3d q = p, direction = sign * along.normalized();
+            for (int step = 1; step * kWalkStep <= kMostWalk; ++step) {
+                Eigen::Vector3d next = q + kWalkStep * s.spacing * direction;
+                if (!projectToCrease(solid, prims[0], prims[1], next, s.spacing)
+                    || (step * kWalkStep > kLeastWalk && nearerAnother(next)))
+                    break;
+                Eigen::Vector3d n[2];
+                for (int k = 0; k < 2; ++k)
+                    solid.primitiveDistance(prims[k], next, &n[k]);
+                const Eigen::Vector3d onward = n[0].cross(n[1]);
+                if (onward.norm() < 1e-6 || solid.distance(next) < -1e-9 * s.spacing)
+                    break;
+                ask(next, (n[0] + n[1]).normalized(), least);
+                askAcross(next, n);
+                direction = onward.dot(direction) >= 0 ? onward.normalized()
+                                                       : Eigen::Vector3d(-onward.normalized());
+                q = next;
             }
-        for (int k = 0; k < 2; ++k) {
-            // Away from the other primitive along this one's surface: out of it.
-            const Eigen::Vector3d &own = normal[k], &other = normal[1 - k];
-            const Eigen::Vector3d away = (other - other.dot(own) * own).normalized();
-            const auto askOnSurface = [&](Eigen::Vector3d q) {
-                Eigen::Vector3d n = own;
-                for (int i = 0; i < kOntoSurfaceSteps; ++i)
-                    q -= solid.primitiveDistance(prims[k], q, &n) * n;
-                ask(q, n, solid.localRadius(q));
-            };
-            for (const double step : kAcrossCrease)
-                askOnSurface(p + step * s.spacing * away);
-            for (const double sign : {-1.0, 1.0})
-                askOnSurface(p + kBesideAcross * s.spacing * away
-                             + sign * kBesideAlong * s.spacing * tangent);
         }
     }
     return worst;

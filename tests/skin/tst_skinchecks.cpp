@@ -29,6 +29,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 using namespace nereid;
 using ThreeBalls = std::array<SkinBall, 3>;
@@ -84,6 +85,9 @@ private slots:
     void sampleRadiusOnCreases();
     void creaseGap_data();
     void creaseGap();
+    void creaseGapBetweenSparseVertices_data();
+    void creaseGapBetweenSparseVertices();
+    void creaseGapInParts();
     void mendWhereOff_data();
     void mendWhereOff();
     void pivotIntoHoles_data();
@@ -413,7 +417,7 @@ void TestSkinChecks::standOff()
         for (const Eigen::Vector3d &p : asked)
             beyond += std::abs(p.norm() - 2) / 2 > bound ? 1 : 0;
         OffBound off{bound, {}};
-        QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces, 0, &off), expected);
+        QCOMPARE(worstStandOff(solid, sphere.points, sphere.faces, &off), expected);
         QCOMPARE(off.points.size(), beyond);
         for (const Eigen::Vector3d &p : off.points)
             QVERIFY(std::abs(p.norm() - 2) / 2 > bound);
@@ -655,8 +659,9 @@ void TestSkinChecks::creaseGap_data()
 }
 
 // worstCreaseGap() measures the solid beside its creases against the mesh: on two overlapping
-// unit balls meshed with their crease ring on the crease, only the chords' sag (under 1% of the
-// radius); with the ring pushed out, the mesh bridges the valley as a ridge, and the crease lies
+// unit balls meshed with their crease ring on the crease, only the faces' sag (at most that of
+// the balls' widest ring round the axis, 1 - cos(pi / segments), and that of 12 rings from the
+// pole to the crease, 1 - cos(acos(-0.6) / 24), together); with the ring pushed out, the mesh bridges the valley as a ridge, and the crease lies
 // under the ridge by the push, less the sag of the ridge's edges between the probes (the unit
 // balls' local radius is 1). A floor above the gap is returned as it is.
 void TestSkinChecks::creaseGap()
@@ -668,7 +673,9 @@ void TestSkinChecks::creaseGap()
     QVERIFY(verifyWatertight(two.mesh.points, two.mesh.faces, true));
     const double gap = worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces);
     if (push == 0) {
-        QVERIFY2(gap < 0.01, qPrintable(QString::number(gap)));
+        const double sag
+            = 2 - std::cos(std::numbers::pi / segments) - std::cos(std::acos(-0.6) / 24);
+        QVERIFY2(gap < sag, qPrintable(QStringLiteral("%1, sag %2").arg(gap).arg(sag)));
     } else {
         QVERIFY2(gap > 0.9 * push && gap <= push, qPrintable(QString::number(gap)));
     }
@@ -684,6 +691,76 @@ void TestSkinChecks::creaseGap()
         const double nearest = distanceToFaces(q, two.mesh.points, two.mesh.faces);
         QVERIFY2(nearest > 0.05 * 0.999, qPrintable(QString::number(nearest)));
     }
+}
+
+void TestSkinChecks::creaseGapBetweenSparseVertices_data()
+{
+    QTest::addColumn<int>("segments");
+    QTest::addColumn<double>("apart"); // the crease vertices, in their samples' spacings
+    QTest::newRow("8 segments, vertices a spacing apart") << 8 << 1.0;
+    QTest::newRow("8 segments, vertices 3 spacings apart") << 8 << 3.0;
+    QTest::newRow("12 segments, vertices 5 spacings apart") << 12 << 5.0;
+}
+
+// A mesh may keep fewer crease vertices than its spacing says (pivoting passed some over, or a
+// sliver's collapse took them out): worstCreaseGap() walks along the crease from each crease
+// vertex until nearer the next, so it finds the chord's sag half way between them. On two
+// overlapping unit balls whose crease ring (radius 0.8) is meshed with n segments, that sag is
+// 0.8 (1 - cos(pi / n)); the faces beside the crease sag no more than the balls' widest ring
+// does, 1 - cos(pi / n).
+void TestSkinChecks::creaseGapBetweenSparseVertices()
+{
+    QFETCH(int, segments);
+    QFETCH(double, apart);
+    const SkinSolid solid(twoOverlappingBalls(), 1.0);
+    TwoBalls two = twoBallsMeshed(segments, 12, 0);
+    for (SkinSample &s : two.samples)
+        s.spacing /= apart;
+    const double sag = 0.8 * (1 - std::cos(std::numbers::pi / segments));
+    const double gap = worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces);
+    QVERIFY2(gap > 0.95 * sag && gap <= (1 - std::cos(std::numbers::pi / segments)),
+             qPrintable(QStringLiteral("%1 against a sag of %2").arg(gap).arg(sag)));
+}
+
+// CreaseGapMeasure's parts, measured in any order or side by side, give worstCreaseGap()'s worst
+// and its points beyond the bound, in the same order: on two balls whose crease ring of 400
+// vertices (several parts) is pushed out a little, more in some places than others.
+void TestSkinChecks::creaseGapInParts()
+{
+    const SkinSolid solid(twoOverlappingBalls(), 1.0);
+    TwoBalls two = twoBallsMeshed(400, 12, 0);
+    for (size_t v = 0; v < two.samples.size(); ++v)
+        if (two.samples[v].kind == SampleKind::Crease)
+            two.mesh.points[v] *= 1 + 0.1 * std::max(0.0, std::sin(0.05 * double(v)));
+    OffBound serialOff{0.05, {}};
+    const double serial
+        = worstCreaseGap(solid, two.samples, two.mesh.points, two.mesh.faces, 0, &serialOff);
+    QVERIFY(serial > 0.05);
+    QVERIFY(!serialOff.points.empty());
+
+    CreaseGapMeasure measure(solid, two.samples, two.mesh.points, two.mesh.faces);
+    const size_t parts = measure.partCount();
+    QVERIFY(parts > 2);
+    std::vector<double> worst(parts, 0);
+    std::vector<OffBound> off(parts, OffBound{0.05, {}});
+    std::vector<std::thread> threads;
+    // The parts from last to first, two at a time.
+    for (size_t k = 0; k < parts; ++k) {
+        const size_t part = parts - 1 - k;
+        threads.emplace_back([&, part] { worst[part] = measure.measure(part, 0, &off[part]); });
+        if (threads.size() == 2) {
+            for (std::thread &t : threads)
+                t.join();
+            threads.clear();
+        }
+    }
+    for (std::thread &t : threads)
+        t.join();
+    std::vector<Eigen::Vector3d> points;
+    for (const OffBound &o : off)
+        points.insert(points.end(), o.points.begin(), o.points.end());
+    QCOMPARE(*std::max_element(worst.begin(), worst.end()), serial);
+    QCOMPARE(points, serialOff.points);
 }
 
 void TestSkinChecks::mendWhereOff_data()
@@ -1472,6 +1549,11 @@ void TestSkinChecks::mendedMisses_data()
     QTest::newRow("patch: pit among three cones") << 2455 << 3 << 16 << true;
     QTest::newRow("patch: beside a flaring cone") << 2659 << 3 << 12 << true;
     QTest::newRow("patch: crease of a thin cone") << 1097 << 1 << 10 << false;
+    // worstCreaseGap() walks along the crease to the next crease vertex: the mesh cut across
+    // the valley between two crease vertices far apart, unseen by the build (0.078 and 0.077
+    // local radii).
+    QTest::newRow("crease gap between sparse vertices") << 5081 << 1 << 15 << false;
+    QTest::newRow("crease gap by a flaring cone") << 1581 << 1 << 12 << false;
 }
 
 // Creatures with independent radii whose mesh missed the bound on one side, by a
