@@ -270,6 +270,7 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
     const auto begin = m_creaseVertices.begin() + long(part * kCreasePart);
     const auto end = m_creaseVertices.begin()
                      + long(std::min(m_creaseVertices.size(), (part + 1) * kCreasePart));
+    std::vector<std::uint32_t> others; // the crease vertices near v's walk
     for (auto it = begin; it != end; ++it) {
         const std::size_t v = it->second;
         const SkinSample &s = m_samples[v];
@@ -278,11 +279,18 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                                m_creaseVertices.end(),
                                std::pair<std::uint64_t, std::uint32_t>{it->first, 0},
                                [](const auto &x, const auto &y) { return x.first < y.first; });
-        // Is q nearer another crease vertex of these primitives than v?
+        // Is q nearer another crease vertex of these primitives than v? Of those, only the ones
+        // within twice the walk of v can be: q is within the walk of v.
+        const double within = 2 * kMostWalk * s.spacing;
+        others.clear();
+        for (auto other = sameCrease.first; other != sameCrease.second; ++other)
+            if (other->second != v
+                && (points[other->second] - points[v]).squaredNorm() < within * within)
+                others.push_back(other->second);
         const auto nearerAnother = [&](const Eigen::Vector3d &q) {
             const double own = (q - points[v]).squaredNorm();
-            return std::any_of(sameCrease.first, sameCrease.second, [&](const auto &other) {
-                return other.second != v && (q - points[other.second]).squaredNorm() < own;
+            return std::any_of(others.begin(), others.end(), [&](std::uint32_t other) {
+                return (q - points[other]).squaredNorm() < own;
             });
         };
         const Eigen::Vector3d &p = points[v];

@@ -14,6 +14,7 @@
 #include "skin/sampling.h"
 #include "skin/solid.h"
 #include "skin/solidvolume.h"
+#include "skin/standoff.h"
 #include "skin/volumesearch.h"
 
 #include "model/documentio.h"
@@ -195,6 +196,22 @@ void BM_Checks(benchmark::State &state)
     state.counters["faces"] = double(p.finalFaces.size());
 }
 
+// The measures of how far a pass's mesh misses the distance bound (on the pivoted octopus): its
+// vertices' and faces' distances from the solid, and the solid's beside its creases.
+void BM_StandOff(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(worstStandOff(p.solid, p.points, p.faces));
+}
+
+void BM_CreaseGap(benchmark::State &state)
+{
+    const Prepared &p = prepared();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(worstCreaseGap(p.solid, p.samples, p.points, p.faces));
+}
+
 // The reference checks of meshchecks.h (the tests' oracle), for comparison.
 void BM_ChecksReference(benchmark::State &state)
 {
@@ -306,6 +323,8 @@ BENCHMARK(BM_VolumeSearch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlphaEstimate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Checks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChecksReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StandOff)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CreaseGap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersections)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopus)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildSkinOctopusCold)->Unit(benchmark::kMillisecond);
