@@ -37,6 +37,7 @@ add_library(nereid_skin STATIC
     standoff.cpp standoff.h
     unionfind.h
     volumesearch.cpp volumesearch.h
+    workerpool.cpp workerpool.h
 )
 target_link_libraries(nereid_skin PUBLIC nereid_options nereid_model Qt6::Core Qt6::Concurrent Eigen3::Eigen
                       OpenMeshCore Threads::Threads)

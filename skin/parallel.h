@@ -1,11 +1,11 @@
 #pragma once
 
+#include "skin/workerpool.h"
+
 #include <algorithm>
-#include <atomic>
 #include <cstddef>
 #include <cstdlib>
 #include <thread>
-#include <vector>
 
 namespace nereid {
 
@@ -24,8 +24,21 @@ inline int skinThreads()
     return threads;
 }
 
+// Runs task(t, worker) for t in [0, count) on up to `participants` threads: see runOnWorkers().
+template<typename Task>
+void runTasks(std::size_t count, int participants, Task &task)
+{
+    runOnWorkers(
+        count,
+        participants,
+        [](void *context, std::size_t t, int worker) {
+            (*static_cast<Task *>(context))(t, worker);
+        },
+        &task);
+}
+
 // Runs body(begin, end, chunk) over [0, n) cut into contiguous chunks, one per thread, with at
-// least minChunk items each; the calling thread takes chunk 0 and returns when all are done.
+// least minChunk items each; the calling thread takes a chunk too and returns when all are done.
 // Chunks never overlap, so a body that writes only items of its own range needs no locking.
 // Returns the number of chunks used.
 template<typename Body>
@@ -37,20 +50,15 @@ int parallelChunks(std::size_t n, std::size_t minChunk, Body &&body)
         body(std::size_t(0), n, 0);
         return 1;
     }
-    const auto bound = [&](int c) { return n * std::size_t(c) / std::size_t(chunks); };
-    std::vector<std::thread> workers;
-    workers.reserve(std::size_t(chunks - 1));
-    for (int c = 1; c < chunks; ++c)
-        workers.emplace_back([&body, &bound, c] { body(bound(c), bound(c + 1), c); });
-    body(bound(0), bound(1), 0);
-    for (auto &w : workers)
-        w.join();
+    const auto bound = [&](std::size_t c) { return n * c / std::size_t(chunks); };
+    auto task = [&](std::size_t c, int) { body(bound(c), bound(c + 1), int(c)); };
+    runTasks(std::size_t(chunks), chunks, task);
     return chunks;
 }
 
 // Runs body(task, worker) for every task in [0, count), handing the tasks out one by one to up
-// to skinThreads() workers (worker 0 is the calling thread), for work of uneven size.
-// Returns the number of workers used.
+// to skinThreads() workers (worker 0 is the calling thread; each worker number is one thread's
+// at a time), for work of uneven size. Returns the number of workers it may have used.
 template<typename Body>
 int parallelTasks(std::size_t count, Body &&body)
 {
@@ -60,19 +68,8 @@ int parallelTasks(std::size_t count, Body &&body)
             body(t, 0);
         return 1;
     }
-    std::atomic<std::size_t> next{0};
-    const auto run = [&](int worker) {
-        for (std::size_t t = next.fetch_add(1, std::memory_order_relaxed); t < count;
-             t = next.fetch_add(1, std::memory_order_relaxed))
-            body(t, worker);
-    };
-    std::vector<std::thread> threads;
-    threads.reserve(std::size_t(workers - 1));
-    for (int w = 1; w < workers; ++w)
-        threads.emplace_back(run, w);
-    run(0);
-    for (auto &t : threads)
-        t.join();
+    auto task = [&](std::size_t t, int worker) { body(t, worker); };
+    runTasks(count, workers, task);
     return workers;
 }
 
@@ -90,19 +87,18 @@ std::size_t parallelBlocks(std::size_t n, std::size_t blockSize, Body &&body)
     return blocks;
 }
 
-// Runs `side` on a thread of its own while the calling thread runs `main` (one after the other
-// when the pipeline may use only one thread), and returns when both are done.
+// Runs `side` and `main` side by side (one after the other when the pipeline may use only one
+// thread, or no worker is idle), and returns when both are done.
 template<typename Side, typename Main>
 void runSideBySide(Side &&side, Main &&main)
 {
-    if (skinThreads() <= 1) {
-        side();
-        main();
-        return;
-    }
-    std::thread worker(side);
-    main();
-    worker.join();
+    auto task = [&](std::size_t t, int) {
+        if (t == 0)
+            main();
+        else
+            side();
+    };
+    runTasks(2, skinThreads(), task);
 }
 
 } // namespace nereid
