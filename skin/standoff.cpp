@@ -31,7 +31,8 @@ constexpr std::size_t kMostMissedAsked = 4 * kMostMissed;
 // across at the vertex and half way to the next crease point, it left gaps between sparse crease
 // vertices unseen: meshes meeting every bound went 788 -> 794 of 800 with the walk (independent
 // radii 1300-1699), 198 -> 199 of 200 (0-99), and 195 -> 197 of 197 (the built-in creatures'
-// frames from scratch); the 60-ball creatures 12 -> 9 of 15 (their mends go other ways).
+// frames from scratch); the larger creatures lost, 38 -> 36 of 40 at 30 balls and 12 -> 9 of 15
+// at 60 (their mends end on other meshes).
 constexpr double kWalkStep = 0.2;
 constexpr double kLeastWalk = 0.4;
 constexpr double kMostWalk = 3;
@@ -47,9 +48,18 @@ constexpr double kFlaringRatio = 2;
 constexpr int kFlaringAlong = 8;
 constexpr int kFlaringRound = 24;
 
-// The solid -> mesh side at q, a point of the solid's surface with outward normal n and local
-// radius `radius`: its distance from the nearest face facing its way, in local radii, raises
-// `worst`; past off's bound, q goes into `off`.
+// The solid -> mesh side at q, a point of the solid's surface `distance` from the mesh, with local
+// radius `radius`: that distance in local radii raises `worst`; past off's bound, q goes into
+// `off`.
+void noteGap(const Eigen::Vector3d &q, double distance, double radius, double &worst, OffBound *off)
+{
+    const double e = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
+    worst = std::max(worst, e);
+    if (off && e > off->bound)
+        off->points.push_back(q);
+}
+
+// noteGap() for q with outward normal n, against the nearest face facing its way.
 void measureAgainstFaces(FaceGrid &grid,
                          const Eigen::Vector3d &q,
                          const Eigen::Vector3d &n,
@@ -58,12 +68,8 @@ void measureAgainstFaces(FaceGrid &grid,
                          OffBound *off)
 {
     double distance = 0;
-    if (grid.nearestFace(q, n, &distance) < 0)
-        return;
-    const double e = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
-    worst = std::max(worst, e);
-    if (off && e > off->bound)
-        off->points.push_back(q);
+    if (grid.nearestFace(q, n, &distance) >= 0)
+        noteGap(q, distance, radius, worst, off);
 }
 
 // The points the faces use, in order (a collapsed vertex stays in `points`, used by none).
@@ -316,13 +322,8 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
             if (solid.distance(q, &local) < -1e-9 * s.spacing)
                 return;
             double distance = 0;
-            if (!nearestFace(q, n, &distance))
-                return;
-            const double r = radius > 0 ? radius : local;
-            const double e = r > 0 ? distance / r : std::numeric_limits<double>::infinity();
-            worst = std::max(worst, e);
-            if (off && e > off->bound)
-                off->points.push_back(q);
+            if (nearestFace(q, n, &distance))
+                noteGap(q, distance, radius > 0 ? radius : local, worst, off);
         };
         // At x on the crease (the two primitives' outward normals there in n): across it on
         // each primitive's surface, away from the other primitive (out of it).
