@@ -661,9 +661,10 @@ void TestSkinChecks::creaseGap_data()
 // worstCreaseGap() measures the solid beside its creases against the mesh: on two overlapping
 // unit balls meshed with their crease ring on the crease, only the faces' sag (at most that of
 // the balls' widest ring round the axis, 1 - cos(pi / segments), and that of 12 rings from the
-// pole to the crease, 1 - cos(acos(-0.6) / 24), together); with the ring pushed out, the mesh bridges the valley as a ridge, and the crease lies
-// under the ridge by the push, less the sag of the ridge's edges between the probes (the unit
-// balls' local radius is 1). A floor above the gap is returned as it is.
+// pole to the crease, 1 - cos(acos(-0.6) / 24), together); with the ring pushed out, the mesh
+// bridges the valley as a ridge, and the crease lies under the ridge by the push, less the sag of
+// the ridge's edges between the probes (the unit balls' local radius is 1). A floor above the gap
+// is returned as it is.
 void TestSkinChecks::creaseGap()
 {
     QFETCH(int, segments);
