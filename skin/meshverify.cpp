@@ -5,7 +5,9 @@
 #include "skin/parallel.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -58,6 +60,43 @@ bool clearOfPlane(const std::vector<Vec> &p, const SkinFace &f, const Vec &n, co
     return above || below;
 }
 
+// A face's box, its cell range in the pair search's grid, and its x range as order keys.
+struct Box
+{
+    double lo[3], hi[3];
+    std::int32_t cellLo[3], cellHi[3];
+    std::uint32_t keyLo, keyHi;
+};
+
+// An unsigned key that never orders x above y where x <= y (x's nearest float's bits, flipped
+// so that they sort as numbers do): where keyLo of one box is above keyHi of another, the first
+// lies wholly above it along x.
+std::uint32_t orderKey(double x)
+{
+    const float rounded = float(x) + 0.0f; // -0 becomes +0
+    const auto bits = std::bit_cast<std::uint32_t>(rounded);
+    return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+}
+
+// The boxes' indices in order of keyLo, ties by index: a radix sort (three passes of 11 bits).
+std::vector<std::uint32_t> orderOfKeys(const std::vector<Box> &box)
+{
+    std::vector<std::uint32_t> order(box.size()), other(box.size());
+    for (std::size_t i = 0; i < box.size(); ++i)
+        order[i] = std::uint32_t(i);
+    for (int shift = 0; shift < 32; shift += 11) {
+        std::array<std::uint32_t, 2049> start{};
+        for (const std::uint32_t i : order)
+            ++start[((box[i].keyLo >> shift) & 2047u) + 1];
+        for (std::size_t d = 0; d < 2048; ++d)
+            start[d + 1] += start[d];
+        for (const std::uint32_t i : order)
+            other[start[(box[i].keyLo >> shift) & 2047u]++] = i;
+        order.swap(other);
+    }
+    return order;
+}
+
 int sharedVertices(const SkinFace &f, const SkinFace &g)
 {
     int shared = 0;
@@ -77,11 +116,6 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     if (n < 2 || maxPairs == 0)
         return {};
     // Per face: its box, its cell range in the grid below and its (unnormalised) normal.
-    struct Box
-    {
-        double lo[3], hi[3];
-        std::int32_t cellLo[3], cellHi[3];
-    };
     std::vector<Box> box(n);
     std::vector<Vec> normal(n);
     std::vector<char> wellShaped(n);
@@ -97,6 +131,8 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
             box[i].lo[k] = lo[k];
             box[i].hi[k] = hi[k];
         }
+        box[i].keyLo = orderKey(lo[0]);
+        box[i].keyHi = orderKey(hi[0]);
         normal[i] = (b - a).cross(c - a);
         const double longest2
             = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
@@ -135,31 +171,19 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     }
     for (std::size_t c = 0; c < cellCount; ++c)
         start[c + 1] += start[c];
+    // Each cell's list in order of the boxes' low x, so it can be swept along x: the faces go
+    // into the cells in that order, sorted once by a radix sort of the keys (sorting each
+    // cell's short list on its own took a fifth of the search).
+    const std::vector<std::uint32_t> byLowX = orderOfKeys(box);
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     std::vector<std::uint32_t> members(start.back());
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const std::uint32_t i : byLowX) {
         const Box &b = box[i];
         for (auto z = b.cellLo[2]; z <= b.cellHi[2]; ++z)
             for (auto y = b.cellLo[1]; y <= b.cellHi[1]; ++y)
                 for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
-                    members[fill[grid.index(x, y, z)]++] = std::uint32_t(i);
+                    members[fill[grid.index(x, y, z)]++] = i;
     }
-    // Each cell's list in order of the boxes' low x, so it can be swept along x (the lists are
-    // short: sorted one by one, on all cores, handed out in blocks of cells since the faces
-    // crowd into some parts of the grid: by halves of the grid one core sorted ten times as
-    // many as the other). The keys are read from a compact copy.
-    std::vector<double> lowX(n);
-    for (std::size_t i = 0; i < n; ++i)
-        lowX[i] = box[i].lo[0];
-    parallelBlocks(cellCount, kCellsPerTask, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t c = begin; c < end; ++c)
-            std::sort(members.begin() + long(start[c]),
-                      members.begin() + long(start[c + 1]),
-                      [&](std::uint32_t i, std::uint32_t j) {
-                          return lowX[i] < lowX[j] || (lowX[i] == lowX[j] && i < j);
-                      });
-    });
-
     std::atomic<std::size_t> found{0};
     std::vector<std::vector<std::pair<int, int>>> perWorker(
         static_cast<std::size_t>(skinThreads()));
@@ -181,7 +205,7 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                 for (std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
                     const std::uint32_t j = members[b];
                     const Box &bj = box[j];
-                    if (bj.lo[0] > bi.hi[0])
+                    if (bj.keyLo > bi.keyHi)
                         break; // and so do all later ones
                     if (bi.lo[0] > bj.hi[0] || bi.lo[1] > bj.hi[1] || bj.lo[1] > bi.hi[1]
                         || bi.lo[2] > bj.hi[2] || bj.lo[2] > bi.hi[2])
@@ -198,6 +222,10 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                     // other's plane cannot cross it.
                     const int shared = sharedVertices(f, g);
                     if (shared > 2)
+                        continue;
+                    // Faces across an edge that turn less than a right angle against each other
+                    // are not folded flat onto each other (the test's normals are these).
+                    if (shared == 2 && normal[i].dot(normal[j]) >= 0)
                         continue;
                     if (shared < 2 && wellShaped[i] && wellShaped[j]
                         && (clearOfPlane(points, f, normal[i], g)
