@@ -19,6 +19,10 @@ using Vec = Eigen::Vector3d;
 
 // Vertices handed to a worker at a time by the manifold check.
 constexpr std::size_t kVerticesPerBlock = 4096;
+// A fan of more faces than this is not looked at as a whole (fanIsEmbedded())...
+constexpr std::size_t kMostFan = 24;
+// ...nor one with a face turned further than about 84 degrees from the fan's summed normal.
+constexpr double kFanCosine = 0.1;
 // Cells handed to a worker at a time by the pair search.
 constexpr std::size_t kCellsPerTask = 512;
 // Most cells the dense grid may have, per face, beyond which its cells are made larger...
@@ -97,13 +101,118 @@ std::vector<std::uint32_t> orderOfKeys(const std::vector<Box> &box)
     return order;
 }
 
-int sharedVertices(const SkinFace &f, const SkinFace &g)
+// How many vertices f and g share; the first one in `first`.
+int sharedVertices(const SkinFace &f, const SkinFace &g, int *first)
 {
     int shared = 0;
     for (int a : f)
         for (int b : g)
-            shared += a == b ? 1 : 0;
+            if (a == b && shared++ == 0)
+                *first = a;
     return shared;
+}
+
+// Is the fan of faces around v embedded: do no two of its faces meet anywhere but at v and along
+// the edge they share? True where the faces form one closed cycle round v, each turned well
+// towards their summed normal d (kFanCosine), and their corners at v, seen along d, go round v
+// once: then the fan, seen along d, is a star of triangles that do not overlap, and two faces of
+// it that met elsewhere would overlap there. Nor can two faces across an edge lie folded flat
+// onto each other (trianglesIntersect()'s test), both being turned towards d. False where it
+// cannot tell, or there are more than kMostFan faces.
+bool fanIsEmbedded(const std::vector<Vec> &p,
+                   const std::vector<SkinFace> &faces,
+                   const std::vector<Vec> &normal,
+                   int v,
+                   const std::uint32_t *fan,
+                   std::size_t count)
+{
+    if (count < 3 || count > kMostFan)
+        return false;
+    std::array<int, kMostFan> after, before; // the corners after and before v in each face
+    Vec d = Vec::Zero();
+    for (std::size_t k = 0; k < count; ++k) {
+        const SkinFace &t = faces[fan[k]];
+        const int at = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+        after[k] = t[size_t((at + 1) % 3)];
+        before[k] = t[size_t((at + 2) % 3)];
+        if (after[k] == v || before[k] == v || after[k] == before[k])
+            return false;
+        d += normal[fan[k]];
+    }
+    // One cycle: each face's corner before v is the next face's corner after it (the first
+    // face found: a walk that comes back to the first face after all of them and not before
+    // has met each face once, which it could not do if two faces had the same corner after v).
+    // The corners after v, in that order, go round v.
+    std::array<int, kMostFan> ring;
+    std::size_t k = 0;
+    for (std::size_t step = 1; step <= count; ++step) {
+        ring[step - 1] = after[k];
+        std::size_t next = 0;
+        while (next < count && after[next] != before[k])
+            ++next;
+        if (next == count || (next == 0) != (step == count))
+            return false;
+        k = next;
+    }
+    const double d2 = d.squaredNorm();
+    if (!(d2 > 0))
+        return false;
+    for (std::size_t j = 0; j < count; ++j) {
+        const double along = normal[fan[j]].dot(d);
+        if (!(along > 0
+              && along * along >= kFanCosine * kFanCosine * normal[fan[j]].squaredNorm() * d2))
+            return false;
+    }
+    const double dNorm = std::sqrt(d2);
+    // Seen along d, each corner turns anticlockwise by less than a half turn; the corners that
+    // cross the first axis count the turns.
+    const Vec e1 = d.unitOrthogonal();
+    const Vec e2 = (d / dNorm).cross(e1);
+    const Vec &centre = p[size_t(v)];
+    std::array<double, kMostFan> x, y;
+    for (std::size_t j = 0; j < count; ++j) {
+        const Vec a = p[size_t(ring[j])] - centre;
+        x[j] = a.dot(e1);
+        y[j] = a.dot(e2);
+    }
+    int turns = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+        const std::size_t i = j + 1 < count ? j + 1 : 0;
+        if (!(x[j] * y[i] - y[j] * x[i] > 0))
+            return false;
+        if (y[j] <= 0 && y[i] > 0)
+            ++turns;
+    }
+    return turns == 1;
+}
+
+// fanIsEmbedded() for every vertex (on all cores); none if a face has a corner out of range.
+std::vector<char> embeddedFans(const std::vector<Vec> &p,
+                               const std::vector<SkinFace> &faces,
+                               const std::vector<Vec> &normal)
+{
+    const std::size_t vertexCount = p.size();
+    std::vector<char> embedded(vertexCount, 0);
+    std::vector<std::uint32_t> start(vertexCount + 1, 0);
+    for (const SkinFace &t : faces)
+        for (int v : t) {
+            if (v < 0 || std::size_t(v) >= vertexCount)
+                return embedded;
+            ++start[size_t(v) + 1];
+        }
+    for (std::size_t v = 0; v < vertexCount; ++v)
+        start[v + 1] += start[v];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1), fans(start.back());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+        for (int v : faces[f])
+            fans[fill[size_t(v)]++] = std::uint32_t(f);
+    parallelBlocks(
+        vertexCount, kVerticesPerBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
+            for (std::size_t v = begin; v < end; ++v)
+                embedded[v] = fanIsEmbedded(
+                    p, faces, normal, int(v), fans.data() + start[v], start[v + 1] - start[v]);
+        });
+    return embedded;
 }
 
 } // namespace
@@ -184,6 +293,9 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                 for (auto x = b.cellLo[0]; x <= b.cellHi[0]; ++x)
                     members[fill[grid.index(x, y, z)]++] = i;
     }
+    // Faces that share a vertex whose fan is embedded do not cross (most pairs of faces whose
+    // boxes overlap share one: 232 000 of 233 000 on the octopus).
+    const std::vector<char> embedded = embeddedFans(points, faces, normal);
     std::atomic<std::size_t> found{0};
     std::vector<std::vector<std::pair<int, int>>> perWorker(
         static_cast<std::size_t>(skinThreads()));
@@ -220,8 +332,9 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                     // Faces sharing an edge count only where they fold flat onto each other
                     // (trianglesIntersect()); otherwise one face wholly on one side of the
                     // other's plane cannot cross it.
-                    const int shared = sharedVertices(f, g);
-                    if (shared > 2)
+                    int common = -1;
+                    const int shared = sharedVertices(f, g, &common);
+                    if (shared > 2 || (shared > 0 && embedded[size_t(common)]))
                         continue;
                     // Faces across an edge that turn less than a right angle against each other
                     // are not folded flat onto each other (the test's normals are these).

@@ -12,6 +12,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <numbers>
 #include <random>
 
 using namespace nereid;
@@ -123,6 +124,8 @@ class TestMeshVerify : public QObject
 
 private slots:
     void handmade();
+    void woundFans_data();
+    void woundFans();
     void agreesWithReference_data();
     void agreesWithReference();
 };
@@ -176,6 +179,51 @@ void TestMeshVerify::handmade()
                                 {-1.6229939293620079, 0.39079588751277156, -1.6609611196121912}};
     const std::vector<SkinFace> needle = {{0, 1, 2}, {3, 4, 5}};
     QCOMPARE(findSelfIntersections(q, needle).size(), size_t(countSelfIntersections(q, needle)));
+}
+
+// A bipyramid over a ring of n points taken `step` points round at a time: with step 1 a closed,
+// embedded surface; with more, the fans of both apexes wind round them several times, every
+// face turned the same way, and faces meeting only at an apex cross. The fast scan must see it
+// as the reference does (it passes over pairs of faces at a vertex whose fan it finds embedded).
+void TestMeshVerify::woundFans_data()
+{
+    QTest::addColumn<int>("n");
+    QTest::addColumn<int>("step");
+    QTest::addColumn<bool>("crossing");
+    QTest::newRow("pentagon") << 5 << 1 << false;
+    QTest::newRow("pentagram") << 5 << 2 << true;
+    QTest::newRow("heptagon") << 7 << 1 << false;
+    QTest::newRow("heptagram 2") << 7 << 2 << true;
+    QTest::newRow("heptagram 3") << 7 << 3 << true;
+    QTest::newRow("octagram 3") << 8 << 3 << true;
+    QTest::newRow("24-gon") << 24 << 1 << false;
+    QTest::newRow("25-gon, step 2") << 25 << 2 << true;
+}
+
+void TestMeshVerify::woundFans()
+{
+    QFETCH(int, n);
+    QFETCH(int, step);
+    QFETCH(bool, crossing);
+    std::vector<Vec> p = {{0, 0, 1}, {0, 0, -1}};
+    for (int i = 0; i < n; ++i) {
+        const double angle = 2 * std::numbers::pi * double((i * step) % n) / n;
+        // Off the plane a little, unevenly, so that no two faces are coplanar.
+        p.emplace_back(std::cos(angle), std::sin(angle), 0.05 * std::sin(3.0 * i + 1));
+    }
+    std::vector<SkinFace> faces;
+    for (int i = 0; i < n; ++i) {
+        const int a = 2 + i, b = 2 + (i + 1) % n;
+        faces.push_back({0, a, b});
+        faces.push_back({1, b, a});
+    }
+    QVERIFY(isClosedManifold(p.size(), faces));
+    Arrays arrays{p, faces};
+    std::vector<std::pair<int, int>> fast = findSelfIntersections(p, faces, 1000000);
+    std::sort(fast.begin(), fast.end());
+    const auto reference = referencePairs(arrays);
+    QCOMPARE(fast, reference);
+    QCOMPARE(!fast.empty(), crossing);
 }
 
 void TestMeshVerify::agreesWithReference_data()
