@@ -13,6 +13,7 @@ add_library(nereid_skin STATIC
     edgetable.h
     facegrid.cpp facegrid.h
     vertexedgemap.h
+    vertexfaces.h
     holeclosing.cpp holeclosing.h
     meshchecks.cpp meshchecks.h
     meshexport.cpp meshexport.h

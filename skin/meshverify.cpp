@@ -3,6 +3,7 @@
 #include "skin/densegrid.h"
 #include "skin/meshchecks.h"
 #include "skin/parallel.h"
+#include "skin/vertexfaces.h"
 
 #include <algorithm>
 #include <array>
@@ -193,24 +194,16 @@ std::vector<char> embeddedFans(const std::vector<Vec> &p,
 {
     const std::size_t vertexCount = p.size();
     std::vector<char> embedded(vertexCount, 0);
-    std::vector<std::uint32_t> start(vertexCount + 1, 0);
-    for (const SkinFace &t : faces)
-        for (int v : t) {
-            if (v < 0 || std::size_t(v) >= vertexCount)
-                return embedded;
-            ++start[size_t(v) + 1];
-        }
-    for (std::size_t v = 0; v < vertexCount; ++v)
-        start[v + 1] += start[v];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1), fans(start.back());
-    for (std::size_t f = 0; f < faces.size(); ++f)
-        for (int v : faces[f])
-            fans[fill[size_t(v)]++] = std::uint32_t(f);
+    const VertexFaces fans = vertexFaces(vertexCount, faces);
     parallelBlocks(
         vertexCount, kVerticesPerBlock, [&](std::size_t begin, std::size_t end, std::size_t) {
             for (std::size_t v = begin; v < end; ++v)
-                embedded[v] = fanIsEmbedded(
-                    p, faces, normal, int(v), fans.data() + start[v], start[v + 1] - start[v]);
+                embedded[v] = fanIsEmbedded(p,
+                                            faces,
+                                            normal,
+                                            int(v),
+                                            fans.faces.data() + fans.start[v],
+                                            fans.start[v + 1] - fans.start[v]);
         });
     return embedded;
 }

@@ -4,6 +4,7 @@
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
 #include "skin/trianglepoint.h"
+#include "skin/vertexfaces.h"
 
 #include <Eigen/Geometry>
 
@@ -230,18 +231,9 @@ CreaseGapMeasure::CreaseGapMeasure(const SkinSolid &solid,
     , m_faces(faces)
     , m_grid(grid ? *grid : m_ownGrid)
 {
-    // Each vertex's faces (counting sort).
-    m_first.assign(points.size() + 1, 0);
-    for (const SkinFace &f : faces)
-        for (int v : f)
-            ++m_first[size_t(v) + 1];
-    for (std::size_t v = 0; v < points.size(); ++v)
-        m_first[v + 1] += m_first[v];
-    m_fan.resize(m_first.back());
-    std::vector<std::uint32_t> fill(m_first.begin(), m_first.end() - 1);
-    for (std::size_t f = 0; f < faces.size(); ++f)
-        for (int v : faces[f])
-            m_fan[fill[size_t(v)]++] = std::uint32_t(f);
+    VertexFaces fans = vertexFaces(points.size(), faces);
+    m_first = std::move(fans.start);
+    m_fan = std::move(fans.faces);
     for (std::size_t v = 0; v < points.size() && v < samples.size(); ++v) {
         const SkinSample &s = samples[v];
         if (m_first[v] != m_first[v + 1] && s.kind == SampleKind::Crease)
