@@ -11,6 +11,7 @@ add_library(nereid_skin STATIC
     coveredvertices.cpp coveredvertices.h
     densegrid.cpp densegrid.h
     edgetable.h
+    faceplane.cpp faceplane.h
     facegrid.cpp facegrid.h
     vertexedgemap.h
     vertexfaces.h

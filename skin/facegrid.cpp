@@ -1,5 +1,6 @@
 #include "skin/facegrid.h"
 
+#include "skin/faceplane.h"
 #include "skin/meshchecks.h"
 #include "skin/trianglepoint.h"
 
@@ -182,6 +183,7 @@ void FaceGrid::forCrossings(int face, Hit &&hit)
     bool done = false;
     const SkinFace &t = m_f[size_t(face)];
     const FaceBox box(m_p, t);
+    const FacePlane plane(m_p, t);
     forCells(box, [&](std::size_t cell) {
         for (int entry = m_heads[cell]; entry >= 0 && !done;
              entry = m_entries[size_t(entry)].next) {
@@ -189,7 +191,11 @@ void FaceGrid::forCrossings(int face, Hit &&hit)
             if (other == face || !isLive(other) || !firstVisit(other))
                 continue;
             const SkinFace &u = m_f[size_t(other)];
-            if (box.mayMeet(m_p, u) && trianglesIntersect(m_p, t, u))
+            if (!box.mayMeet(m_p, u))
+                continue;
+            int common = -1;
+            if (!apartByPlanes(m_p, t, plane, u, FacePlane(m_p, u), sharedVertices(t, u, &common))
+                && trianglesIntersect(m_p, t, u))
                 done = hit(other);
         }
     });

@@ -1,6 +1,7 @@
 #include "skin/meshverify.h"
 
 #include "skin/densegrid.h"
+#include "skin/faceplane.h"
 #include "skin/meshchecks.h"
 #include "skin/parallel.h"
 #include "skin/vertexfaces.h"
@@ -30,41 +31,6 @@ constexpr std::size_t kCellsPerTask = 512;
 constexpr double kCellsPerFace = 8;
 // ...this many times at a time.
 constexpr double kCellGrowth = 1.5;
-// The separating-plane test is only trusted where the exact predicate is itself well
-// conditioned: both faces no thinner than kMinSine (sine of their smallest angle, roughly) and
-// not tiny against their distance from the origin (kMaxCoordinateRatio), so its rounding stays
-// below about 1e-10 of a barycentric coordinate; slivers, such as the two sheets of a split
-// pinch, always go to the exact predicate. A vertex must then clear the other face's plane by
-// kPlaneMargin of its distance, far above that rounding.
-constexpr double kMinSine = 1e-3;
-constexpr double kMaxCoordinateRatio = 1e4;
-constexpr double kPlaneMargin = 1e-6;
-
-// Is every vertex of g that f does not share strictly on one side of f's plane (normal n, through
-// f's first vertex), clear of it by far more than rounding?
-bool clearOfPlane(const std::vector<Vec> &p, const SkinFace &f, const Vec &n, const SkinFace &g)
-{
-    const Vec &a = p[size_t(f[0])];
-    double reach2 = 0;
-    double s[3];
-    int count = 0;
-    for (int v : g) {
-        if (v == f[0] || v == f[1] || v == f[2])
-            continue;
-        const Vec d = p[size_t(v)] - a;
-        s[count++] = n.dot(d);
-        reach2 = std::max(reach2, d.squaredNorm());
-    }
-    const double tol2 = kPlaneMargin * kPlaneMargin * n.squaredNorm() * reach2;
-    bool above = true, below = true;
-    for (int k = 0; k < count; ++k) {
-        const bool clear = s[k] * s[k] > tol2;
-        above = above && clear && s[k] > 0;
-        below = below && clear && s[k] < 0;
-    }
-    return above || below;
-}
-
 // A face's box, its cell range in the pair search's grid, and its x range as order keys.
 struct Box
 {
@@ -102,17 +68,6 @@ std::vector<std::uint32_t> orderOfKeys(const std::vector<Box> &box)
     return order;
 }
 
-// How many vertices f and g share; the first one in `first`.
-int sharedVertices(const SkinFace &f, const SkinFace &g, int *first)
-{
-    int shared = 0;
-    for (int a : f)
-        for (int b : g)
-            if (a == b && shared++ == 0)
-                *first = a;
-    return shared;
-}
-
 // Is the fan of faces around v embedded: do no two of its faces meet anywhere but at v and along
 // the edge they share? True where the faces form one closed cycle round v, each turned well
 // towards their summed normal d (kFanCosine), and their corners at v, seen along d, go round v
@@ -122,7 +77,7 @@ int sharedVertices(const SkinFace &f, const SkinFace &g, int *first)
 // cannot tell, or there are more than kMostFan faces.
 bool fanIsEmbedded(const std::vector<Vec> &p,
                    const std::vector<SkinFace> &faces,
-                   const std::vector<Vec> &normal,
+                   const std::vector<FacePlane> &plane,
                    int v,
                    const std::uint32_t *fan,
                    std::size_t count)
@@ -138,7 +93,7 @@ bool fanIsEmbedded(const std::vector<Vec> &p,
         before[k] = t[size_t((at + 2) % 3)];
         if (after[k] == v || before[k] == v || after[k] == before[k])
             return false;
-        d += normal[fan[k]];
+        d += plane[fan[k]].normal;
     }
     // One cycle: each face's corner before v is the next face's corner after it (the first
     // face found: a walk that comes back to the first face after all of them and not before
@@ -159,9 +114,9 @@ bool fanIsEmbedded(const std::vector<Vec> &p,
     if (!(d2 > 0))
         return false;
     for (std::size_t j = 0; j < count; ++j) {
-        const double along = normal[fan[j]].dot(d);
-        if (!(along > 0
-              && along * along >= kFanCosine * kFanCosine * normal[fan[j]].squaredNorm() * d2))
+        const Vec &normal = plane[fan[j]].normal;
+        const double along = normal.dot(d);
+        if (!(along > 0 && along * along >= kFanCosine * kFanCosine * normal.squaredNorm() * d2))
             return false;
     }
     const double dNorm = std::sqrt(d2);
@@ -190,7 +145,7 @@ bool fanIsEmbedded(const std::vector<Vec> &p,
 // fanIsEmbedded() for every vertex (on all cores); none if a face has a corner out of range.
 std::vector<char> embeddedFans(const std::vector<Vec> &p,
                                const std::vector<SkinFace> &faces,
-                               const std::vector<Vec> &normal)
+                               const std::vector<FacePlane> &plane)
 {
     const std::size_t vertexCount = p.size();
     std::vector<char> embedded(vertexCount, 0);
@@ -200,7 +155,7 @@ std::vector<char> embeddedFans(const std::vector<Vec> &p,
             for (std::size_t v = begin; v < end; ++v)
                 embedded[v] = fanIsEmbedded(p,
                                             faces,
-                                            normal,
+                                            plane,
                                             int(v),
                                             fans.faces.data() + fans.start[v],
                                             fans.start[v + 1] - fans.start[v]);
@@ -217,10 +172,10 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     const std::size_t n = faces.size();
     if (n < 2 || maxPairs == 0)
         return {};
-    // Per face: its box, its cell range in the grid below and its (unnormalised) normal.
+    // Per face: its box, its cell range in the grid below and its plane.
     std::vector<Box> box(n);
-    std::vector<Vec> normal(n);
-    std::vector<char> wellShaped(n);
+    std::vector<FacePlane> plane;
+    plane.reserve(n);
     std::vector<double> extents(n);
     Vec boxLo = Vec::Constant(1e300), boxHi = Vec::Constant(-1e300);
     for (std::size_t i = 0; i < n; ++i) {
@@ -235,14 +190,7 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
         }
         box[i].keyLo = orderKey(lo[0]);
         box[i].keyHi = orderKey(hi[0]);
-        normal[i] = (b - a).cross(c - a);
-        const double longest2
-            = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-        const double reach = std::max({a.lpNorm<Eigen::Infinity>(),
-                                       b.lpNorm<Eigen::Infinity>(),
-                                       c.lpNorm<Eigen::Infinity>()});
-        wellShaped[i] = normal[i].squaredNorm() >= kMinSine * kMinSine * longest2 * longest2
-                        && reach * reach <= kMaxCoordinateRatio * kMaxCoordinateRatio * longest2;
+        plane.emplace_back(points, faces[i]);
         extents[i] = (hi - lo).maxCoeff();
         boxLo = boxLo.cwiseMin(lo);
         boxHi = boxHi.cwiseMax(hi);
@@ -288,7 +236,7 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
     }
     // Faces that share a vertex whose fan is embedded do not cross (most pairs of faces whose
     // boxes overlap share one: 232 000 of 233 000 on the octopus).
-    const std::vector<char> embedded = embeddedFans(points, faces, normal);
+    const std::vector<char> embedded = embeddedFans(points, faces, plane);
     std::atomic<std::size_t> found{0};
     std::vector<std::vector<std::pair<int, int>>> perWorker(
         static_cast<std::size_t>(skinThreads()));
@@ -322,20 +270,10 @@ std::vector<std::pair<int, int>> findSelfIntersections(const std::vector<Vec> &p
                         continue;
                     const SkinFace &f = faces[i];
                     const SkinFace &g = faces[j];
-                    // Faces sharing an edge count only where they fold flat onto each other
-                    // (trianglesIntersect()); otherwise one face wholly on one side of the
-                    // other's plane cannot cross it.
                     int common = -1;
                     const int shared = sharedVertices(f, g, &common);
-                    if (shared > 2 || (shared > 0 && embedded[size_t(common)]))
-                        continue;
-                    // Faces across an edge that turn less than a right angle against each other
-                    // are not folded flat onto each other (the test's normals are these).
-                    if (shared == 2 && normal[i].dot(normal[j]) >= 0)
-                        continue;
-                    if (shared < 2 && wellShaped[i] && wellShaped[j]
-                        && (clearOfPlane(points, f, normal[i], g)
-                            || clearOfPlane(points, g, normal[j], f)))
+                    if ((shared > 0 && embedded[size_t(common)])
+                        || apartByPlanes(points, f, plane[i], g, plane[j], shared))
                         continue;
                     if (!trianglesIntersect(points, f, g))
                         continue;
