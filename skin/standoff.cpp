@@ -4,7 +4,6 @@
 #include "skin/parallel.h"
 #include "skin/pointindex.h"
 #include "skin/trianglepoint.h"
-#include "skin/vertexfaces.h"
 
 #include <Eigen/Geometry>
 
@@ -230,13 +229,11 @@ CreaseGapMeasure::CreaseGapMeasure(const SkinSolid &solid,
     , m_points(points)
     , m_faces(faces)
     , m_grid(grid ? *grid : m_ownGrid)
+    , m_fans(vertexFaces(points.size(), faces))
 {
-    VertexFaces fans = vertexFaces(points.size(), faces);
-    m_first = std::move(fans.start);
-    m_fan = std::move(fans.faces);
     for (std::size_t v = 0; v < points.size() && v < samples.size(); ++v) {
         const SkinSample &s = samples[v];
-        if (m_first[v] != m_first[v + 1] && s.kind == SampleKind::Crease)
+        if (m_fans.start[v] != m_fans.start[v + 1] && s.kind == SampleKind::Crease)
             m_creaseVertices.emplace_back(
                 (std::uint64_t(std::uint32_t(std::min(s.prim, s.prim2))) << 32)
                     | std::uint32_t(std::max(s.prim, s.prim2)),
@@ -303,8 +300,8 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
             // Collecting, every point beyond the bound is wanted, not only the worst.
             const double enough = off ? std::min(worst, off->bound) : worst;
             const double enough2 = enough * least * enough * least;
-            for (std::uint32_t k = m_first[v]; k < m_first[v + 1]; ++k) {
-                const SkinFace &t = m_faces[m_fan[k]];
+            for (std::uint32_t k = m_fans.start[v]; k < m_fans.start[v + 1]; ++k) {
+                const SkinFace &t = m_faces[m_fans.faces[k]];
                 const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
                                       &c = points[size_t(t[2])];
                 if ((nearestOnTriangle(q, a, b, c) - q).squaredNorm() <= enough2)

@@ -4,6 +4,7 @@
 #include "skin/facegrid.h"
 #include "skin/sampling.h"
 #include "skin/solid.h"
+#include "skin/vertexfaces.h"
 
 #include <Eigen/Core>
 
@@ -91,8 +92,7 @@ private:
     std::optional<FaceGrid> m_ownGrid;
     std::optional<FaceGrid> &m_grid;
     std::mutex m_gridLock;
-    // Each vertex's faces: fan[first[v] .. first[v + 1] - 1].
-    std::vector<std::uint32_t> m_first, m_fan;
+    VertexFaces m_fans; // each vertex's faces
     // The crease vertices the faces use, sorted by their two primitives (packed in 64 bits).
     std::vector<std::pair<std::uint64_t, std::uint32_t>> m_creaseVertices;
 };
