@@ -394,6 +394,8 @@ private:
         double nearest = std::numeric_limits<double>::max();
         double radius = 0;
         m_solid.forEachNear(c, [&](int prim) {
+            if (m_solid.isFartherThan(prim, c, std::max(distance, nearest)))
+                return;
             const double d = m_solid.primitiveDistance(prim, c);
             distance = std::min(distance, d);
             if (std::abs(d) < nearest) {

@@ -1276,6 +1276,8 @@ bool sampleNear(const SkinSolid &solid,
     int prim = -1;
     double best = std::numeric_limits<double>::max();
     solid.forEachNear(p, [&](int q) {
+        if (solid.isFartherThan(q, p, best))
+            return;
         const double d = std::abs(solid.primitiveDistance(q, p))
                          + (solid.isCone(q) ? 1e-9 * solid.primitiveRadius(q) : 0);
         if (d < best) {
@@ -1309,7 +1311,8 @@ bool sampleNear(const SkinSolid &solid,
         int other = -1;
         double closest = 0.5 * maxMove;
         solid.forEachNear(s.position, [&](int q) {
-            if (q == s.prim || solid.isSmoothNeighbour(q, s.prim))
+            if (q == s.prim || solid.isSmoothNeighbour(q, s.prim)
+                || solid.isFartherThan(q, s.position, closest))
                 return;
             const double d = std::abs(solid.primitiveDistance(q, s.position));
             if (d < closest) {

@@ -56,7 +56,7 @@ int coverOf(const SkinSolid &solid,
     int cover = -1;
     solid.forEachNear(q, [&](int prim) {
         if (std::find(except.begin(), except.end(), prim) == except.end()
-            && solid.primitiveDistance(prim, q) < -depth)
+            && !solid.isFartherThan(prim, q, 0) && solid.primitiveDistance(prim, q) < -depth)
             cover = prim;
     });
     return cover;
@@ -109,7 +109,8 @@ void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misse
     for (const Eigen::Vector3d &p : misses) {
         const double reach = kDetailReach * solid.localRadius(p);
         solid.forEachNear(p, [&](int prim) {
-            if (std::abs(solid.primitiveDistance(prim, p)) <= reach)
+            if (!solid.isFartherThan(prim, p, reach)
+                && std::abs(solid.primitiveDistance(prim, p)) <= reach)
                 near[size_t(prim)] = 1;
         });
     }
@@ -274,7 +275,8 @@ bool isCovered(const SkinSolid &solid, const SkinSample &sample)
     const Eigen::Vector3d base = sample.position - lift * sample.normal;
     bool covered = false;
     solid.forEachNear(sample.position, [&](int other) {
-        if (covered || other == sample.prim)
+        if (covered || other == sample.prim
+            || solid.isFartherThan(other, sample.position, std::max(lift, 0.0)))
             return;
         // (The distance changes by at most the lift between the two points.)
         const double d = solid.primitiveDistance(other, sample.position);
@@ -377,8 +379,10 @@ void samplePrimitive(
         bool contested = level > 0;
         bool refine = false;
         nearPrims.clear();
+        // (Beyond every reach below, a primitive changes nothing.)
+        const double reach = std::max(2.5, kRefineReach) * s.spacing;
         solid.forEachNear(s.position, [&](int other) {
-            if (other == own)
+            if (other == own || solid.isFartherThan(other, s.position, reach))
                 return;
             const double d = solid.primitiveDistance(other, s.position);
             if (solid.isSmoothNeighbour(own, other)) {

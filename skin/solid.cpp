@@ -134,6 +134,20 @@ void SkinSolid::updateFrames()
         f.sb = (f.ra - f.rb) / f.d;
         f.cb = std::sqrt(std::max(0.0, 1 - f.sb * f.sb));
     }
+    m_boxes.resize(size_t(primitiveCount()));
+    for (int prim = 0; prim < primitiveCount(); ++prim) {
+        const auto [a, b] = coneBalls(prim);
+        const SkinBall &A = m_balls[size_t(a)];
+        const SkinBall &B = m_balls[size_t(b)];
+        const Eigen::Vector3d lo = (A.center.array() - m_alpha * A.radius)
+                                       .cwiseMin(B.center.array() - m_alpha * B.radius);
+        const Eigen::Vector3d hi = (A.center.array() + m_alpha * A.radius)
+                                       .cwiseMax(B.center.array() + m_alpha * B.radius);
+        const double scale = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff())
+                             + m_alpha * std::max(A.radius, B.radius);
+        const double widen = 1e-9 * scale;
+        m_boxes[size_t(prim)] = PrimitiveBox{lo.array() - widen, hi.array() + widen};
+    }
 }
 
 void SkinSolid::setDetail(int prim, double detail)
@@ -155,6 +169,8 @@ double SkinSolid::distance(const Eigen::Vector3d &p, int *nearestPrim) const
     double best = std::numeric_limits<double>::max();
     int bestPrim = -1;
     forEachNear(p, [&](int prim) {
+        if (isFartherThan(prim, p, best))
+            return;
         const double d = primitiveDistance(prim, p);
         if (d < best) {
             best = d;
@@ -171,6 +187,8 @@ double SkinSolid::localRadius(const Eigen::Vector3d &p) const
     double best = std::numeric_limits<double>::max();
     double radius = 0;
     forEachNear(p, [&](int prim) {
+        if (isFartherThan(prim, p, best))
+            return;
         const double d = std::abs(primitiveDistance(prim, p));
         if (d < best) {
             best = d;
@@ -186,6 +204,8 @@ double SkinSolid::distance(const Eigen::Vector3d &p, double *localRadius) const
     double nearest = std::numeric_limits<double>::max();
     double radius = 0;
     forEachNear(p, [&](int prim) {
+        if (isFartherThan(prim, p, std::max(best, nearest)))
+            return;
         const double d = primitiveDistance(prim, p);
         best = std::min(best, d);
         if (std::abs(d) < nearest) {
@@ -202,7 +222,7 @@ int SkinSolid::coveringPrimitive(const Eigen::Vector3d &p, int own, int skip, in
     int cover = -1;
     double deepest = -1e-12 * primitiveRadius(own);
     forEachNear(p, [&](int q) {
-        if (q == own || q == skip || q == skip2)
+        if (q == own || q == skip || q == skip2 || isFartherThan(q, p, 0))
             return;
         const double d = primitiveDistance(q, p);
         if (d < deepest) {

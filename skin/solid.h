@@ -63,6 +63,20 @@ public:
         for (std::uint32_t i = m_cellStart[size_t(*cell)]; i < m_cellStart[size_t(*cell) + 1]; ++i)
             f(m_cellPrims[i]);
     }
+    // True if primitive prim's signed distance at p is surely above `bound`: p lies outside the
+    // primitive's box (at the current alpha, a hair wider), farther from it than a positive
+    // bound. A box costs a third of a distance, so loops after the least distance, or after
+    // distances under a threshold, pass over the primitives it rules out: their results stay
+    // exactly the same, the primitives near a point being many where radii vary.
+    bool isFartherThan(int prim, const Eigen::Vector3d &p, double bound) const
+    {
+        const PrimitiveBox &b = m_boxes[size_t(prim)];
+        const double dx = std::max({b.lo.x() - p.x(), 0.0, p.x() - b.hi.x()});
+        const double dy = std::max({b.lo.y() - p.y(), 0.0, p.y() - b.hi.y()});
+        const double dz = std::max({b.lo.z() - p.z(), 0.0, p.z() - b.hi.z()});
+        const double gap2 = dx * dx + dy * dy + dz * dz;
+        return gap2 > 0 && (bound <= 0 || gap2 > bound * bound);
+    }
     // Signed distance of the union; also returns the nearest primitive. Far from the solid
     // (no primitive near) the result is +margin and prim = -1.
     double distance(const Eigen::Vector3d &p, int *nearestPrim = nullptr) const;
@@ -105,10 +119,18 @@ private:
         double d, ra, rb, sb, cb;
     };
     void updateFrames();
+    // The box of a primitive's two balls at the current alpha (the hull lies in it), widened
+    // by far more than the rounding of a distance, so isFartherThan() never rules out a
+    // primitive whose computed distance would pass.
+    struct PrimitiveBox
+    {
+        Eigen::Vector3d lo, hi;
+    };
 
     std::vector<SkinBall> m_balls;
     std::vector<std::pair<int, int>> m_links;
     std::vector<ConeFrame> m_frames;           // one per link
+    std::vector<PrimitiveBox> m_boxes;         // one per primitive
     std::vector<float> m_detail;               // per primitive, empty while all are 1
     std::vector<std::vector<int>> m_ballLinks; // cone primitives touching each ball
     double m_alpha = 1;

@@ -397,7 +397,8 @@ double worstFlaringConeGap(const SkinSolid &solid,
                     = solid.conePoint(prim, t, std::cos(phi) * e1 + std::sin(phi) * e2, &n);
                 bool covered = false;
                 solid.forEachNear(q, [&](int other) {
-                    if (other != prim && !covered && solid.primitiveDistance(other, q) < 0)
+                    if (other != prim && !covered && !solid.isFartherThan(other, q, 0)
+                        && solid.primitiveDistance(other, q) < 0)
                         covered = true;
                 });
                 if (!covered)
