@@ -385,24 +385,11 @@ private:
     void markBoundary(FrontEdge &e) { e.boundary = true; }
 
     // Does the face's centre lie within kFaceTolerance local radii of the solid's surface?
-    // The same as |solid.distance(c)| <= tolerance * solid.localRadius(c), in one pass over the
-    // primitives near c instead of two.
     bool isOnSolid(const Vec &p0, const Vec &p1, const Vec &p2) const
     {
         const Vec c = (p0 + p1 + p2) / 3;
-        double distance = std::numeric_limits<double>::max();
-        double nearest = std::numeric_limits<double>::max();
         double radius = 0;
-        m_solid.forEachNear(c, [&](int prim) {
-            if (m_solid.isFartherThan(prim, c, std::max(distance, nearest)))
-                return;
-            const double d = m_solid.primitiveDistance(prim, c);
-            distance = std::min(distance, d);
-            if (std::abs(d) < nearest) {
-                nearest = std::abs(d);
-                radius = m_solid.primitiveRadius(prim);
-            }
-        });
+        const double distance = m_solid.distance(c, &radius);
         return std::abs(distance) <= kFaceTolerance * radius;
     }
 
