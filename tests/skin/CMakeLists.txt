@@ -8,7 +8,7 @@ nereid_add_test(NAME tst_holeclosing SOURCES tst_holeclosing.cpp testmeshes.h LI
 nereid_add_test(NAME tst_pinchsplit SOURCES tst_pinchsplit.cpp testmeshes.h LIBS nereid_skin)
 nereid_add_test(NAME tst_trimeshbuild SOURCES tst_trimeshbuild.cpp testmeshes.h creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_solidvolume SOURCES tst_solidvolume.cpp creatures.h LIBS nereid_skin)
-nereid_add_test(NAME tst_skinindexes SOURCES tst_skinindexes.cpp LIBS nereid_skin)
+nereid_add_test(NAME tst_skinindexes SOURCES tst_skinindexes.cpp creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_skinscheduler SOURCES tst_skinscheduler.cpp creatures.h LIBS nereid_skin)
 nereid_add_test(NAME tst_exampleskins SOURCES tst_exampleskins.cpp skindistance.h LIBS nereid_skin
                 nereid_test_support)

@@ -4,13 +4,16 @@
 // radius and k-nearest queries, also over points appended after the index was built, against a
 // search over every point; neighboursWithin() (each point's own radius) against the same; and
 // FaceGrid's crossing and nearest-face queries against a search over every face, also after
-// corners have moved off the box the grid was laid over.
+// corners have moved off the box the grid was laid over. SkinSolid's queries, which pass over
+// the primitives their boxes rule out, against plain scans of the primitives near each point.
 
+#include "creatures.h"
 #include "skin/edgetable.h"
 #include "skin/facegrid.h"
 #include "skin/meshchecks.h"
 #include "skin/neighbourlists.h"
 #include "skin/pointindex.h"
+#include "skin/solid.h"
 #include "skin/trianglepoint.h"
 #include "skin/vertexedgemap.h"
 
@@ -37,6 +40,8 @@ private slots:
     void faceGrid_data();
     void faceGrid();
     void faceGridRebuilt();
+    void solidQueries_data();
+    void solidQueries();
 };
 
 void TestSkinIndexes::edgeMaps_data()
@@ -361,4 +366,108 @@ void TestSkinIndexes::faceGridRebuilt()
 }
 
 QTEST_GUILESS_MAIN(TestSkinIndexes)
+void TestSkinIndexes::solidQueries_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<int>("shape");
+    QTest::addColumn<int>("balls");
+    QTest::addColumn<bool>("independent"); // radii 0.1 to 2 whatever the parents'
+    QTest::addColumn<double>("alpha");
+    QTest::newRow("chain") << 21 << int(testing::CreatureShape::Chain) << 12 << false << 0.85;
+    QTest::newRow("tree, independent radii")
+        << 22 << int(testing::CreatureShape::Tree) << 30 << true << 0.8;
+    QTest::newRow("triplets, independent radii")
+        << 23 << int(testing::CreatureShape::Triplets) << 20 << true << 0.9;
+    QTest::newRow("quadruplets") << 24 << int(testing::CreatureShape::Quadruplets) << 16 << false
+                                 << 1.0;
+    QTest::newRow("60 balls, small alpha")
+        << 7 << int(testing::CreatureShape::Quadruplets) << 60 << true << 0.5;
+}
+
+void TestSkinIndexes::solidQueries()
+{
+    QFETCH(int, seed);
+    QFETCH(int, shape);
+    QFETCH(int, balls);
+    QFETCH(bool, independent);
+    QFETCH(double, alpha);
+    const auto input = testing::evaluate(testing::randomCreature(
+        std::uint64_t(seed),
+        testing::CreatureShape(shape),
+        balls,
+        independent ? testing::RadiusSpread::Independent : testing::RadiusSpread::NearParent));
+    QVERIFY(input);
+    const SkinSolid solid(*input, alpha);
+    std::mt19937 rng{std::uint32_t(seed)};
+    std::uniform_real_distribution<double> uni(0, 1);
+    std::normal_distribution<double> gauss;
+    const auto direction = [&] {
+        const Vec v(gauss(rng), gauss(rng), gauss(rng));
+        return Vec(v.normalized());
+    };
+    // Points about the balls, inside and out, and points exactly on a ball where a cone of it
+    // is tangent (the ball and the cone tie there).
+    std::vector<Vec> points;
+    for (int i = 0; i < 4000; ++i) {
+        const SkinBall &b = solid.ball(int(uni(rng) * solid.ballCount()) % solid.ballCount());
+        points.push_back(b.center + (0.2 + 1.6 * uni(rng)) * alpha * b.radius * direction());
+    }
+    for (int prim = solid.ballCount(); prim < solid.primitiveCount(); ++prim) {
+        const Vec u = solid.coneAxis(prim);
+        Vec w = direction();
+        w = (w - w.dot(u) * u).normalized();
+        points.push_back(solid.conePoint(prim, 0, w));
+        points.push_back(solid.conePoint(prim, 1, w));
+        points.push_back(solid.conePoint(prim, uni(rng), w));
+    }
+    int ruledOut = 0;
+    for (const Vec &p : points) {
+        // The plain scans, in forEachNear()'s order.
+        std::vector<int> near;
+        solid.forEachNear(p, [&](int prim) { near.push_back(prim); });
+        double least = std::numeric_limits<double>::max(), nearest = least, radius = 0;
+        int leastPrim = -1, nearestPrim = -1;
+        for (int prim : near) {
+            const double d = solid.primitiveDistance(prim, p);
+            if (d < least) {
+                least = d;
+                leastPrim = prim;
+            }
+            if (std::abs(d) < nearest) {
+                nearest = std::abs(d);
+                nearestPrim = prim;
+                radius = solid.primitiveRadius(prim);
+            }
+            for (const double bound : {-0.5, 0.0, 0.01, 0.2, 1.0})
+                if (solid.isFartherThan(prim, p, bound)) {
+                    QVERIFY2(d > bound, qPrintable(QStringLiteral("primitive %1").arg(prim)));
+                    ++ruledOut;
+                }
+        }
+        int prim = -2;
+        QCOMPARE(solid.distance(p, &prim), least);
+        QCOMPARE(prim, leastPrim);
+        QCOMPARE(solid.localRadius(p), radius);
+        double localRadius = -1;
+        QCOMPARE(solid.distance(p, &localRadius), least);
+        QCOMPARE(localRadius, radius);
+        for (const int own : {leastPrim, nearestPrim}) {
+            if (own < 0)
+                continue;
+            int cover = -1;
+            double deepest = -1e-12 * solid.primitiveRadius(own);
+            for (int q : near) {
+                const double d = solid.primitiveDistance(q, p);
+                if (q != own && d < deepest) {
+                    deepest = d;
+                    cover = q;
+                }
+            }
+            QCOMPARE(solid.coveringPrimitive(p, own), cover);
+        }
+    }
+    // The boxes did rule primitives out (the test would be empty otherwise).
+    QVERIFY(ruledOut > int(points.size()));
+}
+
 #include "tst_skinindexes.moc"
