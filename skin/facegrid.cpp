@@ -150,19 +150,6 @@ void FaceGrid::startVisit()
         m_seen.resize(m_f.size() * 2, 0);
 }
 
-bool FaceGrid::firstVisit(int face)
-{
-    if (m_seen[size_t(face)] == m_stamp)
-        return false;
-    m_seen[size_t(face)] = m_stamp;
-    return true;
-}
-
-bool FaceGrid::isLive(int face) const
-{
-    return size_t(face) < m_f.size() && m_f[size_t(face)][0] >= 0;
-}
-
 template<typename F>
 void FaceGrid::forCells(const FaceBox &box, F &&f) const
 {

@@ -53,9 +53,16 @@ private:
     // Lists every live face anew in cells of side `cell` (made larger as the constructor says).
     void build(double cell);
     // Marks faces seen in one query: firstVisit() is true once per face after startVisit().
+    // (This and isLive() are asked of every entry a query meets: inline.)
     void startVisit();
-    bool firstVisit(int face);
-    bool isLive(int face) const;
+    bool firstVisit(int face)
+    {
+        if (m_seen[size_t(face)] == m_stamp)
+            return false;
+        m_seen[size_t(face)] = m_stamp;
+        return true;
+    }
+    bool isLive(int face) const { return size_t(face) < m_f.size() && m_f[size_t(face)][0] >= 0; }
     // Calls f(cell) for each cell of a face's box.
     template<typename F>
     void forCells(const FaceBox &box, F &&f) const;
