@@ -139,7 +139,10 @@ public:
             const RefineStats before = stats;
             m_changed.clear();
             std::vector<int> looked = round == 0 ? std::vector<int>{} : work;
+            if (round == 0)
+                markQuietFaces();
             splitPass(std::move(work), budget, cancel);
+            m_quiet = {};
             if (cancel && cancel->load(std::memory_order_relaxed))
                 return;
             if (round == 0) {
@@ -203,6 +206,18 @@ private:
     void forgetDeviation(const std::vector<int> &faces)
     {
         m_changed.insert(m_changed.end(), faces.begin(), faces.end());
+        // A face is quiet no longer once it or a face across its edges changed.
+        const auto unquiet = [&](int f) {
+            if (f >= 0 && size_t(f) < m_quiet.size())
+                m_quiet[size_t(f)] = 0;
+        };
+        if (!m_quiet.empty())
+            for (int f : faces) {
+                unquiet(f);
+                const SkinFace &t = m_f[size_t(f)];
+                for (int k = 0; k < 3; ++k)
+                    unquiet(faceOf(t[size_t((k + 1) % 3)], t[size_t(k)]));
+            }
         for (int f : faces) {
             if (size_t(f) < m_faceDeviation.size())
                 m_faceDeviation[size_t(f)] = -1;
@@ -241,20 +256,12 @@ private:
                 return;
             const int f = work.back();
             work.pop_back();
+            if (size_t(f) < m_quiet.size() && m_quiet[size_t(f)])
+                continue;
             const SkinFace t = m_f[size_t(f)];
-            int worst = -1;
             double longest = 0;
             bool tooLong = false;
-            for (int k = 0; k < 3; ++k) {
-                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
-                const double len = (m_p[size_t(a)] - m_p[size_t(b)]).norm();
-                const double spacing = spacingOf(a, b);
-                if (len < kMinEdge * spacing || len <= longest)
-                    continue;
-                longest = len;
-                worst = k;
-                tooLong = len > kMaxEdge * spacing;
-            }
+            int worst = edgeToSplit(t, &longest, &tooLong);
             if (worst < 0)
                 continue;
             touched.clear();
@@ -294,6 +301,62 @@ private:
             if (done)
                 work.insert(work.end(), touched.begin(), touched.end());
         }
+    }
+
+    // The edge of t a split would take (k for the edge from corner k): the longest of those not
+    // too short for their spacing, -1 if none is; `longest` is its length, `tooLong` whether it
+    // is too long for its spacing.
+    int edgeToSplit(const SkinFace &t, double *longest, bool *tooLong) const
+    {
+        int worst = -1;
+        *longest = 0;
+        *tooLong = false;
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+            const double len = (m_p[size_t(a)] - m_p[size_t(b)]).norm();
+            const double spacing = spacingOf(a, b);
+            if (len < kMinEdge * spacing || len <= *longest)
+                continue;
+            *longest = len;
+            worst = k;
+            *tooLong = len > kMaxEdge * spacing;
+        }
+        return worst;
+    }
+
+    // Would the split pass pass over face f at once, as the mesh stands: no edge to split, or
+    // on the solid, with no crease point off the mesh beside it (as far as f and the faces
+    // across its edges tell: one that needs the face grid to say counts as not quiet) and not
+    // straddling a crease (as the caches tell)? Reads only those faces and the filled caches,
+    // so it may run on several threads.
+    bool isQuiet(int f)
+    {
+        const SkinFace &t = m_f[size_t(f)];
+        double longest = 0;
+        bool tooLong = false;
+        if (edgeToSplit(t, &longest, &tooLong) < 0)
+            return true;
+        const float deviation = m_faceDeviation[size_t(f)];
+        const float straddle = m_straddleDeviation[size_t(f)];
+        if (tooLong || !(deviation >= 0 && deviation <= m_maxDeviation)
+            || !(straddle >= 0 && straddle <= m_maxDeviation))
+            return false;
+        SkinSample crease;
+        int nearest = -1;
+        bool needsGrid = false;
+        return !creaseOffMesh(t, &crease, &nearest, &needsGrid) && !needsGrid;
+    }
+    // Works out isQuiet() for every face, on all cores (the first split pass looks at them all,
+    // and most are quiet).
+    void markQuietFaces()
+    {
+        // (Faces past the caches, made since they were filled, are not.)
+        m_quiet.assign(std::min({m_f.size(), m_faceDeviation.size(), m_straddleDeviation.size()}),
+                       0);
+        parallelChunks(m_quiet.size(), kDeviationChunk, [&](size_t begin, size_t end, int) {
+            for (size_t f = begin; f < end; ++f)
+                m_quiet[f] = isQuiet(int(f));
+        });
     }
 
     // Puts sample s into face f: a split of the face where s lies well inside it, else of the
@@ -809,7 +872,9 @@ private:
     // nearest t's centre; where three of them meet in a corner near t (a pit at the end of
     // three creases), that corner. Of those that stand off the mesh by more than allowed, the
     // one that stands off most goes to `out`, with the face nearest it in `face`.
-    bool creaseOffMesh(const SkinFace &t, SkinSample *out, int *face)
+    // With `needsGrid`, a point that only the face grid could place is not looked up: the flag
+    // is set instead (so this may run on several threads).
+    bool creaseOffMesh(const SkinFace &t, SkinSample *out, int *face, bool *needsGrid = nullptr)
     {
         std::array<int, 9> prims;
         const int n = primitivesOf(t, prims);
@@ -837,6 +902,10 @@ private:
                 const int across = faceOf(t[size_t((k + 1) % 3)], t[size_t(k)]);
                 if (across >= 0 && near(m_f[size_t(across)]))
                     return;
+            }
+            if (needsGrid) {
+                *needsGrid = true;
+                return;
             }
             double distance = 0;
             const int nearest = m_grid->nearestFace(x, sample.normal, &distance);
@@ -1261,6 +1330,7 @@ private:
     std::vector<char> m_movedSinceCache; // per vertex: moved since, so its edges' entries are stale
     std::vector<char> m_replaced;        // faces replaced during flipPass()
     std::vector<int> m_changed;          // faces changed or made in this round
+    std::vector<char> m_quiet; // per face, in the first split pass: isQuiet() and unchanged since
 };
 
 } // namespace
