@@ -180,8 +180,7 @@ void FaceGrid::forCrossings(int face, Hit &&hit)
             const SkinFace &u = m_f[size_t(other)];
             if (!box.mayMeet(m_p, u))
                 continue;
-            int common = -1;
-            if (!apartByPlanes(m_p, t, plane, u, FacePlane(m_p, u), sharedVertices(t, u, &common))
+            if (!apartByPlanes(m_p, t, plane, u, FacePlane(m_p, u), sharedVertices(t, u))
                 && trianglesIntersect(m_p, t, u))
                 done = hit(other);
         }

@@ -66,7 +66,7 @@ int sharedVertices(const SkinFace &f, const SkinFace &g, int *first)
     int shared = 0;
     for (int a : f)
         for (int b : g)
-            if (a == b && shared++ == 0)
+            if (a == b && shared++ == 0 && first)
                 *first = a;
     return shared;
 }

@@ -17,8 +17,8 @@ struct FacePlane
     FacePlane(const std::vector<Eigen::Vector3d> &points, const SkinFace &f);
 };
 
-// How many vertices f and g share; the first one in `first`.
-int sharedVertices(const SkinFace &f, const SkinFace &g, int *first);
+// How many vertices f and g share; the first one in `first`, if given.
+int sharedVertices(const SkinFace &f, const SkinFace &g, int *first = nullptr);
 
 // Do faces f and g, with `shared` vertices in common, not cross by trianglesIntersect()'s account,
 // as their planes show at a glance? False where the glance cannot tell.
