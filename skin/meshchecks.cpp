@@ -192,9 +192,16 @@ TopologyReport checkTopology(size_t vertexCount, const std::vector<SkinFace> &fa
 double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces)
 {
+    if (faces.empty())
+        return 0;
+    // Tetrahedra from a vertex of the mesh rather than the origin: far from the origin, the
+    // origin's products are huge and cancel, losing the volume's digits (a creature 10^5 away
+    // came out 0.4% small).
+    const Eigen::Vector3d o = points[size_t(faces.front()[0])];
     double v = 0;
     for (const auto &f : faces)
-        v += points[size_t(f[0])].dot(points[size_t(f[1])].cross(points[size_t(f[2])]));
+        v += (points[size_t(f[0])] - o)
+                 .dot((points[size_t(f[1])] - o).cross(points[size_t(f[2])] - o));
     return v / 6;
 }
 
