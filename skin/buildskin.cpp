@@ -407,12 +407,11 @@ size_t fillOutput(SkinTriMesh &mesh,
     return fillTriMesh(mesh, points, normalsOf(surface.samples), surface.faces, closedManifold);
 }
 
-} // namespace
-
-SkinMesh buildSkin(const SkinInput &input,
-                   const SkinOptions &asked,
-                   const std::atomic<bool> *cancel,
-                   const ProvisionalSkin &provisional)
+// buildSkin() with the solid where it is.
+SkinMesh buildSkinInPlace(const SkinInput &input,
+                          const SkinOptions &asked,
+                          const std::atomic<bool> *cancel,
+                          const ProvisionalSkin &provisional)
 {
     const auto start = Clock::now();
     SkinOptions options = asked;
@@ -855,6 +854,55 @@ SkinMesh buildSkin(const SkinInput &input,
         out.minAngle = verdict.minAngle;
     }
     complete(out, surface, points, alpha, filled);
+    return out;
+}
+
+// Where to build the skin of `input` from: the centre of the balls' box when the creature lies
+// farther from the origin than its own size, else the origin. The pipeline's sums of products of
+// coordinates lose digits as the coordinates grow, so far away it works about that centre.
+Eigen::Vector3d localOrigin(const SkinInput &input)
+{
+    if (input.balls.empty())
+        return Eigen::Vector3d::Zero();
+    Eigen::Vector3d lo = input.balls.front().center, hi = lo;
+    for (const SkinBall &b : input.balls) {
+        lo = lo.cwiseMin(b.center - Eigen::Vector3d::Constant(b.radius));
+        hi = hi.cwiseMax(b.center + Eigen::Vector3d::Constant(b.radius));
+    }
+    const Eigen::Vector3d centre = (lo + hi) / 2;
+    if (!centre.allFinite() || centre.norm() <= (hi - lo).norm())
+        return Eigen::Vector3d::Zero();
+    return centre;
+}
+
+void moveBy(SkinMesh &skin, const Eigen::Vector3d &offset)
+{
+    const SkinTriMesh::Point by(offset.x(), offset.y(), offset.z());
+    for (const auto v : skin.mesh.vertices())
+        skin.mesh.point(v) += by;
+}
+
+} // namespace
+
+SkinMesh buildSkin(const SkinInput &input,
+                   const SkinOptions &options,
+                   const std::atomic<bool> *cancel,
+                   const ProvisionalSkin &provisional)
+{
+    const Eigen::Vector3d origin = localOrigin(input);
+    if (origin.isZero())
+        return buildSkinInPlace(input, options, cancel, provisional);
+    SkinInput local = input;
+    for (SkinBall &b : local.balls)
+        b.center -= origin;
+    ProvisionalSkin moved;
+    if (provisional)
+        moved = [&](SkinMesh shown) {
+            moveBy(shown, origin);
+            provisional(std::move(shown));
+        };
+    SkinMesh out = buildSkinInPlace(local, options, cancel, moved);
+    moveBy(out, origin);
     return out;
 }
 

@@ -18,7 +18,8 @@ namespace nereid {
 // where those passes missed sampled more finely (SkinSolid::detail()); the verified mesh that
 // misses those bounds least is returned (SkinMesh::remeshes counts the extra passes). Returns a
 // result with `cancelled` set (and an empty mesh) as soon as *cancel becomes true; safe to call
-// from any thread.
+// from any thread. A creature farther from the origin than its own size is skinned about its
+// centre and the mesh moved back, so it comes out as precise there as at the origin.
 //
 // `provisional`, if set, is called (on the calling thread) with each verified mesh that another
 // pass will try to better, if it misses the bounds by less than any before it: a result with
