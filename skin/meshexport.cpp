@@ -8,6 +8,10 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace nereid {
 
 namespace {
@@ -36,6 +40,25 @@ private:
     OpenMesh::mostream &m_stream;
     bool m_wasEnabled;
 };
+
+// The digits OpenMesh's text writers print. They round the points to floats and print 6 digits
+// by default: the OFF writer 6 significant ones, which moved the octopus's vertices by up to
+// 1e-5; the OBJ writer 6 decimals, which left a creature a hundredth of a unit long 3 digits.
+// 9 significant digits give each float back exactly; OBJ's decimals are counted from the mesh's
+// size.
+std::streamsize textDigits(const SkinTriMesh &mesh, const QString &suffix)
+{
+    constexpr int kFloatDigits = std::numeric_limits<float>::max_digits10;
+    if (suffix != QLatin1String("obj"))
+        return kFloatDigits;
+    double size = 0;
+    for (const auto v : mesh.vertices())
+        size = std::max(size, mesh.point(v).max_abs());
+    if (!(size > 0) || !std::isfinite(size))
+        return kFloatDigits;
+    const int integerDigits = int(std::floor(std::log10(size))) + 1;
+    return std::clamp(kFloatDigits - integerDigits, 6, 30);
+}
 
 } // namespace
 
@@ -77,7 +100,7 @@ bool exportMesh(const SkinTriMesh &mesh, const QString &path, QString *error)
     try {
         const QuietOpenMeshStream quietLog(omlog());
         const QuietOpenMeshStream quietErrors(omerr());
-        if (OpenMesh::IO::write_mesh(mesh, path.toStdString(), options))
+        if (OpenMesh::IO::write_mesh(mesh, path.toStdString(), options, textDigits(mesh, suffix)))
             return true;
     } catch (const std::exception &e) {
         if (error)
