@@ -124,6 +124,12 @@ private slots:
     void exportFormats_data();
     void exportFormats();
     void exportErrors();
+    void exportKeepsTheDigits_data();
+    void exportKeepsTheDigits();
+    void volumeFarFromTheOrigin_data();
+    void volumeFarFromTheOrigin();
+    void skinFarFromTheOrigin_data();
+    void skinFarFromTheOrigin();
     void octopusIsValid();
 };
 
@@ -1639,6 +1645,141 @@ void TestSkinChecks::exportErrors()
     QVERIFY(error.contains(QStringLiteral("/proc/skin.obj")));
     QCOMPARE(errors.str(), std::string());
     QVERIFY(omerr().is_enabled());
+}
+
+// The text formats keep every point as the binary ones do (a float's worth), at any size: the
+// OFF writer printed 6 significant digits and the OBJ writer 6 decimals, which moved the octopus's
+// points by up to 1e-5 and a creature a hundredth of a unit long by a tenth of its length.
+void TestSkinChecks::exportKeepsTheDigits_data()
+{
+    QTest::addColumn<QString>("suffix");
+    QTest::addColumn<double>("scale");
+    QTest::addColumn<double>("offset");
+    for (const char *suffix : {"obj", "off", "ply", "stl"}) {
+        const QString format = QString::fromLatin1(suffix);
+        QTest::addRow("%s, octopus-sized", suffix) << format << 7.0 << 0.0;
+        QTest::addRow("%s, a hundredth", suffix) << format << 0.01 << 0.0;
+        QTest::addRow("%s, a thousand", suffix) << format << 1000.0 << 0.0;
+        QTest::addRow("%s, far away", suffix) << format << 1.0 << 300.0;
+    }
+}
+
+void TestSkinChecks::exportKeepsTheDigits()
+{
+    QFETCH(QString, suffix);
+    QFETCH(double, scale);
+    QFETCH(double, offset);
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d(offset, -offset, 0.5 * offset), 0.6 * scale},
+                {Eigen::Vector3d(offset + scale, -offset, 0.5 * offset), 0.4 * scale}};
+    in.links = {{0, 1}};
+    const SkinMesh m = buildSkin(in, {});
+    QVERIFY(m.watertight);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("skin.") + suffix);
+    QString error;
+    QVERIFY2(exportMesh(m.mesh, path, &error), qPrintable(error));
+    SkinTriMesh back;
+    QVERIFY(OpenMesh::IO::read_mesh(back, path.toStdString()));
+    QCOMPARE(back.n_faces(), m.mesh.n_faces());
+    double size = 0;
+    for (const auto v : m.mesh.vertices())
+        size = std::max(size, m.mesh.point(v).max_abs());
+    // A float's rounding of the largest coordinate, and a little more for the digits printed.
+    const double tolerance = 2.0 * size * std::numeric_limits<float>::epsilon();
+    double worst = 0;
+    for (const auto f : m.mesh.faces()) {
+        auto written = m.mesh.cfv_begin(f);
+        for (const auto v : back.fv_range(back.face_handle(f.idx()))) {
+            worst = std::max(worst, (back.point(v) - m.mesh.point(*written)).max_abs());
+            ++written;
+        }
+    }
+    QVERIFY2(worst <= tolerance,
+             qPrintable(QStringLiteral("a point moved %1, against %2").arg(worst).arg(tolerance)));
+}
+
+// The enclosed volume of a closed mesh does not depend on where it lies: summed from the origin,
+// the tetrahedra of a cube 10^6 away were products of 10^18 that cancelled to the cube's volume,
+// losing most of its digits.
+void TestSkinChecks::volumeFarFromTheOrigin_data()
+{
+    QTest::addColumn<double>("offset");
+    QTest::newRow("at the origin") << 0.0;
+    QTest::newRow("10^3 away") << 1e3;
+    QTest::newRow("10^6 away") << 1e6;
+    QTest::newRow("10^9 away") << 1e9;
+}
+
+void TestSkinChecks::volumeFarFromTheOrigin()
+{
+    QFETCH(double, offset);
+    testing::TestMesh sphere = testing::uvSphere(24, 48);
+    const double volume = enclosedVolume(sphere.points, sphere.faces);
+    QVERIFY(volume > 4.0);
+    for (Eigen::Vector3d &p : sphere.points)
+        p += Eigen::Vector3d(offset, -2 * offset, 3 * offset);
+    // Moving the points rounds them to the spacing of doubles there: 1e-7 at 10^9.
+    const double rounding = 1e-15 * std::max(1.0, offset) * 100;
+    QVERIFY2(std::abs(enclosedVolume(sphere.points, sphere.faces) - volume)
+                 <= 1e-12 * volume + rounding,
+             qPrintable(QString::number(enclosedVolume(sphere.points, sphere.faces) - volume)));
+}
+
+// A creature far from the origin gets the skin it gets at the origin, moved there: watertight,
+// of the target volume, on the solid. 10^5 away the build found alpha 3% off, for a mesh
+// enclosing 0.4% too little (the octopus), and pivoting left twice the holes.
+void TestSkinChecks::skinFarFromTheOrigin_data()
+{
+    QTest::addColumn<double>("offset");
+    QTest::newRow("10^3 away") << 1e3;
+    QTest::newRow("10^5 away") << 1e5;
+    QTest::newRow("10^7 away") << 1e7;
+}
+
+void TestSkinChecks::skinFarFromTheOrigin()
+{
+    QFETCH(double, offset);
+    const auto near = testing::evaluate(testing::randomCreature(
+        1002, testing::CreatureShape(2), 10, testing::RadiusSpread::Independent));
+    QVERIFY(near);
+    const SkinMesh here = buildSkin(*near, {});
+    QVERIFY(here.watertight);
+    SkinInput far = *near;
+    const Eigen::Vector3d by(offset, -0.5 * offset, 0.25 * offset);
+    for (SkinBall &b : far.balls)
+        b.center += by;
+    std::vector<SkinMesh> shown;
+    const SkinMesh there
+        = buildSkin(far, {}, nullptr, [&](SkinMesh s) { shown.push_back(std::move(s)); });
+    QVERIFY(there.watertight);
+    QVERIFY2(std::abs(there.volume / there.targetVolume - 1) < 1e-3,
+             qPrintable(QString::number(there.volume / there.targetVolume - 1)));
+    // Not the same mesh (the points differ in their last bits, and so do the samples), so not
+    // quite the same alpha either.
+    QVERIFY2(std::abs(there.alpha - here.alpha) < 2e-3,
+             qPrintable(QStringLiteral("%1 against %2").arg(there.alpha).arg(here.alpha)));
+    std::vector<Eigen::Vector3d> p;
+    std::vector<SkinFace> f;
+    meshArrays(there.mesh, &p, &f);
+    QVERIFY(verifyWatertight(p, f, true));
+    QVERIFY(std::abs(enclosedVolume(p, f) - there.volume) <= 1e-6 * there.volume);
+    // Every vertex of it, and of each mesh shown while it was built, lies where the creature
+    const auto worstOff = [&](const SkinMesh &m) {
+        const SkinSolid solid(far, m.alpha);
+        double worst = 0;
+        for (const auto v : m.mesh.vertices()) {
+            const auto &q = m.mesh.point(v);
+            const Eigen::Vector3d x(q[0], q[1], q[2]);
+            worst = std::max(worst, std::abs(solid.distance(x)) / solid.localRadius(x));
+        }
+        return worst;
+    };
+    // is, on its solid: as near as the build's own measure says, which covers every vertex.
+    QVERIFY2(worstOff(there) <= there.standOff + 1e-6,
+             qPrintable(QStringLiteral("%1 against %2").arg(worstOff(there)).arg(there.standOff)));
+    for (const SkinMesh &s : shown)
+        QVERIFY(worstOff(s) <= s.standOff + 1e-6);
 }
 
 void TestSkinChecks::octopusIsValid()
