@@ -1649,7 +1649,7 @@ void TestSkinChecks::exportErrors()
 
 // The text formats keep every point as the binary ones do (a float's worth), at any size: the
 // OFF writer printed 6 significant digits and the OBJ writer 6 decimals, which moved the octopus's
-// points by up to 1e-5 and a creature a hundredth of a unit long by a tenth of its length.
+// points by up to 5e-6 and kept 3 or 4 digits of a creature a hundredth of a unit long.
 void TestSkinChecks::exportKeepsTheDigits_data()
 {
     QTest::addColumn<QString>("suffix");
@@ -1700,8 +1700,8 @@ void TestSkinChecks::exportKeepsTheDigits()
 }
 
 // The enclosed volume of a closed mesh does not depend on where it lies: summed from the origin,
-// the tetrahedra of a cube 10^6 away were products of 10^18 that cancelled to the cube's volume,
-// losing most of its digits.
+// the tetrahedra of a sphere 10^6 away were products of 10^12 that cancelled to its volume of
+// about 4, losing all but a few of its digits.
 void TestSkinChecks::volumeFarFromTheOrigin_data()
 {
     QTest::addColumn<double>("offset");
