@@ -194,10 +194,18 @@ double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
 {
     if (faces.empty())
         return 0;
-    // Tetrahedra from a vertex of the mesh rather than the origin: far from the origin, the
-    // origin's products are huge and cancel, losing the volume's digits (a creature 10^5 away
-    // came out 0.4% small).
-    const Eigen::Vector3d o = points[size_t(faces.front()[0])];
+    // The tetrahedra start at the origin while the mesh lies within its own size of it (as good
+    // a start as any there, and every volume, with the alpha searches resting on them, stays as
+    // it was), else at a vertex: far away the origin's products grow as the coordinates squared
+    // and cancel, and a skin 10^7 away lost every digit of its volume.
+    Eigen::Vector3d lo = points[size_t(faces.front()[0])], hi = lo;
+    for (const Eigen::Vector3d &p : points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    const Eigen::Vector3d o = ((lo + hi) / 2).norm() <= (hi - lo).norm()
+                                  ? Eigen::Vector3d::Zero()
+                                  : Eigen::Vector3d(points[size_t(faces.front()[0])]);
     double v = 0;
     for (const auto &f : faces)
         v += (points[size_t(f[0])] - o)

@@ -57,6 +57,7 @@ struct FaceBox
 };
 
 // Enclosed (signed) volume, world units cubed; positive for an outward-oriented closed mesh.
+// As precise far from the origin as near it.
 double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
                       const std::vector<SkinFace> &faces);
 
