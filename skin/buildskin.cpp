@@ -870,7 +870,7 @@ Eigen::Vector3d localOrigin(const SkinInput &input)
         hi = hi.cwiseMax(b.center + Eigen::Vector3d::Constant(b.radius));
     }
     const Eigen::Vector3d centre = (lo + hi) / 2;
-    if (!centre.allFinite() || centre.norm() <= (hi - lo).norm())
+    if (!centre.allFinite() || !liesFarFromOrigin(lo, hi))
         return Eigen::Vector3d::Zero();
     return centre;
 }

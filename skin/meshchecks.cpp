@@ -203,9 +203,9 @@ double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
-    const Eigen::Vector3d o = ((lo + hi) / 2).norm() <= (hi - lo).norm()
-                                  ? Eigen::Vector3d::Zero()
-                                  : Eigen::Vector3d(points[size_t(faces.front()[0])]);
+    const Eigen::Vector3d o = liesFarFromOrigin(lo, hi)
+                                  ? Eigen::Vector3d(points[size_t(faces.front()[0])])
+                                  : Eigen::Vector3d::Zero();
     double v = 0;
     for (const auto &f : faces)
         v += (points[size_t(f[0])] - o)

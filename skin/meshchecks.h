@@ -56,6 +56,14 @@ struct FaceBox
     }
 };
 
+// Does the box [lo, hi] lie farther from the origin than its own size? There sums of products
+// of coordinates lose digits that they keep near it: enclosedVolume() and buildSkin() then work
+// about a point of the box.
+inline bool liesFarFromOrigin(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+{
+    return ((lo + hi) / 2).norm() > (hi - lo).norm();
+}
+
 // Enclosed (signed) volume, world units cubed; positive for an outward-oriented closed mesh.
 // As precise far from the origin as near it.
 double enclosedVolume(const std::vector<Eigen::Vector3d> &points,
