@@ -864,11 +864,8 @@ Eigen::Vector3d localOrigin(const SkinInput &input)
 {
     if (input.balls.empty())
         return Eigen::Vector3d::Zero();
-    Eigen::Vector3d lo = input.balls.front().center, hi = lo;
-    for (const SkinBall &b : input.balls) {
-        lo = lo.cwiseMin(b.center - Eigen::Vector3d::Constant(b.radius));
-        hi = hi.cwiseMax(b.center + Eigen::Vector3d::Constant(b.radius));
-    }
+    Eigen::Vector3d lo, hi;
+    ballsBox(input.balls, &lo, &hi);
     const Eigen::Vector3d centre = (lo + hi) / 2;
     if (!centre.allFinite() || !liesFarFromOrigin(lo, hi))
         return Eigen::Vector3d::Zero();

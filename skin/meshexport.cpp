@@ -43,7 +43,7 @@ private:
 
 // The digits OpenMesh's text writers print. They round the points to floats and print 6 digits
 // by default: the OFF writer 6 significant ones, which moved the octopus's vertices by up to
-// 1e-5; the OBJ writer 6 decimals, which left a creature a hundredth of a unit long 3 digits.
+// 5e-6; the OBJ writer 6 decimals, which left a creature a hundredth of a unit long 3 digits.
 // 9 significant digits give each float back exactly; OBJ's decimals are counted from the mesh's
 // size.
 std::streamsize textDigits(const SkinTriMesh &mesh, const QString &suffix)

@@ -15,6 +15,17 @@ struct SkinBall
     double radius = 1.0;
 };
 
+// The box of the balls at full radius, [lo, hi] (an inverted box for none).
+inline void ballsBox(const std::vector<SkinBall> &balls, Eigen::Vector3d *lo, Eigen::Vector3d *hi)
+{
+    *lo = Eigen::Vector3d::Constant(1e300);
+    *hi = -*lo;
+    for (const SkinBall &b : balls) {
+        *lo = lo->cwiseMin(b.center - Eigen::Vector3d::Constant(b.radius));
+        *hi = hi->cwiseMax(b.center + Eigen::Vector3d::Constant(b.radius));
+    }
+}
+
 // An immutable snapshot of a pose: the balls and the linked pairs (indices into balls) whose
 // convex hulls belong to the solid. A linked pair touches: |c_i - c_j| = r_i + r_j.
 struct SkinInput

@@ -29,16 +29,6 @@ bool clip(double t0, double t1, double lo, double hi, Chord *out)
     return out->t0 < out->t1;
 }
 
-void ballsBox(const std::vector<SkinBall> &balls, Eigen::Vector3d *lo, Eigen::Vector3d *hi)
-{
-    *lo = Eigen::Vector3d::Constant(1e300);
-    *hi = -*lo;
-    for (const SkinBall &b : balls) {
-        *lo = lo->cwiseMin(b.center - Eigen::Vector3d::Constant(b.radius));
-        *hi = hi->cwiseMax(b.center + Eigen::Vector3d::Constant(b.radius));
-    }
-}
-
 } // namespace
 
 SolidVolume::SolidVolume(const SkinSolid &solid, double spacing, std::size_t maxRays)
