@@ -2,6 +2,7 @@
 add_library(nereid_views STATIC
     picking.h picking.cpp
     viewcamera.h viewcamera.cpp
+    drawingorigin.h
     spherescreenbounds.h spherescreenbounds.cpp
     offscreengl.h offscreengl.cpp
     viewport.h viewport.cpp

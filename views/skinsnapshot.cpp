@@ -1,5 +1,9 @@
 #include "views/skinsnapshot.h"
 
+#include "views/drawingorigin.h"
+
+#include <limits>
+
 namespace nereid {
 
 std::shared_ptr<SkinGeometry> skinGeometry(const SkinTriMesh &mesh)
@@ -30,13 +34,22 @@ std::shared_ptr<SkinGeometry> skinGeometry(const SkinTriMesh &mesh)
             geometry->indices.push_back(quint32(i));
         }
     }
-    geometry->vertices.reserve(vertexCount * 6);
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d high = -low;
     for (std::size_t i = 0; i < vertexCount; ++i) {
         const auto &p = mesh.point(SkinTriMesh::VertexHandle(int(i)));
+        low = low.cwiseMin(Eigen::Vector3d(p[0], p[1], p[2]));
+        high = high.cwiseMax(Eigen::Vector3d(p[0], p[1], p[2]));
+    }
+    geometry->origin = drawingOrigin(low, high, Eigen::Vector3d::Zero());
+    geometry->vertices.reserve(vertexCount * 6);
+    for (std::size_t i = 0; i < vertexCount; ++i) {
+        const auto &q = mesh.point(SkinTriMesh::VertexHandle(int(i)));
+        const Eigen::Vector3d p = Eigen::Vector3d(q[0], q[1], q[2]) - geometry->origin;
         const Eigen::Vector3d n = normals[i].normalized();
         geometry->vertices.insert(
             geometry->vertices.end(),
-            {float(p[0]), float(p[1]), float(p[2]), float(n.x()), float(n.y()), float(n.z())});
+            {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z())});
     }
     return geometry;
 }

@@ -25,10 +25,10 @@ Eigen::Vector3d ViewCamera::eye() const
                      std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
 }
 
-QMatrix4x4 ViewCamera::viewMatrix() const
+QMatrix4x4 ViewCamera::viewMatrix(const Eigen::Vector3d &origin) const
 {
     QMatrix4x4 view;
-    view.lookAt(toQt(eye()), toQt(target), QVector3D(0, 0, 1));
+    view.lookAt(toQt(eye() - origin), toQt(target - origin), QVector3D(0, 0, 1));
     return view;
 }
 
@@ -42,20 +42,22 @@ QMatrix4x4 ViewCamera::projectionMatrix() const
 
 QPointF ViewCamera::project(const Eigen::Vector3d &p) const
 {
-    const QVector3D ndc = (projectionMatrix() * viewMatrix()).map(toQt(p));
+    const QVector3D ndc = (projectionMatrix() * viewMatrix(target)).map(toQt(p - target));
     return QPointF((ndc.x() + 1) / 2 * size.width(), (1 - ndc.y()) / 2 * size.height());
 }
 
 Ray ViewCamera::rayAt(const QPointF &pos) const
 {
-    const QMatrix4x4 inverse = (projectionMatrix() * viewMatrix()).inverted();
+    const QMatrix4x4 inverse = (projectionMatrix() * viewMatrix(target)).inverted();
     const float x = float(2 * pos.x() / std::max(1, size.width()) - 1);
     const float y = float(1 - 2 * pos.y() / std::max(1, size.height()));
     const QVector3D nearPoint = inverse.map(QVector3D(x, y, -1));
     const QVector3D farPoint = inverse.map(QVector3D(x, y, 1));
+    // Both relative to the target (the view's own origin above).
+    const Eigen::Vector3d nearFromTarget(nearPoint.x(), nearPoint.y(), nearPoint.z());
     Ray ray;
-    ray.origin = Eigen::Vector3d(nearPoint.x(), nearPoint.y(), nearPoint.z());
-    ray.direction = Eigen::Vector3d(farPoint.x(), farPoint.y(), farPoint.z()) - ray.origin;
+    ray.origin = target + nearFromTarget;
+    ray.direction = Eigen::Vector3d(farPoint.x(), farPoint.y(), farPoint.z()) - nearFromTarget;
     ray.direction.normalize();
     return ray;
 }

@@ -24,11 +24,15 @@ struct ViewCamera
     QSize size{800, 600}; ///< of the view, in device-independent pixels
 
     Eigen::Vector3d eye() const;
-    QMatrix4x4 viewMatrix() const;
+    /// The view matrix of a drawing whose coordinates are relative to \a origin (the world point
+    /// at its 0): the eye and target are taken relative to it before they become floats, so a
+    /// drawing about a point near what it shows keeps its digits far from the world's origin.
+    QMatrix4x4 viewMatrix(const Eigen::Vector3d &origin = Eigen::Vector3d::Zero()) const;
     QMatrix4x4 projectionMatrix() const;
     float nearPlane() const { return float(distance * 0.01); }
 
-    /// Widget coordinates of world point \a p, and the ray through widget point \a pos.
+    /// Widget coordinates of world point \a p, and the ray through widget point \a pos (both
+    /// worked out about the target, so as precise far from the world's origin as near it).
     QPointF project(const Eigen::Vector3d &p) const;
     Ray rayAt(const QPointF &pos) const;
 

@@ -1,9 +1,12 @@
 #include "views/viewportrenderer.h"
 
+#include "views/drawingorigin.h"
+
 #include <QOpenGLContext>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace nereid {
 
@@ -363,6 +366,14 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
     m_nextSphereVertices.clear();
     m_nextStruts.clear();
     m_nextSphereVertices.reserve(std::size_t(graph.size()) * 4 * kFloatsPerSphereVertex);
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d high = -low;
+    for (int slot : graph.order())
+        if (slot < pose.slotCount() && pose.centers[slot].allFinite()) {
+            low = low.cwiseMin(pose.centers[slot]);
+            high = high.cwiseMax(pose.centers[slot]);
+        }
+    m_ballOrigin = drawingOrigin(low, high, m_ballOrigin);
     for (int slot : graph.order()) {
         if (slot >= pose.slotCount())
             continue;
@@ -372,7 +383,7 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
             color = {0.95f, 0.15f, 0.12f, 1};
         if (m_selectedSlots[std::size_t(slot)])
             color = {1.0f, 0.9f, 0.1f, 1};
-        const Eigen::Vector3d &c = pose.centers[slot];
+        const Eigen::Vector3d c = pose.centers[slot] - m_ballOrigin;
         for (const auto &[u, v] :
              {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {-1.0f, 1.0f}, {1.0f, 1.0f}})
             m_nextSphereVertices.insert(m_nextSphereVertices.end(),
@@ -390,9 +401,10 @@ void ViewportRenderer::setBalls(const BallGraph &graph,
         // through where they meet: only links whose balls have come apart are drawn.
         for (int parentSlot : graph.parentSlots(slot))
             if (parentSlot >= 0 && parentSlot < pose.slotCount()
-                && (c - pose.centers[parentSlot]).norm()
+                && (pose.centers[slot] - pose.centers[parentSlot]).norm()
                        > (pose.radii[slot] + pose.radii[parentSlot]) * (1 + 1e-6))
-                pushLine(m_nextStruts, c, pose.centers[parentSlot], {0.1f, 0.1f, 0.12f});
+                pushLine(
+                    m_nextStruts, c, pose.centers[parentSlot] - m_ballOrigin, {0.1f, 0.1f, 0.12f});
     }
     if (!m_ready)
         return;
@@ -506,30 +518,34 @@ void ViewportRenderer::updateGrid(const ViewCamera &camera)
     if (key == m_gridKey && m_gridVertexCount > 0)
         return;
     m_gridKey = key;
+    // Drawn about its own centre (the balls are drawn about theirs).
+    m_gridOrigin = center;
     std::vector<float> lines;
     const int half = 20;
     for (int i = -half; i <= half; ++i) {
         const std::array<float, 3> color = i == 0 ? std::array<float, 3>{0.45f, 0.45f, 0.48f}
                                                   : std::array<float, 3>{0.36f, 0.36f, 0.39f};
         pushLine(lines,
-                 center + Eigen::Vector3d(i * spacing, -half * spacing, 0),
-                 center + Eigen::Vector3d(i * spacing, half * spacing, 0),
+                 Eigen::Vector3d(i * spacing, -half * spacing, 0),
+                 Eigen::Vector3d(i * spacing, half * spacing, 0),
                  color);
         pushLine(lines,
-                 center + Eigen::Vector3d(-half * spacing, i * spacing, 0),
-                 center + Eigen::Vector3d(half * spacing, i * spacing, 0),
+                 Eigen::Vector3d(-half * spacing, i * spacing, 0),
+                 Eigen::Vector3d(half * spacing, i * spacing, 0),
                  color);
     }
+    // The world's axes, at its origin.
+    const Eigen::Vector3d o = -m_gridOrigin;
     const double axis = 3 * spacing;
-    pushLine(lines, Eigen::Vector3d::Zero(), Eigen::Vector3d(axis, 0, 0), {0.9f, 0.2f, 0.2f});
-    pushLine(lines, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, axis, 0), {0.2f, 0.8f, 0.2f});
-    pushLine(lines, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, axis), {0.25f, 0.4f, 1.0f});
+    pushLine(lines, o, o + Eigen::Vector3d(axis, 0, 0), {0.9f, 0.2f, 0.2f});
+    pushLine(lines, o, o + Eigen::Vector3d(0, axis, 0), {0.2f, 0.8f, 0.2f});
+    pushLine(lines, o, o + Eigen::Vector3d(0, 0, axis), {0.25f, 0.4f, 1.0f});
     m_grid.bind();
     m_grid.allocate(lines.data(), int(lines.size() * sizeof(float)));
     m_gridVertexCount = int(lines.size() / 6);
 }
 
-void ViewportRenderer::drawSkin(const QMatrix4x4 &view,
+void ViewportRenderer::drawSkin(const ViewCamera &camera,
                                 const QMatrix4x4 &projection,
                                 bool wireframe,
                                 float alpha)
@@ -547,7 +563,7 @@ void ViewportRenderer::drawSkin(const QMatrix4x4 &view,
         m_skinUploaded = true;
     }
     m_skinProgram->bind();
-    m_skinProgram->setUniformValue("view", view);
+    m_skinProgram->setUniformValue("view", camera.viewMatrix(m_skin->origin));
     m_skinProgram->setUniformValue("projection", projection);
     m_skinProgram->setUniformValue("unlit", wireframe);
     m_skinProgram->setUniformValue("color",
@@ -581,19 +597,21 @@ void ViewportRenderer::render(const ViewCamera &camera)
         return;
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
-    const QMatrix4x4 view = camera.viewMatrix();
+    // Each buffer holds its points relative to its own origin, and is drawn with the view
+    // matrix of that origin.
+    const QMatrix4x4 view = camera.viewMatrix(m_ballOrigin);
     const QMatrix4x4 projection = camera.projectionMatrix();
-    const QMatrix4x4 viewProjection = projection * view;
 
     updateGrid(camera);
     m_lineProgram->bind();
-    m_lineProgram->setUniformValue("viewProjection", viewProjection);
+    m_lineProgram->setUniformValue("viewProjection", projection * camera.viewMatrix(m_gridOrigin));
     m_gridVao.bind();
     glDrawArrays(GL_LINES, 0, m_gridVertexCount);
     m_gridVao.release();
 
     const bool showBalls = m_mode != DisplayMode::Skin;
     if (showBalls && m_strutVertexCount > 0) {
+        m_lineProgram->setUniformValue("viewProjection", projection * view);
         m_strutVao.bind();
         glDrawArrays(GL_LINES, 0, m_strutVertexCount);
         m_strutVao.release();
@@ -604,13 +622,13 @@ void ViewportRenderer::render(const ViewCamera &camera)
     case DisplayMode::Balls:
         break;
     case DisplayMode::Skin:
-        drawSkin(view, projection, false, 1.0f);
+        drawSkin(camera, projection, false, 1.0f);
         break;
     case DisplayMode::Both:
-        drawSkin(view, projection, false, 0.45f);
+        drawSkin(camera, projection, false, 0.45f);
         break;
     case DisplayMode::Wireframe:
-        drawSkin(view, projection, true, 1.0f);
+        drawSkin(camera, projection, true, 1.0f);
         break;
     }
 }

@@ -20,11 +20,13 @@ namespace nereid {
 /// skin translucent over the balls) or the balls under the skin's wireframe.
 enum class DisplayMode { Balls, Skin, Both, Wireframe };
 
-/// A skin mesh ready to draw: per vertex position then normal (6 floats), and triangles.
+/// A skin mesh ready to draw: per vertex position (relative to `origin`) then normal (6
+/// floats), and triangles.
 struct SkinGeometry
 {
     std::vector<float> vertices;
     std::vector<quint32> indices;
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero(); ///< the world point of position 0
 };
 
 /// Draws a posed ball graph (and optionally its skin) with OpenGL 3.3 core into whatever
@@ -81,7 +83,7 @@ private:
     void selectImpostors(const QMatrix4x4 &view, const ScreenProjection &screen);
     void drawBalls(const ViewCamera &camera, const QMatrix4x4 &view, const QMatrix4x4 &projection);
     void updateGrid(const ViewCamera &camera);
-    void drawSkin(const QMatrix4x4 &view,
+    void drawSkin(const ViewCamera &camera,
                   const QMatrix4x4 &projection,
                   bool wireframe,
                   float alpha);
@@ -122,6 +124,10 @@ private:
     int m_strutVertexCount = 0;
     int m_gridVertexCount = 0;
     std::array<double, 4> m_gridKey{}; ///< spacing and centre the grid buffer was made for
+    // The world points the balls' and struts' buffers and the grid's hold their points
+    // relative to (drawingOrigin()).
+    Eigen::Vector3d m_ballOrigin = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_gridOrigin = Eigen::Vector3d::Zero();
     qint64 m_lastUploadBytes = 0;
 
     std::shared_ptr<const SkinGeometry> m_skin;

@@ -2,7 +2,8 @@
 // balls that fit one and the balls off screen skipped, each frame is compared pixel by pixel
 // with the same frame drawn the reference way (every ball a quad), over random creatures and a
 // dense forest seen framed, close up (to inside a ball) and from off to the side. Needs OpenGL
-// 3.3: runs on the real platform under xvfb-run.
+// 3.3: runs on the real platform under xvfb-run. A creature and a skin far from the world's
+// origin look as they do near it.
 #include "model/scene.h"
 #include "tests/support/randomcreature.h"
 #include "views/offscreengl.h"
@@ -17,6 +18,7 @@
 using namespace nereid;
 
 Q_DECLARE_METATYPE(std::shared_ptr<const BallGraph>)
+Q_DECLARE_METATYPE(Eigen::Vector3d)
 
 namespace {
 
@@ -36,6 +38,48 @@ int differingPixels(const QImage &a, const QImage &b)
                 ++count;
         }
     return count;
+}
+
+/// A sphere of \a radius about \a center as a skin to draw, its positions relative to \a origin:
+/// an octahedron whose faces are cut into 8 × 8 and pushed out onto the sphere.
+std::shared_ptr<SkinGeometry> sphereSkin(const Eigen::Vector3d &center,
+                                         double radius,
+                                         const Eigen::Vector3d &origin)
+{
+    auto skin = std::make_shared<SkinGeometry>();
+    skin->origin = origin;
+    constexpr int n = 8;
+    for (int octant = 0; octant < 8; ++octant) {
+        const Eigen::Vector3d sign(octant & 1 ? -1 : 1, octant & 2 ? -1 : 1, octant & 4 ? -1 : 1);
+        // Corners x, y, z of the face, counter-clockwise seen from outside.
+        Eigen::Vector3d x = sign.x() * Eigen::Vector3d::UnitX(),
+                        y = sign.y() * Eigen::Vector3d::UnitY();
+        if (sign.prod() < 0)
+            std::swap(x, y);
+        const Eigen::Vector3d z = sign.z() * Eigen::Vector3d::UnitZ();
+        const auto vertex = [&](int i, int j) {
+            const Eigen::Vector3d unit = ((n - i - j) * x + i * y + j * z).normalized();
+            const Eigen::Vector3d p = center + radius * unit - origin;
+            skin->vertices.insert(skin->vertices.end(),
+                                  {float(p.x()),
+                                   float(p.y()),
+                                   float(p.z()),
+                                   float(unit.x()),
+                                   float(unit.y()),
+                                   float(unit.z())});
+            return quint32(skin->vertices.size() / 6 - 1);
+        };
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; i + j < n; ++j) {
+                const quint32 a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i, j + 1);
+                skin->indices.insert(skin->indices.end(), {a, b, c});
+                if (i + j + 1 < n) {
+                    const quint32 d = vertex(i + 1, j + 1);
+                    skin->indices.insert(skin->indices.end(), {b, d, c});
+                }
+            }
+    }
+    return skin;
 }
 
 int ballPixels(const QImage &image)
@@ -59,6 +103,8 @@ private slots:
     void cleanupTestCase();
     void matchesTheReference_data();
     void matchesTheReference();
+    void looksTheSameFarAway_data();
+    void looksTheSameFarAway();
 
 private:
     QImage draw(const Scene &scene, const ViewCamera &camera, bool fast);
@@ -155,6 +201,66 @@ void TestViewportRenderer::matchesTheReference()
         differing <= kWidth * kHeight / 5000,
         qPrintable(
             QStringLiteral("%1 pixels differ (saved reference.png, fast.png)").arg(differing)));
+}
+
+void TestViewportRenderer::looksTheSameFarAway_data()
+{
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<Eigen::Vector3d>("offset");
+    QTest::addColumn<int>("mode");
+    // Offsets in whole cells of the ground grid (which follows the target), and level with it.
+    for (const double far : {1e5, 1e6, 1e7, 1e9})
+        for (int mode : {int(DisplayMode::Balls), int(DisplayMode::Both)})
+            QTest::addRow("%g away, %s", far, mode == int(DisplayMode::Balls) ? "balls" : "skin")
+                << int(far) % 7 + 3 << Eigen::Vector3d(far, -far, 0) << mode;
+}
+
+void TestViewportRenderer::looksTheSameFarAway()
+{
+    QFETCH(int, seed);
+    QFETCH(Eigen::Vector3d, offset);
+    QFETCH(int, mode);
+    // The reference stands 1000 units off too, so the world's axes show in neither picture.
+    const Eigen::Vector3d near(1000, 1000, 0);
+    Scene scene(test::randomCreature(std::uint32_t(seed), 60));
+    scene.setFrame(5);
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
+    for (int slot : scene.graph().order()) {
+        low = low.cwiseMin(scene.pose().centers[slot]);
+        high = high.cwiseMax(scene.pose().centers[slot]);
+    }
+    ViewCamera camera;
+    camera.size = QSize(kWidth, kHeight);
+    QVERIFY(camera.frameBox(low, high));
+    camera.distance *= 0.5;
+    const Eigen::Vector3d middle = (low + high) / 2;
+    const double radius = 0.3 * (high - low).norm();
+    const auto drawAt = [&](const Eigen::Vector3d &at) {
+        Pose moved = scene.pose();
+        for (Eigen::Vector3d &c : moved.centers)
+            c += at;
+        ViewCamera there = camera;
+        there.target += at;
+        m_renderer.setDisplayMode(DisplayMode(mode));
+        m_renderer.setSkin(sphereSkin(middle + at, radius, middle + at));
+        m_renderer.setPointSprites(true);
+        m_renderer.setBalls(scene.graph(), moved, {});
+        m_renderer.render(there);
+        return m_fbo->toImage();
+    };
+    const QImage reference = drawAt(near);
+    const QImage far = drawAt(offset);
+    m_renderer.setDisplayMode(DisplayMode::Balls);
+    m_renderer.setSkin(nullptr);
+    QVERIFY(ballPixels(reference) > kWidth * kHeight / 20);
+    const int differing = differingPixels(reference, far);
+    if (differing > kWidth * kHeight / 5000) {
+        reference.save(QStringLiteral("near.png"));
+        far.save(QStringLiteral("far.png"));
+    }
+    QVERIFY2(
+        differing <= kWidth * kHeight / 5000,
+        qPrintable(QStringLiteral("%1 pixels differ (saved near.png, far.png)").arg(differing)));
 }
 
 QTEST_MAIN(TestViewportRenderer)
