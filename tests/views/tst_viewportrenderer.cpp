@@ -82,6 +82,23 @@ std::shared_ptr<SkinGeometry> sphereSkin(const Eigen::Vector3d &center,
     return skin;
 }
 
+/// Sets \a camera to the test's view size and frames the posed balls' centres with it (their box
+/// in \a low and \a high); false if there are none.
+bool frameCentres(const Scene &scene,
+                  ViewCamera &camera,
+                  Eigen::Vector3d &low,
+                  Eigen::Vector3d &high)
+{
+    low = Eigen::Vector3d::Constant(1e300);
+    high = -low;
+    for (int slot : scene.graph().order()) {
+        low = low.cwiseMin(scene.pose().centers[slot]);
+        high = high.cwiseMax(scene.pose().centers[slot]);
+    }
+    camera.size = QSize(kWidth, kHeight);
+    return camera.frameBox(low, high);
+}
+
 int ballPixels(const QImage &image)
 {
     const QRgb background = image.pixel(0, 0);
@@ -174,16 +191,11 @@ void TestViewportRenderer::matchesTheReference()
     QFETCH(double, sideways);
     Scene scene(*graph);
     scene.setFrame(5);
-    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
-    for (int slot : scene.graph().order()) {
-        low = low.cwiseMin(scene.pose().centers[slot]);
-        high = high.cwiseMax(scene.pose().centers[slot]);
-    }
     ViewCamera camera;
-    camera.size = QSize(kWidth, kHeight);
     camera.yaw = yaw;
     camera.pitch = pitch;
-    QVERIFY(camera.frameBox(low, high));
+    Eigen::Vector3d low, high;
+    QVERIFY(frameCentres(scene, camera, low, high));
     const Eigen::Vector3d right = (camera.target - camera.eye()).cross(Eigen::Vector3d::UnitZ());
     camera.target += right.normalized() * sideways * camera.distance;
     camera.distance *= distance;
@@ -224,14 +236,9 @@ void TestViewportRenderer::looksTheSameFarAway()
     const Eigen::Vector3d near(1000, 1000, 0);
     Scene scene(test::randomCreature(std::uint32_t(seed), 60));
     scene.setFrame(5);
-    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
-    for (int slot : scene.graph().order()) {
-        low = low.cwiseMin(scene.pose().centers[slot]);
-        high = high.cwiseMax(scene.pose().centers[slot]);
-    }
     ViewCamera camera;
-    camera.size = QSize(kWidth, kHeight);
-    QVERIFY(camera.frameBox(low, high));
+    Eigen::Vector3d low, high;
+    QVERIFY(frameCentres(scene, camera, low, high));
     camera.distance *= 0.5;
     const Eigen::Vector3d middle = (low + high) / 2;
     const double radius = 0.3 * (high - low).norm();
