@@ -27,7 +27,7 @@ struct ViewCamera
     /// The view matrix of a drawing whose coordinates are relative to \a origin (the world point
     /// at its 0): the eye and target are taken relative to it before they become floats, so a
     /// drawing about a point near what it shows keeps its digits far from the world's origin.
-    QMatrix4x4 viewMatrix(const Eigen::Vector3d &origin = Eigen::Vector3d::Zero()) const;
+    QMatrix4x4 viewMatrix(const Eigen::Vector3d &origin) const;
     QMatrix4x4 projectionMatrix() const;
     float nearPlane() const { return float(distance * 0.01); }
 
