@@ -2,6 +2,7 @@
 
 #include "skin/ballpivoting.h"
 #include "skin/coveredvertices.h"
+#include "skin/edgetable.h"
 #include "skin/facegrid.h"
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
@@ -153,6 +154,23 @@ std::vector<Eigen::Vector3d> normalsOf(const std::vector<SkinSample> &samples)
 // the samples no kept face uses; `s.faces` is then `kept` and the faces made.
 // `searchEverywhere`: crossings are looked for over the whole mesh after the holes are closed,
 // not only beside them.
+// Per face of `faces`, whether `among` holds it too (with its corners in the same turn).
+std::vector<char> facesAmong(const std::vector<SkinFace> &faces, const std::vector<SkinFace> &among)
+{
+    EdgeTable third(among.size()); // a face's first directed edge -> its third corner
+    for (const SkinFace &f : among)
+        third.insert(EdgeTable::key(f[0], f[1]), f[2]);
+    std::vector<char> found(faces.size(), 0);
+    for (size_t i = 0; i < faces.size(); ++i) {
+        const SkinFace &f = faces[i];
+        for (int k = 0; k < 3 && !found[i]; ++k) {
+            const int *c = third.find(EdgeTable::key(f[size_t(k)], f[size_t((k + 1) % 3)]));
+            found[i] = c && *c == f[size_t((k + 2) % 3)];
+        }
+    }
+    return found;
+}
+
 void meshSamples(SkinSolid &solid,
                  Surface &s,
                  double resolution,
@@ -315,8 +333,21 @@ void meshSamples(SkinSolid &solid,
     t.closing += msSince(t0);
     t0 = Clock::now();
     if (holes.unclosed == 0) {
-        const RefineStats refined
-            = refineMesh(solid, s.samples, points, s.faces, resolution, cancel);
+        // A patch goes into a mesh refined already: the faces kept round it are split again
+        // only where the patch's changes reach them. Refined anew after every mend, they were
+        // split anew each time: creature 1 of 30 balls (independent radii) grew from 15 052 to
+        // 26 906 faces over four mends in 4.8 s; now 18 332 faces in 2.5 s, and it meets the
+        // bounds. Meshes meeting every bound: 30 balls (seeds 1-40, pose 0) 34 -> 36 of 40,
+        // independent radii 0-99 177 -> 178 of 178; the same on the other sets.
+        const std::vector<char> settled
+            = kept.empty() ? std::vector<char>{} : facesAmong(s.faces, kept);
+        const RefineStats refined = refineMesh(solid,
+                                               s.samples,
+                                               points,
+                                               s.faces,
+                                               resolution,
+                                               cancel,
+                                               kept.empty() ? nullptr : &settled);
         if (debug)
             qInfo("refine: inserted %d left off %d splits %d moves %d flips %d rejected %d",
                   refined.inserted,

@@ -122,9 +122,19 @@ public:
         });
     }
 
-    void run(const std::atomic<bool> *cancel)
+    // `settled`: per face, whether the first split round may pass over it (see refineMesh()).
+    void run(const std::atomic<bool> *cancel, const std::vector<char> *settled)
     {
+        m_changed.clear();
         insertMissedSamples();
+        // A settled face the inserted samples changed is one no longer.
+        std::vector<char> stillSettled;
+        if (settled) {
+            stillSettled = *settled;
+            for (int f : m_changed)
+                if (size_t(f) < stillSettled.size())
+                    stillSettled[size_t(f)] = 0;
+        }
         // Bounded: refinement never more than doubles the mesh.
         const size_t budget = m_f.size();
         // The faces the inserted samples made or changed (their deviations forgotten).
@@ -139,8 +149,11 @@ public:
             const RefineStats before = stats;
             m_changed.clear();
             std::vector<int> looked = round == 0 ? std::vector<int>{} : work;
-            if (round == 0)
+            if (round == 0) {
                 markQuietFaces();
+                for (size_t f = 0; f < std::min(stillSettled.size(), m_quiet.size()); ++f)
+                    m_quiet[f] = m_quiet[f] || stillSettled[f];
+            }
             splitPass(std::move(work), budget, cancel);
             m_quiet = {};
             if (cancel && cancel->load(std::memory_order_relaxed))
@@ -1407,12 +1420,13 @@ RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<Eigen::Vector3d> &points,
                        std::vector<SkinFace> &faces,
                        double resolution,
-                       const std::atomic<bool> *cancel)
+                       const std::atomic<bool> *cancel,
+                       const std::vector<char> *settled)
 {
     if (faces.empty() || samples.size() != points.size())
         return {};
     Refiner refiner(solid, samples, points, faces, resolution);
-    refiner.run(cancel);
+    refiner.run(cancel, settled);
     return refiner.stats;
 }
 

@@ -36,12 +36,15 @@ struct RefineStats
 // Each step keeps the mesh a closed, oriented 2-manifold and is taken back if a new face would
 // cross another, turn over against the face it replaces or fold sharper against a neighbour than
 // before. `samples` and `points` are parallel; new vertices are appended to both.
+// `settled` (optional, per face): faces refined already, which the first round of splits passes
+// over unless a change next to them reaches them (a patch meshed into a refined mesh).
 RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<SkinSample> &samples,
                        std::vector<Eigen::Vector3d> &points,
                        std::vector<SkinFace> &faces,
                        double resolution,
-                       const std::atomic<bool> *cancel = nullptr);
+                       const std::atomic<bool> *cancel = nullptr,
+                       const std::vector<char> *settled = nullptr);
 
 // Puts p onto the solid's surface: onto the primitive nearest to it, or, where that point is
 // covered by another primitive or (with snapToCrease) another's surface passes close by, onto

@@ -10,6 +10,7 @@
 #include "skin/holeclosing.h"
 #include "skin/meshchecks.h"
 #include "skin/meshexport.h"
+#include "skin/meshrefine.h"
 #include "skin/meshrepair.h"
 #include "skin/meshverify.h"
 #include "skin/repulsion.h"
@@ -90,6 +91,8 @@ private slots:
     void creaseGapInParts();
     void mendWhereOff_data();
     void mendWhereOff();
+    void refineAroundSettled_data();
+    void refineAroundSettled();
     void pivotIntoHoles_data();
     void pivotIntoHoles();
     void patchWhereOff_data();
@@ -812,6 +815,70 @@ void TestSkinChecks::mendWhereOff()
     QVERIFY2(worst <= 0.05, qPrintable(QStringLiteral("%1 of %2").arg(worst).arg(before)));
     const double after = worstCreaseGap(solid, samples, points, faces);
     QVERIFY2(after < before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
+}
+
+void TestSkinChecks::refineAroundSettled_data()
+{
+    QTest::addColumn<int>("segments");
+    QTest::addColumn<double>("push");        // the crease ring's, out from the axis
+    QTest::addColumn<bool>("bumpLeftAlone"); // settled, the bump gets no vertex at all
+    QTest::newRow("coarse, ring 0.08 out") << 24 << 0.08 << true;
+    QTest::newRow("fine, ring 0.08 out") << 48 << 0.08 << false;
+    QTest::newRow("fine, ring 0.15 out") << 48 << 0.15 << false;
+}
+
+// Faces refineMesh() is told are settled are passed over in its first round of splits unless a
+// change next to them reaches them: two balls meshed with their crease ring pushed out (a ridge
+// over the valley, which refinement splits down onto the crease) and the first ball's pole
+// pushed out too (a bump). With the faces round the pole settled, the ridge is refined as before
+// and the bump less (on the coarse mesh not at all; on the fine ones the evening out of patches
+// off the solid, after the splits, still refines it); with none settled, both are refined.
+// Either way the mesh stays a closed, oriented 2-manifold that does not cross itself.
+void TestSkinChecks::refineAroundSettled()
+{
+    QFETCH(int, segments);
+    QFETCH(double, push);
+    QFETCH(bool, bumpLeftAlone);
+    const SkinSolid solid(twoOverlappingBalls(), 1.0);
+    TwoBalls two = twoBallsMeshed(segments, 12, push);
+    const Eigen::Vector3d pole(-1.6, 0, 0);
+    std::size_t poleVertex = 0;
+    for (std::size_t v = 0; v < two.mesh.points.size(); ++v)
+        if ((two.mesh.points[v] - pole).norm() < (two.mesh.points[poleVertex] - pole).norm())
+            poleVertex = v;
+    QVERIFY((two.mesh.points[poleVertex] - pole).norm() < 1e-9);
+    two.mesh.points[poleVertex] = two.samples[poleVertex].position
+        = pole - Eigen::Vector3d(0.12, 0, 0);
+    // Vertices the refinement added near the pole (x < -1) and near the ridge (|x| < 0.5).
+    const auto refined = [&](const std::vector<char> *settled, int *nearPole, int *nearRidge) {
+        std::vector<SkinSample> samples = two.samples;
+        std::vector<Eigen::Vector3d> points = two.mesh.points;
+        std::vector<SkinFace> faces = two.mesh.faces;
+        refineMesh(solid, samples, points, faces, 1.0, nullptr, settled);
+        QVERIFY(verifyWatertight(points, faces, true));
+        *nearPole = *nearRidge = 0;
+        for (std::size_t v = two.mesh.points.size(); v < points.size(); ++v) {
+            *nearPole += points[v].x() < -1;
+            *nearRidge += std::abs(points[v].x()) < 0.5;
+        }
+    };
+    int poleAlone = 0, ridgeAlone = 0;
+    refined(nullptr, &poleAlone, &ridgeAlone);
+    std::vector<char> settled(two.mesh.faces.size(), 0);
+    for (std::size_t f = 0; f < settled.size(); ++f) {
+        const SkinFace &t = two.mesh.faces[f];
+        settled[f] = two.mesh.points[size_t(t[0])].x() < -1
+                     && two.mesh.points[size_t(t[1])].x() < -1
+                     && two.mesh.points[size_t(t[2])].x() < -1;
+    }
+    int poleSettled = 0, ridgeSettled = 0;
+    refined(&settled, &poleSettled, &ridgeSettled);
+    QVERIFY(poleAlone > 0 && ridgeAlone > 0);
+    QVERIFY2(poleSettled < poleAlone,
+             qPrintable(QStringLiteral("%1 -> %2 near the pole").arg(poleAlone).arg(poleSettled)));
+    if (bumpLeftAlone)
+        QCOMPARE(poleSettled, 0);
+    QCOMPARE(ridgeSettled, ridgeAlone);
 }
 
 void TestSkinChecks::pivotIntoHoles_data()
