@@ -147,13 +147,6 @@ std::vector<Eigen::Vector3d> normalsOf(const std::vector<SkinSample> &samples)
     return normals;
 }
 
-// Meshes the samples of `s` (at the solid's alpha): pivots the ball over them, closes the holes
-// it leaves, opens again and closes where the filled holes cut through the mesh, and refines
-// the mesh where it is coarse or off the solid. With `kept` faces (a mesh over some of the
-// samples, with holes cut in it), the balls pivot on from their open edges into the holes over
-// the samples no kept face uses; `s.faces` is then `kept` and the faces made.
-// `searchEverywhere`: crossings are looked for over the whole mesh after the holes are closed,
-// not only beside them.
 // Per face of `faces`, whether `among` holds it too (with its corners in the same turn).
 std::vector<char> facesAmong(const std::vector<SkinFace> &faces, const std::vector<SkinFace> &among)
 {
@@ -171,6 +164,13 @@ std::vector<char> facesAmong(const std::vector<SkinFace> &faces, const std::vect
     return found;
 }
 
+// Meshes the samples of `s` (at the solid's alpha): pivots the ball over them, closes the holes
+// it leaves, opens again and closes where the filled holes cut through the mesh, and refines
+// the mesh where it is coarse or off the solid. With `kept` faces (a mesh over some of the
+// samples, with holes cut in it), the balls pivot on from their open edges into the holes over
+// the samples no kept face uses; `s.faces` is then `kept` and the faces made.
+// `searchEverywhere`: crossings are looked for over the whole mesh after the holes are closed,
+// not only beside them.
 void meshSamples(SkinSolid &solid,
                  Surface &s,
                  double resolution,
