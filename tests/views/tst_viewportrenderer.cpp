@@ -99,6 +99,18 @@ bool frameCentres(const Scene &scene,
     return camera.frameBox(low, high);
 }
 
+/// Empty if \a a and \a b differ in no more pixels than rounding and depth ties explain (one in
+/// 5000); else what differs, with both pictures saved under their names for a look.
+QString unlike(const QImage &a, const QString &nameA, const QImage &b, const QString &nameB)
+{
+    const int differing = differingPixels(a, b);
+    if (differing <= kWidth * kHeight / 5000)
+        return {};
+    a.save(nameA);
+    b.save(nameB);
+    return QStringLiteral("%1 pixels differ (saved %2, %3)").arg(differing).arg(nameA, nameB);
+}
+
 int ballPixels(const QImage &image)
 {
     const QRgb background = image.pixel(0, 0);
@@ -204,15 +216,9 @@ void TestViewportRenderer::matchesTheReference()
     const QImage fast = draw(scene, camera, true);
     QVERIFY(ballPixels(reference) > kWidth * kHeight / 50);
     // Only ties in depth (where balls meet) may come out either way.
-    const int differing = differingPixels(reference, fast);
-    if (differing > kWidth * kHeight / 5000) {
-        reference.save(QStringLiteral("reference.png"));
-        fast.save(QStringLiteral("fast.png"));
-    }
-    QVERIFY2(
-        differing <= kWidth * kHeight / 5000,
-        qPrintable(
-            QStringLiteral("%1 pixels differ (saved reference.png, fast.png)").arg(differing)));
+    const QString differ
+        = unlike(reference, QStringLiteral("reference.png"), fast, QStringLiteral("fast.png"));
+    QVERIFY2(differ.isEmpty(), qPrintable(differ));
 }
 
 void TestViewportRenderer::looksTheSameFarAway_data()
@@ -260,14 +266,9 @@ void TestViewportRenderer::looksTheSameFarAway()
     m_renderer.setDisplayMode(DisplayMode::Balls);
     m_renderer.setSkin(nullptr);
     QVERIFY(ballPixels(reference) > kWidth * kHeight / 20);
-    const int differing = differingPixels(reference, far);
-    if (differing > kWidth * kHeight / 5000) {
-        reference.save(QStringLiteral("near.png"));
-        far.save(QStringLiteral("far.png"));
-    }
-    QVERIFY2(
-        differing <= kWidth * kHeight / 5000,
-        qPrintable(QStringLiteral("%1 pixels differ (saved near.png, far.png)").arg(differing)));
+    const QString differ
+        = unlike(reference, QStringLiteral("near.png"), far, QStringLiteral("far.png"));
+    QVERIFY2(differ.isEmpty(), qPrintable(differ));
 }
 
 QTEST_MAIN(TestViewportRenderer)
