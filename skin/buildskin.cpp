@@ -347,7 +347,7 @@ void meshSamples(SkinSolid &solid,
                                                s.faces,
                                                resolution,
                                                cancel,
-                                               kept.empty() ? nullptr : &settled);
+                                               settled.empty() ? nullptr : &settled);
         if (debug)
             qInfo("refine: inserted %d left off %d splits %d moves %d flips %d rejected %d",
                   refined.inserted,
