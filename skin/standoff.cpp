@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -47,6 +48,12 @@ constexpr int kOntoSurfaceSteps = 2;
 constexpr double kFlaringRatio = 2;
 constexpr int kFlaringAlong = 8;
 constexpr int kFlaringRound = 24;
+// ...and rings near its ends, at these shares of its length (those near the narrow end fall to
+// the width test): where the wide end meets its big ball, the bound is still the small radius's
+// while the ball's coarser faces reach onto the cone. Creature 1596 of the independent radii
+// missed by 0.054 local radii beside its big ball, between the lattice's last ring (1/16 of the
+// cone from the end) and the ball, where no measure looked; seen, a later pass meets the bound.
+constexpr std::array<double, 6> kFlaringEnds{0.005, 0.02, 0.04, 0.96, 0.98, 0.995};
 
 // The solid -> mesh side at q, a point of the solid's surface `distance` from the mesh, with local
 // radius `radius`: that distance in local radii raises `worst`; past off's bound, q goes into
@@ -385,8 +392,9 @@ double worstFlaringConeGap(const SkinSolid &solid,
         const Eigen::Vector3d u = solid.coneAxis(prim);
         const Eigen::Vector3d e1 = perpendicular(u);
         const Eigen::Vector3d e2 = u.cross(e1);
-        for (int i = 0; i < kFlaringAlong; ++i) {
-            const double t = (i + 0.5) / kFlaringAlong;
+        for (int i = 0; i < kFlaringAlong + int(kFlaringEnds.size()); ++i) {
+            const double t = i < kFlaringAlong ? (i + 0.5) / kFlaringAlong
+                                               : kFlaringEnds[size_t(i - kFlaringAlong)];
             // Only where the cone is wide against its local radius.
             if ((1 - t) * ra + t * rb < kFlaringRatio * std::min(ra, rb))
                 continue;

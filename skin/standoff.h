@@ -101,8 +101,8 @@ private:
 // the solid -> mesh side on a cone whose radii are 2 or more times apart, where the local radius
 // (the smaller one) is small against the surface near the wide end, and a mesh that cuts a
 // corner where thin cones leave a big ball together misses by many of it. Asked at a lattice of
-// points over the part of each such cone's side at least twice its smaller radius across, those
-// no other primitive covers. Returns `floor` where none is further off. With `off`, the points
+// points over the part of each such cone's side at least twice its smaller radius across, and on
+// rings close to its wide end (where it meets its ball), those no other primitive covers. Returns `floor` where none is further off. With `off`, the points
 // further off than its bound go into it; `grid` as above.
 double worstFlaringConeGap(const SkinSolid &solid,
                            const std::vector<Eigen::Vector3d> &points,

@@ -99,6 +99,8 @@ private slots:
     void patchWhereOff();
     void flaringConeGap_data();
     void flaringConeGap();
+    void flaringConeGapBesideItsBall_data();
+    void flaringConeGapBesideItsBall();
     void singleBall();
     void loneBallsKeepTheirVolume_data();
     void loneBallsKeepTheirVolume();
@@ -1088,7 +1090,7 @@ void TestSkinChecks::flaringConeGap()
     } else if (segments > 16) {
         QVERIFY2(gap < 0.05, qPrintable(QString::number(gap)));
     } else {
-        // The widest ring asked is a sixteenth of the way along, nearly 0.9 of radius 1 across.
+        // Rings are asked up to 1/200 of the way along, all but radius 1 across.
         QVERIFY2(gap > 0.5 * sag && gap <= 1.01 * sag,
                  qPrintable(QStringLiteral("%1 against a sag of %2").arg(gap).arg(sag)));
     }
@@ -1097,6 +1099,52 @@ void TestSkinChecks::flaringConeGap()
     for (const Eigen::Vector3d &q : off.points) {
         QVERIFY(std::abs(solid.distance(q)) < 1e-9);
         QVERIFY(distanceToFaces(q, m.points, m.faces) > 0.05 * r1 * 0.999);
+    }
+}
+
+void TestSkinChecks::flaringConeGapBesideItsBall_data()
+{
+    QTest::addColumn<double>("depth"); // of the dent, in local radii
+    QTest::newRow("dent of 0.02 local radii") << 0.02;
+    QTest::newRow("dent of 0.15 local radii") << 0.15;
+    QTest::newRow("dent of 0.3 local radii") << 0.3;
+}
+
+// Where a flaring cone's wide end meets its ball, the bound is still the cone's small radius's.
+// The first ring of the mesh's cone side (1/30 of the way along) is pushed towards the axis:
+// the measure sees the dent from the rings it asks near the ball (up to 0.8 of its depth at
+// 1/25 of the way along), where the lattice alone, whose first ring lies 1/16 of the way along,
+// saw an eighth of it. A shallow dent stays within the bound.
+void TestSkinChecks::flaringConeGapBesideItsBall()
+{
+    QFETCH(double, depth);
+    constexpr double r1 = 0.25;
+    SkinInput in;
+    in.balls = {{Eigen::Vector3d::Zero(), 1.0}, {Eigen::Vector3d(3, 0, 0), r1}};
+    in.links = {{0, 1}};
+    const SkinSolid solid(in, 1.0);
+    testing::TestMesh m = linkedPairMeshed(r1, 96);
+    // The cone's side starts at the big ball's tangent circle, x = sin(beta), and runs 30 rings.
+    const double beta = std::asin((1 - r1) / 3);
+    const double step = (3 + r1 * std::sin(beta) - std::sin(beta)) / 30;
+    int dented = 0;
+    for (Eigen::Vector3d &p : m.points)
+        if (std::abs(p.x() - (std::sin(beta) + step)) < 0.25 * step) {
+            const Eigen::Vector2d across(p.y(), p.z());
+            const Eigen::Vector2d in2 = across * (1 - depth * r1 / across.norm());
+            p.y() = in2.x();
+            p.z() = in2.y();
+            ++dented;
+        }
+    QCOMPARE(dented, 96);
+    OffBound off{0.05, {}};
+    const double gap = worstFlaringConeGap(solid, m.points, m.faces, 0, &off);
+    QVERIFY2(gap > 0.6 * depth && gap < depth,
+             qPrintable(QStringLiteral("%1 for a dent of %2").arg(gap).arg(depth)));
+    QCOMPARE(!off.points.empty(), gap > 0.05);
+    for (const Eigen::Vector3d &q : off.points) {
+        QVERIFY(std::abs(solid.distance(q)) < 1e-9);
+        QVERIFY(q.x() < std::sin(beta) + 2 * step); // beside the dent
     }
 }
 
