@@ -42,6 +42,8 @@ constexpr double kAcrossCrease[] = {0.2, 0.4};
 constexpr std::size_t kCreasePart = 128;
 // Newton steps that bring a point across the crease onto its primitive's surface.
 constexpr int kOntoSurfaceSteps = 2;
+// Bisection steps that find where a crease walk meets a third primitive.
+constexpr int kCornerSteps = 8;
 
 // worstFlaringConeGap(): the cones it asks (larger radius over smaller), and its lattice on each,
 // along the axis and round it.
@@ -336,6 +338,23 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                 }
             }
         };
+        // Between `open`, a point of the crease, and `covered`, one that another primitive covers:
+        // the corner where the three meet, the bottom of a pit (random creature 1379 at its
+        // second pose: 0.060 local radii there, unseen by the build, which then met the bound on
+        // the next pass).
+        const auto askCorner = [&](Eigen::Vector3d open, Eigen::Vector3d covered) {
+            for (int i = 0; i < kCornerSteps; ++i) {
+                Eigen::Vector3d middle = (open + covered) / 2;
+                if (!projectToCrease(solid, prims[0], prims[1], middle, s.spacing))
+                    break;
+                (solid.distance(middle) < -1e-9 * s.spacing ? covered : open) = middle;
+            }
+            Eigen::Vector3d n[2];
+            for (int k = 0; k < 2; ++k)
+                solid.primitiveDistance(prims[k], open, &n[k]);
+            ask(open, (n[0] + n[1]).normalized(), least);
+            askAcross(open, n);
+        };
         Eigen::Vector3d normal[2];
         for (int k = 0; k < 2; ++k)
             solid.primitiveDistance(prims[k], p, &normal[k]);
@@ -357,8 +376,12 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                 for (int k = 0; k < 2; ++k)
                     solid.primitiveDistance(prims[k], next, &n[k]);
                 const Eigen::Vector3d onward = n[0].cross(n[1]);
-                if (onward.norm() < 1e-6 || solid.distance(next) < -1e-9 * s.spacing)
+                if (onward.norm() < 1e-6)
                     break;
+                if (solid.distance(next) < -1e-9 * s.spacing) {
+                    askCorner(q, next);
+                    break;
+                }
                 ask(next, (n[0] + n[1]).normalized(), least);
                 askAcross(next, n);
                 direction = onward.dot(direction) >= 0 ? onward.normalized()

@@ -53,10 +53,11 @@ double worstMissedSample(const SkinSolid &solid,
 // way and on until they are nearer another crease vertex of the same two primitives (at most
 // three spacings); and at each of those points and the vertex, across the crease on both
 // primitives' surfaces, a fifth and two fifths of a spacing away. The walk ends where another
-// primitive covers the crease. Returns `floor` where no point is further off than
-// that (points the crease vertex's own faces pass within it of are not searched further). With
-// `off`, the points further off than its bound go into it. `grid`: the faces' grid, built here if
-// empty, for the next measure to share.
+// primitive covers the crease, and the corner where the three meet is asked too (as are the
+// points across the crease there). Returns `floor` where no point is further off than that
+// (points the crease vertex's own faces pass within it of are not searched further). With `off`,
+// the points further off than its bound go into it. `grid`: the faces' grid, built here if empty,
+// for the next measure to share.
 double worstCreaseGap(const SkinSolid &solid,
                       const std::vector<SkinSample> &samples,
                       const std::vector<Eigen::Vector3d> &points,

@@ -1654,31 +1654,38 @@ void TestSkinChecks::mendedMisses_data()
     QTest::addColumn<int>("shape");
     QTest::addColumn<int>("balls");
     QTest::addColumn<bool>("meshToSolid"); // the side that missed (else solid -> mesh)
+    QTest::addColumn<bool>("nearParent");  // radii near their parents' (else independent)
+    QTest::addColumn<int>("pose");         // the property tests' pose: 0, or 1 (reposed)
     // Where two sheets of the mesh touch in one vertex, each keeps its own copy, pulled a little
     // into its own fan. A fan of long edges round a thin cone's vertex has its centre well inside
     // the solid, and the pull keeps to the surface's tangent plane. A tiny ball on a big one
     // (0.12 against 1.78): a copy was pulled 0.085 local radii off the solid.
-    QTest::newRow("pinch: tiny ball on a big one") << 2405 << 1 << 5 << true;
+    QTest::newRow("pinch: tiny ball on a big one") << 2405 << 1 << 5 << true << false << 0;
     // A cone 0.22 -> 1.38: the same beside its wide end, 0.057.
-    QTest::newRow("pinch: flaring cone") << 2375 << 3 << 14 << true;
+    QTest::newRow("pinch: flaring cone") << 2375 << 3 << 14 << true << false << 0;
     // worstCreaseGap() asks beside a crease half way between its vertices too, where the mesh
     // bridged a notch unseen by the build: 0.065 and 0.051 local radii.
-    QTest::newRow("crease notch between vertices") << 1025 << 1 << 16 << false;
-    QTest::newRow("crease notch beside a ball's seam") << 2354 << 2 << 6 << false;
+    QTest::newRow("crease notch between vertices") << 1025 << 1 << 16 << false << false << 0;
+    QTest::newRow("crease notch beside a ball's seam") << 2354 << 2 << 6 << false << false << 0;
     // A mesh still beyond the bounds after the passes is meshed again round where it misses
     // (cutPatches(), pivotIntoHoles()) before it is refined there: 0.081, 0.063 and 0.099 local
     // radii before.
-    QTest::newRow("patch: pit among three cones") << 2455 << 3 << 16 << true;
-    QTest::newRow("patch: beside a flaring cone") << 2659 << 3 << 12 << true;
-    QTest::newRow("patch: crease of a thin cone") << 1097 << 1 << 10 << false;
+    QTest::newRow("patch: pit among three cones") << 2455 << 3 << 16 << true << false << 0;
+    QTest::newRow("patch: beside a flaring cone") << 2659 << 3 << 12 << true << false << 0;
+    QTest::newRow("patch: crease of a thin cone") << 1097 << 1 << 10 << false << false << 0;
     // worstCreaseGap() walks along the crease to the next crease vertex: the mesh cut across
     // the valley between two crease vertices far apart, unseen by the build (0.078 and 0.077
     // local radii).
-    QTest::newRow("crease gap between sparse vertices") << 5081 << 1 << 15 << false;
-    QTest::newRow("crease gap by a flaring cone") << 1581 << 1 << 12 << false;
+    QTest::newRow("crease gap between sparse vertices") << 5081 << 1 << 15 << false << false << 0;
+    QTest::newRow("crease gap by a flaring cone") << 1581 << 1 << 12 << false << false << 0;
+    // worstFlaringConeGap() asks close to a flaring cone's wide end: 0.054 beside its big ball.
+    QTest::newRow("flaring cone beside its ball") << 2596 << 0 << 14 << false << false << 0;
+    // worstCreaseGap() asks the corner where a crease walk meets a third primitive, the bottom of
+    // a pit: 0.060 there, among three cones of a triplet (random creature 1379 at its second pose).
+    QTest::newRow("pit at a crease's corner") << 2379 << 3 << 6 << false << true << 1;
 }
 
-// Creatures with independent radii whose mesh missed the bound on one side, by a
+// Creatures (most with independent radii) whose mesh missed the bound on one side, by a
 // mechanism since mended: that side now meets it, measured by the tests' own exact distance.
 void TestSkinChecks::mendedMisses()
 {
@@ -1686,11 +1693,20 @@ void TestSkinChecks::mendedMisses()
     QFETCH(int, shape);
     QFETCH(int, balls);
     QFETCH(bool, meshToSolid);
-    const std::optional<SkinInput> in
-        = testing::evaluate(testing::randomCreature(std::uint64_t(seed),
-                                                    testing::CreatureShape(shape),
-                                                    balls,
-                                                    testing::RadiusSpread::Independent));
+    QFETCH(bool, nearParent);
+    QFETCH(int, pose);
+    testing::Creature cr = testing::randomCreature(std::uint64_t(seed),
+                                                   testing::CreatureShape(shape),
+                                                   balls,
+                                                   nearParent ? testing::RadiusSpread::NearParent
+                                                              : testing::RadiusSpread::Independent);
+    // The second pose as tst_skinproperties draws it: the first reposing that succeeds.
+    for (int k = 0; k < 8 && pose == 1; ++k)
+        if (const auto other = testing::reposed(cr, std::uint64_t(77 * (seed - 1000) + k), 30)) {
+            cr = *other;
+            break;
+        }
+    const std::optional<SkinInput> in = testing::evaluate(cr);
     QVERIFY(in);
     const SkinMesh m = buildSkin(*in, {});
     QVERIFY(m.watertight);
