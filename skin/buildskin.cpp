@@ -532,6 +532,15 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // 785 -> 788 of 800, 0-99 198 of 200 either way, the 60-ball creatures 11 -> 12 of 15 (0.6
     // times as wide: 11).
     constexpr double kWiderPatch = 1.5;
+    // Where that fails too, patches sampled this many times finer there, in turn, until one is
+    // kept. Most of the large creatures' misses are narrow gaps between parts that share no
+    // ball, which the pivoting ball bridges unless the samples there are far finer than a
+    // mend's. Meshes meeting every bound: 30 balls (seeds 1-40, pose 0) 36 -> 39 of 40, 60 balls
+    // (independent radii, seeds 1-15) 9 -> 10 and (random, seeds 0-14) 14 -> 15, independent
+    // radii 200-299 175 -> 177 of 180. Each step alone mended some of the large ones (3: two,
+    // 4.5: three, 6: two). Only a mesh every other mend left beyond the bounds gets here, so the
+    // rest keep their meshes.
+    constexpr std::array<double, 3> kFinerPatches{3, 4.5, 6};
     // A first pass that misses the bounds by at most this factor is mended before any other
     // pass: the eel's first pass misses by 0.6% (0.0503 local radii), and a mend took it from
     // 245 to 126 ms, 0.021 / 0.024 local radii off, where sampling again at 1.08 met the bound
@@ -684,7 +693,10 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // and taken back otherwise.
     enum class Mend { Kept, TakenBack, Cancelled };
     enum class MendBy { Refining, Patching };
-    const auto mend = [&](std::size_t index, MendBy by, double reachFactor = 1) {
+    const auto mend = [&](std::size_t index,
+                          MendBy by,
+                          double reachFactor = 1,
+                          double detailStep = kDetailStep) {
         Surface before = surface;
         std::vector<Eigen::Vector3d> beforePoints = points;
         const Verdict beforeVerdict = verdict;
@@ -714,7 +726,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
                                       verdict.off,
                                       options.resolution,
                                       cancel,
-                                      reachFactor);
+                                      reachFactor,
+                                      detailStep);
             out.timings.sampling += msSince(t0);
             if (isCancelled(cancel)) {
                 alpha = sampledAt;
@@ -874,6 +887,9 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
             outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Refining);
         if (outcome == Mend::TakenBack)
             outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching, kWiderPatch);
+        for (const double step : kFinerPatches)
+            if (outcome == Mend::TakenBack)
+                outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching, 1, step);
         if (outcome == Mend::Cancelled) {
             out.cancelled = true;
             return out;

@@ -75,7 +75,8 @@ PatchCut cutPatches(SkinSolid &solid,
                     const std::vector<Eigen::Vector3d> &off,
                     double resolution,
                     const std::atomic<bool> *cancel,
-                    double reachFactor)
+                    double reachFactor,
+                    double detailStep)
 {
     PatchCut out;
     if (off.empty() || faces.empty()) {
@@ -100,7 +101,7 @@ PatchCut cutPatches(SkinSolid &solid,
                 keptVertex[size_t(v)] = 1;
         }
     std::vector<float> details = solid.details();
-    sampleFinerNear(solid, off);
+    sampleFinerNear(solid, off, detailStep);
     std::vector<SkinSample> fresh = sampleSurface(solid, resolution, cancel);
     solid.setDetails(std::move(details));
     if (cancel && cancel->load(std::memory_order_relaxed))

@@ -116,7 +116,7 @@ void sampleFinerNear(SkinSolid &solid, const std::vector<Eigen::Vector3d> &misse
     }
     for (int prim = 0; prim < solid.primitiveCount(); ++prim)
         if (near[size_t(prim)])
-            solid.setDetail(prim, std::min(kMostDetail, step * solid.detail(prim)));
+            solid.setDetail(prim, std::min(std::max(kMostDetail, step), step * solid.detail(prim)));
 }
 
 bool projectToCrease(const SkinSolid &solid, int a, int b, Eigen::Vector3d &p, double maxMove)

@@ -1683,6 +1683,9 @@ void TestSkinChecks::mendedMisses_data()
     // worstCreaseGap() asks the corner where a crease walk meets a third primitive, the bottom of
     // a pit: 0.060 there, among three cones of a triplet (random creature 1379 at its second pose).
     QTest::newRow("pit at a crease's corner") << 2379 << 3 << 6 << false << true << 1;
+    // Where every other mend fails, patches sampled several times finer: a 30-ball creature's
+    // mesh bridged a gap of 0.1 between two cones that share no ball, 0.070 local radii out.
+    QTest::newRow("finer patch: gap between parts") << 1023 << 3 << 30 << true << false << 0;
 }
 
 // Creatures (most with independent radii) whose mesh missed the bound on one side, by a
