@@ -94,7 +94,10 @@ struct Verdict
     double standOff = std::numeric_limits<double>::infinity();
     double minAngle = 0;
     double miss = std::numeric_limits<double>::infinity();
-    std::vector<Eigen::Vector3d> off; // the points the measures found beyond the bound
+    std::vector<Eigen::Vector3d> off;     // the points the measures found beyond the bound
+    std::vector<Eigen::Vector3d> slivers; // the centres of the faces under the angle bound
+    // Where to mend: beyond the distance bound, or where only angles miss, at the slivers.
+    const std::vector<Eigen::Vector3d> &mendAt() const { return off.empty() ? slivers : off; }
 };
 
 // The faces with a corner on a hole's rim or at a point hole closing put in (index >= first):
@@ -388,15 +391,23 @@ Surface meshSurface(SkinSolid &solid,
 }
 
 // The smallest angle of any face, in degrees: the largest of their smallest angles' cosines,
-// taken back once (an acos per face cost the octopus 2.6 ms).
+// taken back once (an acos per face cost the octopus 2.6 ms). The centres of the faces with an
+// angle under `bound` (radians) go into `slivers`.
 double smallestAngleDegrees(const std::vector<Eigen::Vector3d> &points,
-                            const std::vector<SkinFace> &faces)
+                            const std::vector<SkinFace> &faces,
+                            double bound,
+                            std::vector<Eigen::Vector3d> *slivers)
 {
+    const double boundCosine = std::cos(bound);
     double cosine = -1;
-    for (const SkinFace &f : faces)
-        cosine = std::max(
-            cosine,
-            smallestAngleCosine(points[size_t(f[0])], points[size_t(f[1])], points[size_t(f[2])]));
+    for (const SkinFace &f : faces) {
+        const Eigen::Vector3d &a = points[size_t(f[0])], &b = points[size_t(f[1])],
+                              &c = points[size_t(f[2])];
+        const double own = smallestAngleCosine(a, b, c);
+        cosine = std::max(cosine, own);
+        if (own > boundCosine)
+            slivers->push_back((a + b + c) / 3);
+    }
     return std::acos(cosine) * 180 / std::numbers::pi;
 }
 
@@ -563,6 +574,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
         for (size_t i = 0; i < surface.samples.size(); ++i)
             points[i] = surface.samples[i].position;
         verdict.found = alpha;
+        verdict.slivers.clear();
         if (options.preserveVolume && !surface.faces.empty()
             && !(mended
                  && std::abs(enclosedVolume(points, surface.faces) - out.targetVolume)
@@ -644,7 +656,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
                         out.watertight = findSelfIntersections(points, surface.faces, 1).empty();
                     missed
                         = worstMissedSample(solid, surface.missed, points, surface.faces, &offHere);
-                    minAngle = smallestAngleDegrees(points, surface.faces);
+                    minAngle = smallestAngleDegrees(
+                        points, surface.faces, kCollapseAngle, &verdict.slivers);
                 } else if (task == 1) {
                     if (search)
                         filled = fillOutput(out.mesh, surface, points, true);
@@ -712,7 +725,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
                                     surface.samples,
                                     points,
                                     surface.faces,
-                                    verdict.off,
+                                    verdict.mendAt(),
                                     options.resolution,
                                     cancel);
             removeTinyPieces(surface.faces, points.size(), 8);
@@ -723,7 +736,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
                                       surface.samples,
                                       points,
                                       surface.faces,
-                                      verdict.off,
+                                      verdict.mendAt(),
                                       options.resolution,
                                       cancel,
                                       reachFactor,
@@ -753,7 +766,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
         if (debug)
             qInfo("mend by %s: at %zu points, inserted %d of %d, splits %d; miss %.3f -> %.3f",
                   by == MendBy::Refining ? "refining" : "patching",
-                  beforeVerdict.off.size(),
+                  beforeVerdict.mendAt().size(),
                   mended.inserted,
                   mended.inserted + mended.leftOff,
                   mended.splits,
@@ -878,9 +891,11 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
             ++pass;
     }
     // A verified mesh that still misses the bounds is mended where it misses, while each mend
-    // brings it nearer (kMends at most).
+    // brings it nearer (kMends at most). Where only its angles miss, round its slivers (their
+    // mends stopped for want of a point: creature 9 of 60 balls kept a triangle of 4.5 degrees,
+    // and 60 balls with independent radii came to meet every bound 10 -> 11 of 15).
     for (int round = 0; round < kMends && options.retryForBounds && out.watertight
-                        && verdict.miss > 1 && !verdict.off.empty();
+                        && verdict.miss > 1 && !verdict.mendAt().empty();
          ++round) {
         Mend outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching);
         if (outcome == Mend::TakenBack)

@@ -1648,54 +1648,63 @@ void TestSkinChecks::noLiftedSampleOverSeam()
     }
 }
 
+// What mendedMisses()' creatures missed.
+constexpr int kSolidToMesh = 0, kMeshToSolid = 1, kAngle = 2;
+
 void TestSkinChecks::mendedMisses_data()
 {
     QTest::addColumn<int>("seed");
     QTest::addColumn<int>("shape");
     QTest::addColumn<int>("balls");
-    QTest::addColumn<bool>("meshToSolid"); // the side that missed (else solid -> mesh)
-    QTest::addColumn<bool>("nearParent");  // radii near their parents' (else independent)
-    QTest::addColumn<int>("pose");         // the property tests' pose: 0, or 1 (reposed)
+    QTest::addColumn<int>("missed");      // what missed: kSolidToMesh, kMeshToSolid or kAngle
+    QTest::addColumn<bool>("nearParent"); // radii near their parents' (else independent)
+    QTest::addColumn<int>("pose");        // the property tests' pose: 0, or 1 (reposed)
     // Where two sheets of the mesh touch in one vertex, each keeps its own copy, pulled a little
     // into its own fan. A fan of long edges round a thin cone's vertex has its centre well inside
     // the solid, and the pull keeps to the surface's tangent plane. A tiny ball on a big one
     // (0.12 against 1.78): a copy was pulled 0.085 local radii off the solid.
-    QTest::newRow("pinch: tiny ball on a big one") << 2405 << 1 << 5 << true << false << 0;
+    QTest::newRow("pinch: tiny ball on a big one") << 2405 << 1 << 5 << kMeshToSolid << false << 0;
     // A cone 0.22 -> 1.38: the same beside its wide end, 0.057.
-    QTest::newRow("pinch: flaring cone") << 2375 << 3 << 14 << true << false << 0;
+    QTest::newRow("pinch: flaring cone") << 2375 << 3 << 14 << kMeshToSolid << false << 0;
     // worstCreaseGap() asks beside a crease half way between its vertices too, where the mesh
     // bridged a notch unseen by the build: 0.065 and 0.051 local radii.
-    QTest::newRow("crease notch between vertices") << 1025 << 1 << 16 << false << false << 0;
-    QTest::newRow("crease notch beside a ball's seam") << 2354 << 2 << 6 << false << false << 0;
+    QTest::newRow("crease notch between vertices") << 1025 << 1 << 16 << kSolidToMesh << false << 0;
+    QTest::newRow("crease notch beside a ball's seam")
+        << 2354 << 2 << 6 << kSolidToMesh << false << 0;
     // A mesh still beyond the bounds after the passes is meshed again round where it misses
     // (cutPatches(), pivotIntoHoles()) before it is refined there: 0.081, 0.063 and 0.099 local
     // radii before.
-    QTest::newRow("patch: pit among three cones") << 2455 << 3 << 16 << true << false << 0;
-    QTest::newRow("patch: beside a flaring cone") << 2659 << 3 << 12 << true << false << 0;
-    QTest::newRow("patch: crease of a thin cone") << 1097 << 1 << 10 << false << false << 0;
+    QTest::newRow("patch: pit among three cones") << 2455 << 3 << 16 << kMeshToSolid << false << 0;
+    QTest::newRow("patch: beside a flaring cone") << 2659 << 3 << 12 << kMeshToSolid << false << 0;
+    QTest::newRow("patch: crease of a thin cone") << 1097 << 1 << 10 << kSolidToMesh << false << 0;
     // worstCreaseGap() walks along the crease to the next crease vertex: the mesh cut across
     // the valley between two crease vertices far apart, unseen by the build (0.078 and 0.077
     // local radii).
-    QTest::newRow("crease gap between sparse vertices") << 5081 << 1 << 15 << false << false << 0;
-    QTest::newRow("crease gap by a flaring cone") << 1581 << 1 << 12 << false << false << 0;
+    QTest::newRow("crease gap between sparse vertices")
+        << 5081 << 1 << 15 << kSolidToMesh << false << 0;
+    QTest::newRow("crease gap by a flaring cone") << 1581 << 1 << 12 << kSolidToMesh << false << 0;
     // worstFlaringConeGap() asks close to a flaring cone's wide end: 0.054 beside its big ball.
-    QTest::newRow("flaring cone beside its ball") << 2596 << 0 << 14 << false << false << 0;
+    QTest::newRow("flaring cone beside its ball") << 2596 << 0 << 14 << kSolidToMesh << false << 0;
     // worstCreaseGap() asks the corner where a crease walk meets a third primitive, the bottom of
     // a pit: 0.060 there, among three cones of a triplet (random creature 1379 at its second pose).
-    QTest::newRow("pit at a crease's corner") << 2379 << 3 << 6 << false << true << 1;
+    QTest::newRow("pit at a crease's corner") << 2379 << 3 << 6 << kSolidToMesh << true << 1;
     // Where every other mend fails, patches sampled several times finer: a 30-ball creature's
     // mesh bridged a gap of 0.1 between two cones that share no ball, 0.070 local radii out.
-    QTest::newRow("finer patch: gap between parts") << 1023 << 3 << 30 << true << false << 0;
+    QTest::newRow("finer patch: gap between parts")
+        << 1023 << 3 << 30 << kMeshToSolid << false << 0;
+    // Where only angles miss, a mend patches round the slivers: a 60-ball creature kept a
+    // triangle of 4.5 degrees.
+    QTest::newRow("sliver patch") << 1009 << 1 << 60 << kAngle << false << 0;
 }
 
-// Creatures (most with independent radii) whose mesh missed the bound on one side, by a
-// mechanism since mended: that side now meets it, measured by the tests' own exact distance.
+// Creatures (most with independent radii) whose mesh missed one of the bounds, by a
+// mechanism since mended: that bound is met now, measured by the tests' own exact distance.
 void TestSkinChecks::mendedMisses()
 {
     QFETCH(int, seed);
     QFETCH(int, shape);
     QFETCH(int, balls);
-    QFETCH(bool, meshToSolid);
+    QFETCH(int, missed);
     QFETCH(bool, nearParent);
     QFETCH(int, pose);
     testing::Creature cr = testing::randomCreature(std::uint64_t(seed),
@@ -1717,7 +1726,12 @@ void TestSkinChecks::mendedMisses()
     std::vector<SkinFace> faces;
     meshArrays(m.mesh, &points, &faces);
     const testing::SkinDistance d = testing::skinDistance(SkinSolid(*in, m.alpha), points, faces);
-    const double side = meshToSolid ? d.meshToSolid : d.solidToMesh;
+    if (missed == kAngle) {
+        const double smallest = angleStats(points, faces).minAngle;
+        QVERIFY2(smallest >= 5, qPrintable(QString::number(smallest)));
+        return;
+    }
+    const double side = missed == kMeshToSolid ? d.meshToSolid : d.solidToMesh;
     QVERIFY2(side <= 0.05, qPrintable(QString::number(side)));
 }
 
