@@ -805,6 +805,15 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
             out.cancelled = true;
             return out;
         }
+        // So is any pass whose angles alone miss, round its slivers: creature 3113 of the
+        // independent radii kept 0.068 local radii off from another pass, where its second detail
+        // pass had met the distance bound with a triangle of 3.2 degrees (now 7.7).
+        if (options.retryForBounds && out.watertight && verdict.miss > 1 && verdict.off.empty()
+            && !verdict.slivers.empty()
+            && mend(kDetailPass + 1, MendBy::Patching) == Mend::Cancelled) {
+            out.cancelled = true;
+            return out;
+        }
         // Missed with points to show where (the detail pass samples finer there).
         const bool missedHere = out.watertight && verdict.miss > 1 && !verdict.off.empty();
         if (missedHere)

@@ -1695,6 +1695,9 @@ void TestSkinChecks::mendedMisses_data()
     // Where only angles miss, a mend patches round the slivers: a 60-ball creature kept a
     // triangle of 4.5 degrees.
     QTest::newRow("sliver patch") << 1009 << 1 << 60 << kAngle << false << 0;
+    // So is a pass whose angles alone miss: its detail pass met the distance bound but for a
+    // triangle of 3.2 degrees, and the build kept another pass's mesh, 0.068 local radii out.
+    QTest::newRow("sliver patch in a pass") << 4113 << 1 << 10 << kMeshToSolid << false << 0;
 }
 
 // Creatures (most with independent radii) whose mesh missed one of the bounds, by a
