@@ -38,9 +38,10 @@ struct PatchCut
 };
 // Cuts a hole round each point of `off`: the faces with a corner within kPatchReach of its
 // spacings of one (times `reachFactor`) go. The solid is sampled again, finer near the points
-// (sampleFinerNear() by `detailStep`, taken back after), and the samples inside the holes (nearer a vertex cut
-// out than any kept) and clear of the faces kept are the fresh ones. Given no points, every face
-// is kept. `samples` and `points` as for refineWhereOff(); empty if cancelled.
+// (sampleFinerNear() by `detailStep`, taken back after), and the samples inside the holes
+// (nearer a vertex cut out than any kept) and clear of the faces kept are the fresh ones. Given
+// no points, every face is kept. `samples` and `points` as for refineWhereOff(); empty if
+// cancelled.
 PatchCut cutPatches(SkinSolid &solid,
                     const std::vector<SkinSample> &samples,
                     const std::vector<Eigen::Vector3d> &points,

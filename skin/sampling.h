@@ -73,8 +73,9 @@ std::vector<SkinSample> sampleSurface(const SkinSolid &solid,
 
 // Each call raises the detail() of the primitives near `misses` (points where a mesh missed the
 // bounds: within kDetailReach local radii of them) by `step`, up to kMostDetail (or up to `step`
-// itself where that is more), so that a later sampleSurface() samples them more finely there. Measured on the built-in creatures'
-// frames and the property tests' creatures, against steps of 1.3 and 2 and reaches of 0.3 and 1.
+// itself where that is more), so that a later sampleSurface() samples them more finely there.
+// Measured on the built-in creatures' frames and the property tests' creatures, against steps
+// of 1.3 and 2 and reaches of 0.3 and 1.
 inline constexpr double kDetailStep = 1.5;
 inline constexpr double kMostDetail = 2.25;
 inline constexpr double kDetailReach = 0.5;

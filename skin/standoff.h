@@ -103,8 +103,9 @@ private:
 // (the smaller one) is small against the surface near the wide end, and a mesh that cuts a
 // corner where thin cones leave a big ball together misses by many of it. Asked at a lattice of
 // points over the part of each such cone's side at least twice its smaller radius across, and on
-// rings close to its wide end (where it meets its ball), those no other primitive covers. Returns `floor` where none is further off. With `off`, the points
-// further off than its bound go into it; `grid` as above.
+// rings close to its wide end (where it meets its ball), those no other primitive covers.
+// Returns `floor` where none is further off. With `off`, the points further off than its bound go
+// into it; `grid` as above.
 double worstFlaringConeGap(const SkinSolid &solid,
                            const std::vector<Eigen::Vector3d> &points,
                            const std::vector<SkinFace> &faces,

@@ -1728,12 +1728,12 @@ void TestSkinChecks::mendedMisses()
     std::vector<Eigen::Vector3d> points;
     std::vector<SkinFace> faces;
     meshArrays(m.mesh, &points, &faces);
-    const testing::SkinDistance d = testing::skinDistance(SkinSolid(*in, m.alpha), points, faces);
     if (missed == kAngle) {
         const double smallest = angleStats(points, faces).minAngle;
         QVERIFY2(smallest >= 5, qPrintable(QString::number(smallest)));
         return;
     }
+    const testing::SkinDistance d = testing::skinDistance(SkinSolid(*in, m.alpha), points, faces);
     const double side = missed == kMeshToSolid ? d.meshToSolid : d.solidToMesh;
     QVERIFY2(side <= 0.05, qPrintable(QString::number(side)));
 }
