@@ -297,6 +297,16 @@ inline std::optional<Creature> reposed(const Creature &cr, std::uint64_t seed, d
     return out;
 }
 
+// The second pose the property tests skin creature `index` at: the first of up to eight
+// reposings (seeds 77 * index + k, up to 30 degrees) that does not collide; nullopt if none.
+inline std::optional<Creature> secondPose(const Creature &cr, std::uint64_t index)
+{
+    for (std::uint64_t k = 0; k < 8; ++k)
+        if (auto other = reposed(cr, 77 * index + k, 30))
+            return other;
+    return std::nullopt;
+}
+
 // An octopus: a mantle of a few big balls (r 1.5..2) and eight tapering arms of `armBalls`
 // balls each, r from 0.5 down to 0.1, curling; about 4 + 8 * armBalls balls.
 inline SkinInput octopus(int armBalls = 12, double curl = 0.25)

@@ -1715,12 +1715,9 @@ void TestSkinChecks::mendedMisses()
                                                    balls,
                                                    nearParent ? testing::RadiusSpread::NearParent
                                                               : testing::RadiusSpread::Independent);
-    // The second pose as tst_skinproperties draws it: the first reposing that succeeds.
-    for (int k = 0; k < 8 && pose == 1; ++k)
-        if (const auto other = testing::reposed(cr, std::uint64_t(77 * (seed - 1000) + k), 30)) {
+    if (pose == 1)
+        if (auto other = testing::secondPose(cr, std::uint64_t(seed - 1000)))
             cr = *other;
-            break;
-        }
     const std::optional<SkinInput> in = testing::evaluate(cr);
     QVERIFY(in);
     const SkinMesh m = buildSkin(*in, {});

@@ -120,9 +120,8 @@ Summary runCreatures(int first,
         const testing::Creature cr = testing::randomCreature(
             std::uint64_t(1000 + i), shape, balls > 0 ? balls : 4 + i % 13, spread);
         std::vector<testing::Creature> poses{cr};
-        for (int k = 0; k < 8 && poses.size() < 2; ++k)
-            if (auto other = testing::reposed(cr, std::uint64_t(77 * i + k), 30))
-                poses.push_back(*other);
+        if (auto other = testing::secondPose(cr, std::uint64_t(i)))
+            poses.push_back(*other);
         for (size_t pose = 0; pose < poses.size(); ++pose) {
             const auto in = testing::evaluate(poses[pose]);
             if (!in) {

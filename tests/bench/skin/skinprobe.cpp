@@ -75,11 +75,8 @@ int main(int argc, char **argv)
         // PROBE_POSE=1: the second pose the property tests skin (the first reposing that
         // succeeds, with their seeds).
         if (std::getenv("PROBE_POSE") && std::atoi(std::getenv("PROBE_POSE")) == 1)
-            for (int k = 0; k < 8; ++k)
-                if (auto other = testing::reposed(cr, std::uint64_t(77 * number + k), 30)) {
-                    cr = *other;
-                    break;
-                }
+            if (auto other = testing::secondPose(cr, number))
+                cr = *other;
         in = *testing::evaluate(cr);
         arg = 4;
     } else if (argc > 1) {
