@@ -702,14 +702,15 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // (refineWhereOff()) for a fraction of a pass's time. Patching, holes are cut round those
     // points and meshed again over samples drawn finer there (cutPatches(), pivotIntoHoles()):
     // the rest of the mesh stays as it is, where a pass would sample it all again and, on a
-    // large creature, miss somewhere else. The mend is kept if it verifies and misses by less,
-    // and taken back otherwise.
+    // large creature, miss somewhere else. The mend is kept if it verifies and misses by less
+    // (or, with `keepVerified`, if it verifies at all), and taken back otherwise.
     enum class Mend { Kept, TakenBack, Cancelled };
     enum class MendBy { Refining, Patching };
     const auto mend = [&](std::size_t index,
                           MendBy by,
                           double reachFactor = 1,
-                          double detailStep = kDetailStep) {
+                          double detailStep = kDetailStep,
+                          bool keepVerified = false) {
         Surface before = surface;
         std::vector<Eigen::Vector3d> beforePoints = points;
         const Verdict beforeVerdict = verdict;
@@ -772,7 +773,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
                   mended.splits,
                   beforeVerdict.miss,
                   out.watertight ? verdict.miss : std::numeric_limits<double>::infinity());
-        if (out.watertight && verdict.miss < beforeVerdict.miss) {
+        if (out.watertight && (verdict.miss < beforeVerdict.miss || keepVerified)) {
             ++out.mends;
             return Mend::Kept;
         }
@@ -903,17 +904,48 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // brings it nearer (kMends at most). Where only its angles miss, round its slivers (their
     // mends stopped for want of a point: creature 9 of 60 balls kept a triangle of 4.5 degrees,
     // and 60 balls with independent radii came to meet every bound 10 -> 11 of 15).
+    // Each round tries the mends in turn until one is kept.
+    const auto mendInTurn = [&](std::size_t index) {
+        Mend outcome = mend(index, MendBy::Patching);
+        if (outcome == Mend::TakenBack)
+            outcome = mend(index, MendBy::Refining);
+        if (outcome == Mend::TakenBack)
+            outcome = mend(index, MendBy::Patching, kWiderPatch);
+        for (const double step : kFinerPatches)
+            if (outcome == Mend::TakenBack)
+                outcome = mend(index, MendBy::Patching, 1, step);
+        return outcome;
+    };
+    // Where every mend was taken back, a patch is kept whatever it misses by, and mended in turn
+    // where it misses: kept if the two together miss by less. A patch often closes the gap it
+    // was cut for and leaves a new one at its rim, which a second mend there closes.
+    const auto mendInTwoSteps = [&](std::size_t index) {
+        Surface before = surface;
+        std::vector<Eigen::Vector3d> beforePoints = points;
+        const Verdict beforeVerdict = verdict;
+        const int mendsBefore = out.mends;
+        Mend outcome = mend(index, MendBy::Patching, 1, kDetailStep, true);
+        if (outcome != Mend::Kept)
+            return outcome;
+        if (verdict.miss > 1 && !verdict.mendAt().empty())
+            outcome = mendInTurn(index);
+        if (outcome != Mend::Cancelled && !(out.watertight && verdict.miss < beforeVerdict.miss)) {
+            forgetFilled();
+            surface = std::move(before);
+            points = std::move(beforePoints);
+            verdict = beforeVerdict;
+            out.watertight = true;
+            out.mends = mendsBefore;
+            outcome = Mend::TakenBack;
+        }
+        return outcome;
+    };
     for (int round = 0; round < kMends && options.retryForBounds && out.watertight
                         && verdict.miss > 1 && !verdict.mendAt().empty();
          ++round) {
-        Mend outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching);
+        Mend outcome = mendInTurn(kDetailPass + 1 + size_t(round));
         if (outcome == Mend::TakenBack)
-            outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Refining);
-        if (outcome == Mend::TakenBack)
-            outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching, kWiderPatch);
-        for (const double step : kFinerPatches)
-            if (outcome == Mend::TakenBack)
-                outcome = mend(kDetailPass + 1 + size_t(round), MendBy::Patching, 1, step);
+            outcome = mendInTwoSteps(kDetailPass + 1 + size_t(round));
         if (outcome == Mend::Cancelled) {
             out.cancelled = true;
             return out;

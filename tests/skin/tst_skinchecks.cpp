@@ -1698,6 +1698,9 @@ void TestSkinChecks::mendedMisses_data()
     // So is a pass whose angles alone miss: its detail pass met the distance bound but for a
     // triangle of 3.2 degrees, and the build kept another pass's mesh, 0.068 local radii out.
     QTest::newRow("sliver patch in a pass") << 4113 << 1 << 10 << kMeshToSolid << false << 0;
+    // Where every mend is taken back, a patch kept and mended again where it misses: 0.083 local
+    // radii out before; its first patch missed by more (0.27), and a patch of that met the bound.
+    QTest::newRow("patch mended again") << 4170 << 2 << 15 << kMeshToSolid << false << 0;
 }
 
 // Creatures (most with independent radii) whose mesh missed one of the bounds, by a
