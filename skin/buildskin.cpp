@@ -552,6 +552,15 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // 4.5: three, 6: two). Only a mesh every other mend left beyond the bounds gets here, so the
     // rest keep their meshes.
     constexpr std::array<double, 3> kFinerPatches{3, 4.5, 6};
+    // Where every mend is taken back, the first this many of them (a patch, a refining mend, a
+    // wider patch) are tried as the first of two steps.
+    constexpr std::size_t kTwoStepWays = 3;
+    // A refining mend after the passes may leave at most this many times the faces of the mesh
+    // the mends began on. It refines the whole mesh again, and the mends of creature 278 of the
+    // independent radii (9 balls, second pose) took its 13 282 faces to 355 226. (Twice: 241
+    // and 3117 at pose 1 missed, whose refining mends had met the bound with 8 501 splits of
+    // 10 306 faces. A patch grows the mesh only where it patches.)
+    constexpr double kMostMendGrowth = 3;
     // A first pass that misses the bounds by at most this factor is mended before any other
     // pass: the eel's first pass misses by 0.6% (0.0503 local radii), and a mend took it from
     // 245 to 126 ms, 0.021 / 0.024 local radii off, where sampling again at 1.08 met the bound
@@ -706,6 +715,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // (or, with `keepVerified`, if it verifies at all), and taken back otherwise.
     enum class Mend { Kept, TakenBack, Cancelled };
     enum class MendBy { Refining, Patching };
+    // The most faces a refining mend may leave: see kMostMendGrowth.
+    std::size_t mostFaces = std::numeric_limits<std::size_t>::max();
     const auto mend = [&](std::size_t index,
                           MendBy by,
                           double reachFactor = 1,
@@ -773,7 +784,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
                   mended.splits,
                   beforeVerdict.miss,
                   out.watertight ? verdict.miss : std::numeric_limits<double>::infinity());
-        if (out.watertight && (verdict.miss < beforeVerdict.miss || keepVerified)) {
+        if (out.watertight && (verdict.miss < beforeVerdict.miss || keepVerified)
+            && (by == MendBy::Patching || surface.faces.size() <= mostFaces)) {
             ++out.mends;
             return Mend::Kept;
         }
@@ -904,46 +916,60 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // brings it nearer (kMends at most). Where only its angles miss, round its slivers (their
     // mends stopped for want of a point: creature 9 of 60 balls kept a triangle of 4.5 degrees,
     // and 60 balls with independent radii came to meet every bound 10 -> 11 of 15).
-    // Each round tries the mends in turn until one is kept.
-    const auto mendInTurn = [&](std::size_t index) {
-        Mend outcome = mend(index, MendBy::Patching);
-        if (outcome == Mend::TakenBack)
-            outcome = mend(index, MendBy::Refining);
-        if (outcome == Mend::TakenBack)
-            outcome = mend(index, MendBy::Patching, kWiderPatch);
-        for (const double step : kFinerPatches)
-            if (outcome == Mend::TakenBack)
-                outcome = mend(index, MendBy::Patching, 1, step);
+    // The ways to mend, in the order they are tried: a patch, a refining mend, a wider patch,
+    // then the finer patches.
+    struct MendWay
+    {
+        MendBy by;
+        double reach = 1;
+        double step = kDetailStep;
+    };
+    std::vector<MendWay> ways{
+        {MendBy::Patching}, {MendBy::Refining}, {MendBy::Patching, kWiderPatch}};
+    for (const double step : kFinerPatches)
+        ways.push_back({MendBy::Patching, 1, step});
+    // Each round tries them in turn until one is kept.
+    const auto mendInTurn = [&](std::size_t index, std::size_t count) {
+        Mend outcome = Mend::TakenBack;
+        for (std::size_t w = 0; w < count && outcome == Mend::TakenBack; ++w)
+            outcome = mend(index, ways[w].by, ways[w].reach, ways[w].step);
         return outcome;
     };
-    // Where every mend was taken back, a patch is kept whatever it misses by, and mended in turn
-    // where it misses: kept if the two together miss by less. A patch often closes the gap it
-    // was cut for and leaves a new one at its rim, which a second mend there closes.
+    // Where every one was taken back, one of the first kTwoStepWays is kept whatever it misses
+    // by, and the mesh it leaves mended in turn where it misses: the two are kept if together
+    // they miss by less. A patch often closes the gap it was cut for and leaves a new one at its
+    // rim, which a second mend closes.
     const auto mendInTwoSteps = [&](std::size_t index) {
-        Surface before = surface;
-        std::vector<Eigen::Vector3d> beforePoints = points;
-        const Verdict beforeVerdict = verdict;
-        const int mendsBefore = out.mends;
-        Mend outcome = mend(index, MendBy::Patching, 1, kDetailStep, true);
-        if (outcome != Mend::Kept)
-            return outcome;
-        if (verdict.miss > 1 && !verdict.mendAt().empty())
-            outcome = mendInTurn(index);
-        if (outcome != Mend::Cancelled && !(out.watertight && verdict.miss < beforeVerdict.miss)) {
-            forgetFilled();
-            surface = std::move(before);
-            points = std::move(beforePoints);
-            verdict = beforeVerdict;
-            out.watertight = true;
-            out.mends = mendsBefore;
-            outcome = Mend::TakenBack;
+        Mend outcome = Mend::TakenBack;
+        for (std::size_t first = 0; first < kTwoStepWays && outcome == Mend::TakenBack; ++first) {
+            Surface before = surface;
+            std::vector<Eigen::Vector3d> beforePoints = points;
+            const Verdict beforeVerdict = verdict;
+            const int mendsBefore = out.mends;
+            const MendWay &way = ways[first];
+            outcome = mend(index, way.by, way.reach, way.step, true);
+            if (outcome != Mend::Kept)
+                continue;
+            if (verdict.miss > 1 && !verdict.mendAt().empty())
+                outcome = mendInTurn(index, kTwoStepWays);
+            if (outcome != Mend::Cancelled
+                && !(out.watertight && verdict.miss < beforeVerdict.miss)) {
+                forgetFilled();
+                surface = std::move(before);
+                points = std::move(beforePoints);
+                verdict = beforeVerdict;
+                out.watertight = true;
+                out.mends = mendsBefore;
+                outcome = Mend::TakenBack;
+            }
         }
         return outcome;
     };
+    mostFaces = std::size_t(kMostMendGrowth * double(surface.faces.size()));
     for (int round = 0; round < kMends && options.retryForBounds && out.watertight
                         && verdict.miss > 1 && !verdict.mendAt().empty();
          ++round) {
-        Mend outcome = mendInTurn(kDetailPass + 1 + size_t(round));
+        Mend outcome = mendInTurn(kDetailPass + 1 + size_t(round), ways.size());
         if (outcome == Mend::TakenBack)
             outcome = mendInTwoSteps(kDetailPass + 1 + size_t(round));
         if (outcome == Mend::Cancelled) {

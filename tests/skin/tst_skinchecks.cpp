@@ -124,6 +124,7 @@ private slots:
     void noLiftedSampleOverSeam();
     void mendedMisses_data();
     void mendedMisses();
+    void mendsKeepTheMeshSmall();
     void cancelled();
     void provisionalMeshes();
     void exportFormats_data();
@@ -1701,6 +1702,11 @@ void TestSkinChecks::mendedMisses_data()
     // Where every mend is taken back, a patch kept and mended again where it misses: 0.083 local
     // radii out before; its first patch missed by more (0.27), and a patch of that met the bound.
     QTest::newRow("patch mended again") << 4170 << 2 << 15 << kMeshToSolid << false << 0;
+    // The same, the first step a refining mend: 0.056 local radii out before.
+    QTest::newRow("refined, then patched") << 1201 << 1 << 10 << kMeshToSolid << false << 0;
+    // Its refining mends bounded, the mesh is patched instead: 0.066 before (and 0.036 with
+    // 355 226 faces without the bound, see mendsKeepTheMeshSmall()).
+    QTest::newRow("bounded refining") << 1278 << 2 << 9 << kMeshToSolid << false << 1;
 }
 
 // Creatures (most with independent radii) whose mesh missed one of the bounds, by a
@@ -1736,6 +1742,30 @@ void TestSkinChecks::mendedMisses()
     const testing::SkinDistance d = testing::skinDistance(SkinSolid(*in, m.alpha), points, faces);
     const double side = missed == kMeshToSolid ? d.meshToSolid : d.solidToMesh;
     QVERIFY2(side <= 0.05, qPrintable(QString::number(side)));
+}
+
+// The mends refine the whole mesh again each time, and a creature of 9 balls (278 of the
+// independent radii, at its second pose) was taken from 13 282 faces to 355 226 by them before
+// kMostMendGrowth bounded them. Its first verified mesh has 3 538; the mended one is held to ten
+// times that.
+void TestSkinChecks::mendsKeepTheMeshSmall()
+{
+    testing::Creature cr = testing::randomCreature(
+        1278, testing::CreatureShape(2), 9, testing::RadiusSpread::Independent);
+    if (auto other = testing::secondPose(cr, 278))
+        cr = *other;
+    const std::optional<SkinInput> in = testing::evaluate(cr);
+    QVERIFY(in);
+    SkinOptions once;
+    once.retryForBounds = false;
+    const SkinMesh first = buildSkin(*in, once);
+    const SkinMesh mended = buildSkin(*in, {});
+    QVERIFY(first.watertight && mended.watertight);
+    QVERIFY(mended.mends > 0);
+    QVERIFY2(mended.mesh.n_faces() <= 10 * first.mesh.n_faces(),
+             qPrintable(QStringLiteral("%1 faces, first %2")
+                            .arg(mended.mesh.n_faces())
+                            .arg(first.mesh.n_faces())));
 }
 
 void TestSkinChecks::exportFormats_data()
