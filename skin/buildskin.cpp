@@ -537,8 +537,10 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     // the creatures with independent radii: seeds 1300-1699 773 -> 785 of 800 and 0-99 196 -> 198
     // of 200, against refining alone twice; and of 15 creatures of 60 balls each, 5 -> 11. (With
     // the fresh samples chosen by their distance alone, refining first and then a patch met 10;
-    // patches alone 7; two rounds instead of four, 1300-1499 395 -> 393 of 400.)
-    constexpr int kMends = 4;
+    // patches alone 7; two rounds instead of four, 1300-1499 395 -> 393 of 400; six instead of
+    // four, 1300-1699 708 -> 709 of 711, where the fourth had met the distance bound but for a
+    // sliver.)
+    constexpr int kMends = 6;
     // Where neither brings it nearer, a patch with holes this many times as wide: 1300-1699
     // 785 -> 788 of 800, 0-99 198 of 200 either way, the 60-ball creatures 11 -> 12 of 15 (0.6
     // times as wide: 11).

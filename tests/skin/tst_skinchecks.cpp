@@ -1707,6 +1707,9 @@ void TestSkinChecks::mendedMisses_data()
     // Its refining mends bounded, the mesh is patched instead: 0.066 before (and 0.036 with
     // 355 226 faces without the bound, see mendsKeepTheMeshSmall()).
     QTest::newRow("bounded refining") << 1278 << 2 << 9 << kMeshToSolid << false << 1;
+    // Six rounds of mends, not four: the fourth met the distance bound and left a triangle of
+    // 4.8 degrees, which a fifth patched round.
+    QTest::newRow("a fifth round of mends") << 2478 << 2 << 13 << kAngle << false << 0;
 }
 
 // Creatures (most with independent radii) whose mesh missed one of the bounds, by a
