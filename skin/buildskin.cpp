@@ -559,7 +559,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     constexpr std::size_t kTwoStepWays = 3;
     // A refining mend after the passes may leave at most this many times the faces of the mesh
     // the mends began on. It refines the whole mesh again, and the mends of creature 278 of the
-    // independent radii (9 balls, second pose) took its 13 282 faces to 355 226. (Twice: 241
+    // independent radii (9 balls, second pose) left it 355 226 faces where the first step of a
+    // two-step mend was a refining one (13 282 without two-step mends). (Twice: 241
     // and 3117 at pose 1 missed, whose refining mends had met the bound with 8 501 splits of
     // 10 306 faces. A patch grows the mesh only where it patches.)
     constexpr double kMostMendGrowth = 3;
@@ -719,14 +720,30 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     enum class MendBy { Refining, Patching };
     // The most faces a refining mend may leave: see kMostMendGrowth.
     std::size_t mostFaces = std::numeric_limits<std::size_t>::max();
+    // What a mend changes, to be given back if it is taken back.
+    struct Mendable
+    {
+        Surface surface;
+        std::vector<Eigen::Vector3d> points;
+        Verdict verdict;
+        int mends = 0;
+    };
+    const auto keep = [&] { return Mendable{surface, points, verdict, out.mends}; };
+    const auto giveBack = [&](Mendable &kept) {
+        forgetFilled();
+        surface = std::move(kept.surface);
+        points = std::move(kept.points);
+        verdict = std::move(kept.verdict);
+        out.mends = kept.mends;
+        out.watertight = true;
+    };
     const auto mend = [&](std::size_t index,
                           MendBy by,
                           double reachFactor = 1,
                           double detailStep = kDetailStep,
                           bool keepVerified = false) {
-        Surface before = surface;
-        std::vector<Eigen::Vector3d> beforePoints = points;
-        const Verdict beforeVerdict = verdict;
+        Mendable before = keep();
+        const Verdict &beforeVerdict = before.verdict;
         const double sampledAt = alpha;
         alpha = verdict.found;
         solid.setAlpha(verdict.found);
@@ -791,11 +808,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
             ++out.mends;
             return Mend::Kept;
         }
-        forgetFilled();
-        surface = std::move(before);
-        points = std::move(beforePoints);
-        verdict = beforeVerdict;
-        out.watertight = true;
+        giveBack(before);
         return Mend::TakenBack;
     };
     for (std::size_t pass = 0; pass <= kDetailPass; ++pass) {
@@ -944,10 +957,7 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
     const auto mendInTwoSteps = [&](std::size_t index) {
         Mend outcome = Mend::TakenBack;
         for (std::size_t first = 0; first < kTwoStepWays && outcome == Mend::TakenBack; ++first) {
-            Surface before = surface;
-            std::vector<Eigen::Vector3d> beforePoints = points;
-            const Verdict beforeVerdict = verdict;
-            const int mendsBefore = out.mends;
+            Mendable before = keep();
             const MendWay &way = ways[first];
             outcome = mend(index, way.by, way.reach, way.step, true);
             if (outcome != Mend::Kept)
@@ -955,13 +965,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
             if (verdict.miss > 1 && !verdict.mendAt().empty())
                 outcome = mendInTurn(index, kTwoStepWays);
             if (outcome != Mend::Cancelled
-                && !(out.watertight && verdict.miss < beforeVerdict.miss)) {
-                forgetFilled();
-                surface = std::move(before);
-                points = std::move(beforePoints);
-                verdict = beforeVerdict;
-                out.watertight = true;
-                out.mends = mendsBefore;
+                && !(out.watertight && verdict.miss < before.verdict.miss)) {
+                giveBack(before);
                 outcome = Mend::TakenBack;
             }
         }

@@ -1704,8 +1704,8 @@ void TestSkinChecks::mendedMisses_data()
     QTest::newRow("patch mended again") << 4170 << 2 << 15 << kMeshToSolid << false << 0;
     // The same, the first step a refining mend: 0.056 local radii out before.
     QTest::newRow("refined, then patched") << 1201 << 1 << 10 << kMeshToSolid << false << 0;
-    // Its refining mends bounded, the mesh is patched instead: 0.066 before (and 0.036 with
-    // 355 226 faces without the bound, see mendsKeepTheMeshSmall()).
+    // Its refining mends bounded, it meets the bound with 25 030 faces: 0.066 local radii out
+    // before (and 0.035 with 355 226 faces, unbounded: see mendsKeepTheMeshSmall()).
     QTest::newRow("bounded refining") << 1278 << 2 << 9 << kMeshToSolid << false << 1;
     // Six rounds of mends, not four: the fourth met the distance bound and left a triangle of
     // 4.8 degrees, which a fifth patched round.
@@ -1747,8 +1747,8 @@ void TestSkinChecks::mendedMisses()
     QVERIFY2(side <= 0.05, qPrintable(QString::number(side)));
 }
 
-// The mends refine the whole mesh again each time, and a creature of 9 balls (278 of the
-// independent radii, at its second pose) was taken from 13 282 faces to 355 226 by them before
+// A refining mend refines the whole mesh again, and a creature of 9 balls (278 of the independent
+// radii, at its second pose) was left 355 226 faces by two-step mends begun by one, before
 // kMostMendGrowth bounded them. Its first verified mesh has 3 538; the mended one is held to ten
 // times that.
 void TestSkinChecks::mendsKeepTheMeshSmall()
