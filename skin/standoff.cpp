@@ -37,7 +37,18 @@ constexpr std::size_t kMostMissedAsked = 4 * kMostMissed;
 constexpr double kWalkStep = 0.2;
 constexpr double kLeastWalk = 0.4;
 constexpr double kMostWalk = 3;
-constexpr double kAcrossCrease[] = {0.2, 0.4};
+// Across the crease: from kAcrossFirst of the pace (the spacing the thinner primitive's radius
+// asks for, where finer than the vertex's), doubling, to kAcrossFarthest of the spacing; 0.2 and
+// 0.4 spacings where the two are one. On a cone the spacing follows the cone's radius where it is
+// sampled, and the bound its smaller radius: across the crease of a flaring cone (0.27 -> 0.71)
+// the mesh stood off by 0.067 local radii unseen (independent radii 1649).
+constexpr double kAcrossFirst = 0.2;
+constexpr double kAcrossFarthest = 0.4;
+// Where a step of the walk finds the mesh at least this share of the worst so far (or of the
+// bound) off the crease, or the step before did, the point half way between the two is asked
+// too, as a gap can peak between steps: independent radii 233 missed by 0.060 local radii beside
+// a flaring cone's crease (0.19 -> 1.60), unseen by the build.
+constexpr double kNearEnough = 0.6;
 // Crease vertices per part of CreaseGapMeasure.
 constexpr std::size_t kCreasePart = 128;
 // Newton steps that bring a point across the crease onto its primitive's surface.
@@ -59,13 +70,15 @@ constexpr std::array<double, 6> kFlaringEnds{0.005, 0.02, 0.04, 0.96, 0.98, 0.99
 
 // The solid -> mesh side at q, a point of the solid's surface `distance` from the mesh, with local
 // radius `radius`: that distance in local radii raises `worst`; past off's bound, q goes into
-// `off`.
-void noteGap(const Eigen::Vector3d &q, double distance, double radius, double &worst, OffBound *off)
+// `off`. Returns it.
+double noteGap(
+    const Eigen::Vector3d &q, double distance, double radius, double &worst, OffBound *off)
 {
     const double e = radius > 0 ? distance / radius : std::numeric_limits<double>::infinity();
     worst = std::max(worst, e);
     if (off && e > off->bound)
         off->points.push_back(q);
+    return e;
 }
 
 // noteGap() for q with outward normal n, against the nearest face facing its way.
@@ -302,26 +315,30 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
         // The local radius beside the crease is at least the smaller primitive's.
         const double least
             = std::min(solid.primitiveRadius(prims[0]), solid.primitiveRadius(prims[1]));
+        const double pace = std::min(s.spacing, kSpacingFactor * least);
+        // Collecting, every point beyond the bound is wanted, not only the worst.
+        const auto enough = [&] { return off ? std::min(worst, off->bound) : worst; };
         // The mesh's distance from q, a point of the solid's surface with outward normal n, in
-        // `radius` (the local radius at q where 0), unless another primitive covers q. The
-        // faces of v first: a point they pass within `worst` of cannot make it worse.
+        // `radius` (the local radius at q where 0), unless another primitive covers q (then 0).
+        // The faces of v first: a point they pass within enough() of cannot make the worst
+        // worse, and their distance (in `least`) is returned.
         const auto ask = [&](const Eigen::Vector3d &q, const Eigen::Vector3d &n, double radius) {
-            // Collecting, every point beyond the bound is wanted, not only the worst.
-            const double enough = off ? std::min(worst, off->bound) : worst;
-            const double enough2 = enough * least * enough * least;
+            const double within = enough() * least;
             for (std::uint32_t k = m_fans.start[v]; k < m_fans.start[v + 1]; ++k) {
                 const SkinFace &t = m_faces[m_fans.faces[k]];
                 const Eigen::Vector3d &a = points[size_t(t[0])], &b = points[size_t(t[1])],
                                       &c = points[size_t(t[2])];
-                if ((nearestOnTriangle(q, a, b, c) - q).squaredNorm() <= enough2)
-                    return;
+                const double d2 = (nearestOnTriangle(q, a, b, c) - q).squaredNorm();
+                if (d2 <= within * within)
+                    return std::sqrt(d2) / least;
             }
             double local = 0;
             if (solid.distance(q, &local) < -1e-9 * s.spacing)
-                return;
+                return 0.0;
             double distance = 0;
-            if (nearestFace(q, n, &distance))
-                noteGap(q, distance, radius > 0 ? radius : local, worst, off);
+            if (!nearestFace(q, n, &distance))
+                return 0.0;
+            return noteGap(q, distance, radius > 0 ? radius : local, worst, off);
         };
         // At x on the crease (the two primitives' outward normals there in n): across it on
         // each primitive's surface, away from the other primitive (out of it).
@@ -329,12 +346,15 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
             for (int k = 0; k < 2; ++k) {
                 const Eigen::Vector3d &own = n[k], &other = n[1 - k];
                 const Eigen::Vector3d away = (other - other.dot(own) * own).normalized();
-                for (const double step : kAcrossCrease) {
-                    Eigen::Vector3d q = x + step * s.spacing * away;
+                const double farthest = kAcrossFarthest * s.spacing;
+                for (double step = kAcrossFirst * pace;; step = std::min(2 * step, farthest)) {
+                    Eigen::Vector3d q = x + step * away;
                     Eigen::Vector3d normal = own;
                     for (int i = 0; i < kOntoSurfaceSteps; ++i)
                         q -= solid.primitiveDistance(prims[k], q, &normal) * normal;
                     ask(q, normal, 0);
+                    if (step >= farthest)
+                        break;
                 }
             }
         };
@@ -367,6 +387,7 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
         // covers it, or the walk has gone kMostWalk spacings.
         for (const double sign : {-1.0, 1.0}) {
             Eigen::Vector3d q = p, direction = sign * along.normalized();
+            double gapAtQ = 0;
             for (int step = 1; step * kWalkStep <= kMostWalk; ++step) {
                 Eigen::Vector3d next = q + kWalkStep * s.spacing * direction;
                 if (!projectToCrease(solid, prims[0], prims[1], next, s.spacing)
@@ -382,8 +403,20 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                     askCorner(q, next);
                     break;
                 }
-                ask(next, (n[0] + n[1]).normalized(), least);
+                const double gap = ask(next, (n[0] + n[1]).normalized(), least);
                 askAcross(next, n);
+                if (std::max(gapAtQ, gap) >= kNearEnough * enough()) {
+                    // A gap peaks between crease vertices, and may between two steps.
+                    Eigen::Vector3d middle = (q + next) / 2;
+                    if (projectToCrease(solid, prims[0], prims[1], middle, s.spacing)
+                        && solid.distance(middle) >= -1e-9 * s.spacing) {
+                        Eigen::Vector3d m[2];
+                        for (int k = 0; k < 2; ++k)
+                            solid.primitiveDistance(prims[k], middle, &m[k]);
+                        ask(middle, (m[0] + m[1]).normalized(), least);
+                    }
+                }
+                gapAtQ = gap;
                 direction = onward.dot(direction) >= 0 ? onward.normalized()
                                                        : Eigen::Vector3d(-onward.normalized());
                 q = next;

@@ -1684,6 +1684,12 @@ void TestSkinChecks::mendedMisses_data()
     QTest::newRow("crease gap between sparse vertices")
         << 5081 << 1 << 15 << kSolidToMesh << false << 0;
     QTest::newRow("crease gap by a flaring cone") << 1581 << 1 << 12 << kSolidToMesh << false << 0;
+    // worstCreaseGap() asks across a crease from a fifth of the thinner primitive's spacing
+    // (0.067 local radii beside a cone 0.27 -> 0.71), and half way between two steps of its walk
+    // where either found the mesh near the worst so far (0.060 beside a cone 0.19 -> 1.60).
+    QTest::newRow("across a flaring cone's crease")
+        << 2649 << 1 << 15 << kSolidToMesh << false << 0;
+    QTest::newRow("crease gap between two steps") << 1233 << 1 << 16 << kSolidToMesh << false << 0;
     // worstFlaringConeGap() asks close to a flaring cone's wide end: 0.054 beside its big ball.
     QTest::newRow("flaring cone beside its ball") << 2596 << 0 << 14 << kSolidToMesh << false << 0;
     // worstCreaseGap() asks the corner where a crease walk meets a third primitive, the bottom of
