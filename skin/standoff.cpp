@@ -316,6 +316,13 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
         const double least
             = std::min(solid.primitiveRadius(prims[0]), solid.primitiveRadius(prims[1]));
         const double pace = std::min(s.spacing, kSpacingFactor * least);
+        const auto isCovered
+            = [&](const Eigen::Vector3d &x) { return solid.distance(x) < -1e-9 * s.spacing; };
+        // The two primitives' outward normals at x.
+        const auto normalsAt = [&](const Eigen::Vector3d &x, Eigen::Vector3d(&n)[2]) {
+            for (int k = 0; k < 2; ++k)
+                solid.primitiveDistance(prims[k], x, &n[k]);
+        };
         // Collecting, every point beyond the bound is wanted, not only the worst.
         const auto enough = [&] { return off ? std::min(worst, off->bound) : worst; };
         // The mesh's distance from q, a point of the solid's surface with outward normal n, in
@@ -367,17 +374,15 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                 Eigen::Vector3d middle = (open + covered) / 2;
                 if (!projectToCrease(solid, prims[0], prims[1], middle, s.spacing))
                     break;
-                (solid.distance(middle) < -1e-9 * s.spacing ? covered : open) = middle;
+                (isCovered(middle) ? covered : open) = middle;
             }
             Eigen::Vector3d n[2];
-            for (int k = 0; k < 2; ++k)
-                solid.primitiveDistance(prims[k], open, &n[k]);
+            normalsAt(open, n);
             ask(open, (n[0] + n[1]).normalized(), least);
             askAcross(open, n);
         };
         Eigen::Vector3d normal[2];
-        for (int k = 0; k < 2; ++k)
-            solid.primitiveDistance(prims[k], p, &normal[k]);
+        normalsAt(p, normal);
         const Eigen::Vector3d along = normal[0].cross(normal[1]); // the crease's direction
         if (along.norm() < 1e-6)
             continue; // the two surfaces are tangent here: no valley
@@ -394,12 +399,11 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                     || (step * kWalkStep > kLeastWalk && nearerAnother(next)))
                     break;
                 Eigen::Vector3d n[2];
-                for (int k = 0; k < 2; ++k)
-                    solid.primitiveDistance(prims[k], next, &n[k]);
+                normalsAt(next, n);
                 const Eigen::Vector3d onward = n[0].cross(n[1]);
                 if (onward.norm() < 1e-6)
                     break;
-                if (solid.distance(next) < -1e-9 * s.spacing) {
+                if (isCovered(next)) {
                     askCorner(q, next);
                     break;
                 }
@@ -409,10 +413,9 @@ double CreaseGapMeasure::measure(std::size_t part, double floor, OffBound *off)
                     // A gap peaks between crease vertices, and may between two steps.
                     Eigen::Vector3d middle = (q + next) / 2;
                     if (projectToCrease(solid, prims[0], prims[1], middle, s.spacing)
-                        && solid.distance(middle) >= -1e-9 * s.spacing) {
+                        && !isCovered(middle)) {
                         Eigen::Vector3d m[2];
-                        for (int k = 0; k < 2; ++k)
-                            solid.primitiveDistance(prims[k], middle, &m[k]);
+                        normalsAt(middle, m);
                         ask(middle, (m[0] + m[1]).normalized(), least);
                     }
                 }
