@@ -88,13 +88,15 @@ public:
             std::vector<SkinSample> &samples,
             std::vector<Vec> &points,
             std::vector<SkinFace> &faces,
-            double resolution)
+            double resolution,
+            bool pointInLongFaces)
         : m_solid(solid)
         , m_s(samples)
         , m_p(points)
         , m_f(faces)
         , m_resolution(resolution)
         , m_maxDeviation(kMaxDeviation / std::min(1.0, resolution * resolution))
+        , m_pointInLongFaces(pointInLongFaces)
         , m_edges(points.size())
     {
         m_vertexFace.assign(points.size(), -1);
@@ -308,7 +310,7 @@ private:
             // Failing that, a face off the solid gets the solid's point nearest its centre
             // (where it bridges a patch of a primitive none of its corners lies on).
             SkinSample inner;
-            if (!done && !tooLong
+            if (!done && (!tooLong || m_pointInLongFaces)
                 && sampleNear(m_solid, centre(t), 0.5 * longest, m_resolution, &inner))
                 done = insertPoint(f, inner, touched);
             if (done)
@@ -1331,6 +1333,7 @@ private:
     std::vector<SkinFace> &m_f;
     double m_resolution;
     double m_maxDeviation;
+    bool m_pointInLongFaces;                // see refineMesh()
     std::optional<FaceGrid> m_grid;         // built in the constructor
     VertexEdgeMap<7> m_edges;               // directed edge -> its face
     std::vector<int> m_vertexFace;          // one face of each vertex (kept up to date by link())
@@ -1421,11 +1424,12 @@ RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<SkinFace> &faces,
                        double resolution,
                        const std::atomic<bool> *cancel,
-                       const std::vector<char> *settled)
+                       const std::vector<char> *settled,
+                       bool pointInLongFaces)
 {
     if (faces.empty() || samples.size() != points.size())
         return {};
-    Refiner refiner(solid, samples, points, faces, resolution);
+    Refiner refiner(solid, samples, points, faces, resolution, pointInLongFaces);
     refiner.run(cancel, settled);
     return refiner.stats;
 }

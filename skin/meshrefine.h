@@ -38,13 +38,16 @@ struct RefineStats
 // before. `samples` and `points` are parallel; new vertices are appended to both.
 // `settled` (optional, per face): faces refined already, which the first round of splits passes
 // over unless a change next to them reaches them (a patch meshed into a refined mesh).
+// A face off the solid whose edges take no point gets the solid's point nearest its centre; with
+// `pointInLongFaces`, also one too long for its spacing (the mends after the passes ask for it).
 RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<SkinSample> &samples,
                        std::vector<Eigen::Vector3d> &points,
                        std::vector<SkinFace> &faces,
                        double resolution,
                        const std::atomic<bool> *cancel = nullptr,
-                       const std::vector<char> *settled = nullptr);
+                       const std::vector<char> *settled = nullptr,
+                       bool pointInLongFaces = false);
 
 // Puts p onto the solid's surface: onto the primitive nearest to it, or, where that point is
 // covered by another primitive or (with snapToCrease) another's surface passes close by, onto

@@ -56,8 +56,10 @@ RefineStats refineWhereOff(const SkinSolid &solid,
         samples.push_back(s);
         points.push_back(s.position);
     }
-    RefineStats stats = refineMesh(solid, samples, points, faces, resolution, cancel);
-    const RefineStats again = refineMesh(solid, samples, points, faces, resolution, cancel);
+    RefineStats stats
+        = refineMesh(solid, samples, points, faces, resolution, cancel, nullptr, true);
+    const RefineStats again
+        = refineMesh(solid, samples, points, faces, resolution, cancel, nullptr, true);
     stats.splits += again.splits;
     stats.inserted += again.inserted;
     stats.leftOff = again.leftOff;

@@ -1713,6 +1713,10 @@ void TestSkinChecks::mendedMisses_data()
     // Its refining mends bounded, it meets the bound with 25 030 faces: 0.066 local radii out
     // before (and 0.035 with 355 226 faces, unbounded: see mendsKeepTheMeshSmall()).
     QTest::newRow("bounded refining") << 1278 << 2 << 9 << kMeshToSolid << false << 1;
+    // A refining mend gives the solid's point nearest its centre to a face off the solid that
+    // is too long for its spacing too: faces bridging a gap of about 0.1 local radii between a
+    // thin cone and a big one that share no ball stood 0.055 local radii off (at pose 1).
+    QTest::newRow("refining mend: long face off") << 2385 << 1 << 11 << kMeshToSolid << false << 1;
     // Six rounds of mends, not four: the fourth met the distance bound and left a triangle of
     // 4.8 degrees, which a fifth patched round.
     QTest::newRow("a fifth round of mends") << 2478 << 2 << 13 << kAngle << false << 0;
