@@ -308,7 +308,8 @@ private:
             bool done = refineEdge(
                 t[size_t(worst)], t[size_t((worst + 1) % 3)], touched, nullptr, tooLong);
             // Failing that, a face off the solid gets the solid's point nearest its centre
-            // (where it bridges a patch of a primitive none of its corners lies on).
+            // (where it bridges a patch of a primitive none of its corners lies on), and so,
+            // where asked, does a face too long for its spacing.
             SkinSample inner;
             if (!done && (!tooLong || m_pointInLongFaces)
                 && sampleNear(m_solid, centre(t), 0.5 * longest, m_resolution, &inner))

@@ -39,7 +39,8 @@ struct RefineStats
 // `settled` (optional, per face): faces refined already, which the first round of splits passes
 // over unless a change next to them reaches them (a patch meshed into a refined mesh).
 // A face off the solid whose edges take no point gets the solid's point nearest its centre; with
-// `pointInLongFaces`, also one too long for its spacing (the mends after the passes ask for it).
+// `pointInLongFaces`, so does a face too long for its spacing whose longest edge takes none, on
+// the solid or off it (the mends after the passes ask for it).
 RefineStats refineMesh(const SkinSolid &solid,
                        std::vector<SkinSample> &samples,
                        std::vector<Eigen::Vector3d> &points,

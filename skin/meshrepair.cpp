@@ -56,10 +56,11 @@ RefineStats refineWhereOff(const SkinSolid &solid,
         samples.push_back(s);
         points.push_back(s.position);
     }
+    const bool pointInLongFaces = true;
     RefineStats stats
-        = refineMesh(solid, samples, points, faces, resolution, cancel, nullptr, true);
+        = refineMesh(solid, samples, points, faces, resolution, cancel, nullptr, pointInLongFaces);
     const RefineStats again
-        = refineMesh(solid, samples, points, faces, resolution, cancel, nullptr, true);
+        = refineMesh(solid, samples, points, faces, resolution, cancel, nullptr, pointInLongFaces);
     stats.splits += again.splits;
     stats.inserted += again.inserted;
     stats.leftOff = again.leftOff;
