@@ -96,8 +96,19 @@ struct Verdict
     double miss = std::numeric_limits<double>::infinity();
     std::vector<Eigen::Vector3d> off;     // the points the measures found beyond the bound
     std::vector<Eigen::Vector3d> slivers; // the centres of the faces under the angle bound
-    // Where to mend: beyond the distance bound, or where only angles miss, at the slivers.
-    const std::vector<Eigen::Vector3d> &mendAt() const { return off.empty() ? slivers : off; }
+    bool anglesMissMost = false;          // the thinnest triangle misses by more than the distance
+    // Where to mend: beyond the distance bound, and at the slivers where only angles miss or
+    // they miss by more. A mend is kept only if it brings the mesh nearer the bounds, so one
+    // beyond the distance bound alone could never be kept there: a 60-ball creature's mends,
+    // each at up to 300 points beyond it, all left its triangle of 1.15 degrees as it was.
+    std::vector<Eigen::Vector3d> mendAt() const
+    {
+        if (!anglesMissMost)
+            return off.empty() ? slivers : off;
+        std::vector<Eigen::Vector3d> at = off;
+        at.insert(at.end(), slivers.begin(), slivers.end());
+        return at;
+    }
 };
 
 // The faces with a corner on a hole's rim or at a point hole closing put in (index >= first):
@@ -704,6 +715,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
         verdict.standOff = standOff;
         verdict.minAngle = minAngle;
         verdict.miss = boundsMiss(standOff, minAngle, options.resolution);
+        verdict.anglesMissMost
+            = boundsMiss(0, minAngle) > boundsMiss(standOff, 180, options.resolution);
         verdict.off = std::move(offThere.points);
         verdict.off.insert(verdict.off.end(), offHere.points.begin(), offHere.points.end());
         out.timings.checks += msSince(t0);

@@ -1705,6 +1705,10 @@ void TestSkinChecks::mendedMisses_data()
     // So is a pass whose angles alone miss: its detail pass met the distance bound but for a
     // triangle of 3.2 degrees, and the build kept another pass's mesh, 0.068 local radii out.
     QTest::newRow("sliver patch in a pass") << 4113 << 1 << 10 << kMeshToSolid << false << 0;
+    // Where the thinnest triangle misses by more than the distance does, mends go to the slivers
+    // too: every mend of a 60-ball creature, each only where it stood off (0.082 local radii at
+    // worst), was taken back, since none could mend its triangle of 1.15 degrees.
+    QTest::newRow("mends at the slivers too") << 1025 << 1 << 60 << kAngle << false << 0;
     // Where every mend is taken back, a patch kept and mended again where it misses: 0.083 local
     // radii out before; its first patch missed by more (0.27), and a patch of that met the bound.
     QTest::newRow("patch mended again") << 4170 << 2 << 15 << kMeshToSolid << false << 0;
