@@ -715,8 +715,8 @@ SkinMesh buildSkinInPlace(const SkinInput &input,
         verdict.standOff = standOff;
         verdict.minAngle = minAngle;
         verdict.miss = boundsMiss(standOff, minAngle, options.resolution);
-        verdict.anglesMissMost
-            = boundsMiss(0, minAngle) > boundsMiss(standOff, 180, options.resolution);
+        verdict.anglesMissMost = kAngleBound / std::max(minAngle, 1e-9)
+                                 > standOff / standOffBoundAt(options.resolution);
         verdict.off = std::move(offThere.points);
         verdict.off.insert(verdict.off.end(), offHere.points.begin(), offHere.points.end());
         out.timings.checks += msSince(t0);
